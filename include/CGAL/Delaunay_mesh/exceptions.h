@@ -1,0 +1,111 @@
+// Copyright (c) 2026 The Delaunay_mesh developers.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// The error types of the package.
+
+#ifndef CGAL_DELAUNAY_MESH_EXCEPTIONS_H
+#define CGAL_DELAUNAY_MESH_EXCEPTIONS_H
+
+#include <cstddef>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace CGAL {
+namespace Delaunay_mesh {
+
+/// \ingroup PkgDelaunayMeshRef
+/// What is wrong with an input mesh.
+enum class Input_problem
+{
+  EMPTY_MESH,                 ///< the mesh has no face
+  INVALID_HALFEDGE_GRAPH,     ///< `CGAL::is_valid_polygon_mesh()` fails
+  NOT_TRIANGLE_MESH,          ///< a face is not a triangle (element: the face)
+  NON_MANIFOLD_VERTEX,        ///< a vertex whose umbrella is not a single disk or half-disk (element: the vertex)
+  NON_FINITE_COORDINATE,      ///< a point coordinate is NaN or infinite (element: the vertex)
+  ZERO_AREA_FACE,             ///< the three points of a face are collinear, exactly (element: the face)
+  NOT_A_DELAUNAY_MESH         ///< a function that needs a Delaunay mesh got another one (element: the edge)
+};
+
+/// \ingroup PkgDelaunayMeshRef
+/// Returns a short English name of `p`.
+inline const char* to_string(Input_problem p)
+{
+  switch(p) {
+    case Input_problem::EMPTY_MESH: return "empty mesh";
+    case Input_problem::INVALID_HALFEDGE_GRAPH: return "invalid halfedge structure";
+    case Input_problem::NOT_TRIANGLE_MESH: return "face that is not a triangle";
+    case Input_problem::NON_MANIFOLD_VERTEX: return "non-manifold vertex";
+    case Input_problem::NON_FINITE_COORDINATE: return "non-finite coordinate";
+    case Input_problem::ZERO_AREA_FACE: return "zero-area face";
+    case Input_problem::NOT_A_DELAUNAY_MESH: return "not a Delaunay mesh";
+  }
+  return "unknown problem";
+}
+
+/// \ingroup PkgDelaunayMeshRef
+/// Thrown, before the mesh is modified, when an input mesh cannot be processed.
+/// `element_index()` is the position of the offending vertex, face or edge in the order of
+/// `vertices(tm)`, `faces(tm)` or `edges(tm)` (for `Surface_mesh`, the element's index),
+/// or `no_element` when the problem concerns the whole mesh.
+class Invalid_input : public std::invalid_argument
+{
+public:
+  static constexpr std::size_t no_element = (std::numeric_limits<std::size_t>::max)();
+
+  Invalid_input(Input_problem problem, std::size_t element_index, const std::string& detail = std::string())
+    : std::invalid_argument(make_message(problem, element_index, detail)),
+      problem_(problem), element_index_(element_index)
+  {}
+
+  Input_problem problem() const { return problem_; }
+  std::size_t element_index() const { return element_index_; }
+
+private:
+  static std::string make_message(Input_problem problem, std::size_t index, const std::string& detail)
+  {
+    std::string msg = "Delaunay_mesh: invalid input: ";
+    msg += to_string(problem);
+    if(index != no_element) {
+      const char* what = "element";
+      switch(problem) {
+        case Input_problem::NOT_TRIANGLE_MESH:
+        case Input_problem::ZERO_AREA_FACE: what = "face"; break;
+        case Input_problem::NON_MANIFOLD_VERTEX:
+        case Input_problem::NON_FINITE_COORDINATE: what = "vertex"; break;
+        case Input_problem::NOT_A_DELAUNAY_MESH: what = "edge"; break;
+        default: break;
+      }
+      msg += std::string(" (") + what + " #" + std::to_string(index) + ")";
+    }
+    if(!detail.empty())
+      msg += ": " + detail;
+    return msg;
+  }
+
+  Input_problem problem_;
+  std::size_t element_index_;
+};
+
+/// \ingroup PkgDelaunayMeshRef
+/// Thrown by `refine_to_delaunay_mesh()` when the cap set with
+/// `parameters::maximum_number_of_splits()` is reached. The mesh is then a valid mesh with the
+/// input's vertices and surface, but not yet a Delaunay mesh.
+class Split_limit_exceeded : public std::runtime_error
+{
+public:
+  explicit Split_limit_exceeded(std::size_t limit)
+    : std::runtime_error("Delaunay_mesh: the cap of " + std::to_string(limit) +
+                         " splits was reached before every edge was locally Delaunay"),
+      limit_(limit)
+  {}
+  std::size_t limit() const { return limit_; }
+
+private:
+  std::size_t limit_;
+};
+
+} // namespace Delaunay_mesh
+} // namespace CGAL
+
+#endif // CGAL_DELAUNAY_MESH_EXCEPTIONS_H

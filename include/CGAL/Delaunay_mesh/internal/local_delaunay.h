@@ -1,0 +1,92 @@
+// Copyright (c) 2026 The Delaunay_mesh developers.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// The local Delaunay test of one edge and the validity of a flip, on the stored coordinates.
+//
+//             r = target(next(h))
+//            / \
+//           /   \          h runs from p to q inside face(h);
+//          /  h  \         opposite(h) runs from q to p inside the other face.
+//         p ----> q
+//          \     /
+//           \   /
+//            \ /
+//             s = target(next(opposite(h)))
+
+#ifndef CGAL_DELAUNAY_MESH_INTERNAL_LOCAL_DELAUNAY_H
+#define CGAL_DELAUNAY_MESH_INTERNAL_LOCAL_DELAUNAY_H
+
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/enum.h>
+
+#include <boost/graph/graph_traits.hpp>
+
+namespace CGAL {
+namespace Delaunay_mesh {
+namespace internal {
+
+/// The halfedge of `e` that has a face (the one of `halfedge(e)` unless it is a border halfedge).
+template <class TriangleMesh>
+typename boost::graph_traits<TriangleMesh>::halfedge_descriptor
+face_halfedge(typename boost::graph_traits<TriangleMesh>::edge_descriptor e, const TriangleMesh& tm)
+{
+  const auto h = halfedge(e, tm);
+  return is_border(h, tm) ? opposite(h, tm) : h;
+}
+
+/// Sign of cot(alpha) + cot(beta) for an interior edge, of cot(alpha) for a boundary edge (with `h`
+/// the halfedge that has a face). NEGATIVE means: not locally Delaunay.
+template <class TriangleMesh, class VertexPointMap, class Traits>
+CGAL::Sign delaunay_sign(typename boost::graph_traits<TriangleMesh>::halfedge_descriptor h,
+                         const TriangleMesh& tm, const VertexPointMap& vpm, const Traits& traits)
+{
+  const auto ho = opposite(h, tm);
+  if(is_border(h, tm))
+    h = ho;
+  const auto& p = get(vpm, source(h, tm));
+  const auto& q = get(vpm, target(h, tm));
+  const auto& r = get(vpm, target(next(h, tm), tm));
+  if(is_border_edge(h, tm))
+    return traits.cotangent_sign_3_object()(p, q, r);
+  const auto& s = get(vpm, target(next(opposite(h, tm), tm), tm));
+  return traits.cotangent_sum_sign_3_object()(p, q, r, s);
+}
+
+/// Whether the interior edge of `h` can be flipped without changing the surface, given that its two
+/// triangles lie in one plane: the new edge rs does not exist yet and the quadrilateral p r q s is
+/// strictly convex, so that both new triangles have positive area and keep the orientation.
+template <class TriangleMesh, class VertexPointMap, class Traits>
+bool is_flip_valid_in_plane(typename boost::graph_traits<TriangleMesh>::halfedge_descriptor h,
+                            const TriangleMesh& tm, const VertexPointMap& vpm, const Traits& traits)
+{
+  const auto vr = target(next(h, tm), tm);
+  const auto vs = target(next(opposite(h, tm), tm), tm);
+  if(vr == vs || halfedge(vr, vs, tm).second)
+    return false;
+  const auto& p = get(vpm, source(h, tm));
+  const auto& q = get(vpm, target(h, tm));
+  const auto& r = get(vpm, vr);
+  const auto& s = get(vpm, vs);
+  const auto orient = traits.coplanar_orientation_3_object();
+  return orient(p, q, r, s) == CGAL::NEGATIVE && orient(r, s, p, q) == CGAL::NEGATIVE;
+}
+
+/// Whether the two triangles of the interior edge of `h` are coplanar with zero dihedral angle
+/// (on the stored coordinates, exactly).
+template <class TriangleMesh, class VertexPointMap, class Traits>
+bool is_flat_edge(typename boost::graph_traits<TriangleMesh>::halfedge_descriptor h,
+                  const TriangleMesh& tm, const VertexPointMap& vpm, const Traits& traits)
+{
+  const auto& p = get(vpm, source(h, tm));
+  const auto& q = get(vpm, target(h, tm));
+  const auto& r = get(vpm, target(next(h, tm), tm));
+  const auto& s = get(vpm, target(next(opposite(h, tm), tm), tm));
+  return traits.coplanar_3_object()(p, q, r, s) &&
+         traits.coplanar_orientation_3_object()(p, q, r, s) == CGAL::NEGATIVE;
+}
+
+} // namespace internal
+} // namespace Delaunay_mesh
+} // namespace CGAL
+
+#endif // CGAL_DELAUNAY_MESH_INTERNAL_LOCAL_DELAUNAY_H

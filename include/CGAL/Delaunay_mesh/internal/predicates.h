@@ -1,0 +1,111 @@
+// Copyright (c) 2026 The Delaunay_mesh developers.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// The exact Delaunay predicates, written once over a kernel `K` and wrapped in CGAL's
+// `Filtered_predicate` (interval arithmetic first, exact fallback) for kernels that filter.
+//
+//            r                     For the edge pq with apices r and s:
+//           / \                       cot(alpha) = d_r / n_r,  d_r = (p-r).(q-r),
+//          /   \                                               n_r = |(p-r) x (q-r)|
+//         / alpha\                 so  sign(cot alpha + cot beta) = sign(d_r n_s + d_s n_r),
+//        p ------- q               decided without square roots by comparing d_r^2 n_s^2 with
+//         \ beta  /                d_s^2 n_r^2 when d_r and d_s have opposite signs.
+//          \     /
+//           \   /
+//             s
+
+#ifndef CGAL_DELAUNAY_MESH_INTERNAL_PREDICATES_H
+#define CGAL_DELAUNAY_MESH_INTERNAL_PREDICATES_H
+
+#include <CGAL/Filtered_predicate.h>
+#include <CGAL/enum.h>
+#include <CGAL/number_utils.h>
+
+namespace CGAL {
+namespace Delaunay_mesh {
+namespace internal {
+
+/// Sign of the cotangent of the angle at `r` in the triangle (p, q, r): POSITIVE iff the angle is
+/// acute, ZERO iff it is right.
+template <class K>
+struct Cotangent_sign_3_impl
+{
+  typedef CGAL::Sign result_type;
+  typedef typename K::Point_3 Point_3;
+
+  result_type operator()(const Point_3& p, const Point_3& q, const Point_3& r) const
+  {
+    return CGAL::sign((p.x() - r.x()) * (q.x() - r.x()) + (p.y() - r.y()) * (q.y() - r.y()) +
+                      (p.z() - r.z()) * (q.z() - r.z()));
+  }
+};
+
+/// Sign of cot(alpha) + cot(beta), alpha the angle at `r` in (p, q, r), beta the angle at `s` in
+/// (q, p, s). NEGATIVE iff alpha + beta > pi (the edge pq is not locally Delaunay).
+/// A degenerate triangle (zero cross product) counts as an infinite cotangent of the sign of its
+/// dot product.
+template <class K>
+struct Cotangent_sum_sign_3_impl
+{
+  typedef CGAL::Sign result_type;
+  typedef typename K::Point_3 Point_3;
+  typedef typename K::FT FT;
+
+  static void dot_and_squared_cross(const Point_3& p, const Point_3& q, const Point_3& r, FT& d, FT& n2)
+  {
+    const FT ux = p.x() - r.x(), uy = p.y() - r.y(), uz = p.z() - r.z();
+    const FT vx = q.x() - r.x(), vy = q.y() - r.y(), vz = q.z() - r.z();
+    d = ux * vx + uy * vy + uz * vz;
+    const FT cx = uy * vz - uz * vy, cy = uz * vx - ux * vz, cz = ux * vy - uy * vx;
+    n2 = cx * cx + cy * cy + cz * cz;
+  }
+
+  result_type operator()(const Point_3& p, const Point_3& q, const Point_3& r, const Point_3& s) const
+  {
+    FT dr, nr2, ds, ns2;
+    dot_and_squared_cross(p, q, r, dr, nr2);
+    dot_and_squared_cross(p, q, s, ds, ns2);
+    const CGAL::Sign sr = CGAL::sign(dr), ss = CGAL::sign(ds);
+    const bool r_degenerate = CGAL::is_zero(nr2), s_degenerate = CGAL::is_zero(ns2);
+    if(r_degenerate || s_degenerate) {
+      if(r_degenerate && s_degenerate)
+        return (sr == ss) ? sr : (sr == CGAL::ZERO ? ss : (ss == CGAL::ZERO ? sr : CGAL::ZERO));
+      return r_degenerate ? (sr != CGAL::ZERO ? sr : ss) : (ss != CGAL::ZERO ? ss : sr);
+    }
+    if(sr == ss)
+      return sr;
+    if(sr == CGAL::ZERO)
+      return ss;
+    if(ss == CGAL::ZERO)
+      return sr;
+    // Opposite signs: sign(dr ns + ds nr) is the sign of the term with the larger magnitude.
+    const CGAL::Comparison_result c = CGAL::compare(dr * dr * ns2, ds * ds * nr2);
+    if(c == CGAL::EQUAL)
+      return CGAL::ZERO;
+    return (c == CGAL::LARGER) ? sr : ss;
+  }
+};
+
+/// Selects the filtered version of `Pred` for kernels with filtered predicates (Epick, Epeck).
+template <class K, template <class> class Pred, bool filtered = K::Has_filtered_predicates>
+struct Filtered_if_possible : public Pred<K>
+{
+  using Pred<K>::operator();
+};
+
+template <class K, template <class> class Pred>
+struct Filtered_if_possible<K, Pred, true>
+  : public CGAL::Filtered_predicate<Pred<typename K::Exact_kernel>, Pred<typename K::Approximate_kernel>,
+                                    typename K::C2E, typename K::C2F>
+{
+  typedef CGAL::Filtered_predicate<Pred<typename K::Exact_kernel>, Pred<typename K::Approximate_kernel>,
+                                   typename K::C2E, typename K::C2F>
+      Base;
+  using Base::operator();
+};
+
+} // namespace internal
+} // namespace Delaunay_mesh
+} // namespace CGAL
+
+#endif // CGAL_DELAUNAY_MESH_INTERNAL_PREDICATES_H

@@ -1,0 +1,74 @@
+// Copyright (c) 2026 The Delaunay_mesh developers.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// Input checks run before any modification: they throw `Invalid_input` naming the problem and the
+// offending element.
+
+#ifndef CGAL_DELAUNAY_MESH_INTERNAL_VALIDATION_H
+#define CGAL_DELAUNAY_MESH_INTERNAL_VALIDATION_H
+
+#include <CGAL/Delaunay_mesh/exceptions.h>
+
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/Polygon_mesh_processing/manifoldness.h>
+
+#include <boost/graph/graph_traits.hpp>
+
+#include <cmath>
+#include <cstddef>
+#include <string>
+
+namespace CGAL {
+namespace Delaunay_mesh {
+namespace internal {
+
+template <class TriangleMesh, class VertexPointMap, class Traits>
+void check_input_mesh(const TriangleMesh& tm, const VertexPointMap& vpm, const Traits& traits)
+{
+  typedef boost::graph_traits<TriangleMesh> GT;
+
+  if(faces(tm).empty())
+    throw Invalid_input(Input_problem::EMPTY_MESH, Invalid_input::no_element);
+
+  if(!CGAL::is_valid_polygon_mesh(tm))
+    throw Invalid_input(Input_problem::INVALID_HALFEDGE_GRAPH, Invalid_input::no_element,
+                        "CGAL::is_valid_polygon_mesh() failed");
+
+  std::size_t i = 0;
+  for(typename GT::face_descriptor f : faces(tm)) {
+    if(next(next(next(halfedge(f, tm), tm), tm), tm) != halfedge(f, tm))
+      throw Invalid_input(Input_problem::NOT_TRIANGLE_MESH, i,
+                          std::to_string(CGAL::halfedges_around_face(halfedge(f, tm), tm).size()) +
+                              " vertices");
+    ++i;
+  }
+
+  i = 0;
+  for(typename GT::vertex_descriptor v : vertices(tm)) {
+    const auto& p = get(vpm, v);
+    for(int c = 0; c < 3; ++c) {
+      const double x = CGAL::to_double(p[c]);
+      if(!std::isfinite(x))
+        throw Invalid_input(Input_problem::NON_FINITE_COORDINATE, i);
+    }
+    // An isolated vertex is not part of the surface: it is left alone.
+    if(halfedge(v, tm) != GT::null_halfedge() && CGAL::Polygon_mesh_processing::is_non_manifold_vertex(v, tm))
+      throw Invalid_input(Input_problem::NON_MANIFOLD_VERTEX, i, "its faces do not form one fan");
+    ++i;
+  }
+
+  const auto collinear = traits.collinear_3_object();
+  i = 0;
+  for(typename GT::face_descriptor f : faces(tm)) {
+    const typename GT::halfedge_descriptor h = halfedge(f, tm);
+    if(collinear(get(vpm, source(h, tm)), get(vpm, target(h, tm)), get(vpm, target(next(h, tm), tm))))
+      throw Invalid_input(Input_problem::ZERO_AREA_FACE, i, "its three points are collinear");
+    ++i;
+  }
+}
+
+} // namespace internal
+} // namespace Delaunay_mesh
+} // namespace CGAL
+
+#endif // CGAL_DELAUNAY_MESH_INTERNAL_VALIDATION_H

@@ -1,0 +1,112 @@
+// Copyright (c) 2026 The Delaunay_mesh developers.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// Package-specific named parameters, split rules and processing orders.
+
+#ifndef CGAL_DELAUNAY_MESH_PARAMETERS_H
+#define CGAL_DELAUNAY_MESH_PARAMETERS_H
+
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+
+#include <cstddef>
+#include <limits>
+
+namespace CGAL {
+namespace Delaunay_mesh {
+
+/// \ingroup PkgDelaunayMeshRef
+/// The rule that chooses where a non-flippable non-locally-Delaunay (NLD) edge is split.
+enum class Split_rule
+{
+  /// Liu et al. 2015, Algorithm 2: unfold the butterfly of the edge, intersect the interval
+  /// \f$ I_0 \f$ (both halves Delaunay) with as many of \f$ I_1 \dots I_4 \f$ (neighbour edges stay
+  /// Delaunay) as possible, and take the candidate sample nearest the middle of that interval.
+  GEOMETRY_AWARE,
+  /// Dyer, Zhang, Möller 2007: split at distance \f$ 2^k \f$ (the power of two nearest half the
+  /// edge length) from an endpoint that is an input vertex; at the midpoint if neither is.
+  DYER
+};
+
+/// \ingroup PkgDelaunayMeshRef
+/// The order in which non-flippable NLD edges are taken from the work list.
+enum class Processing_order
+{
+  STACK, ///< last in, first out (the paper's choice: fewer splits)
+  QUEUE  ///< first in, first out (for comparison)
+};
+
+/// \ingroup PkgDelaunayMeshRef
+/// Where a vertex inserted by `refine_to_delaunay_mesh()` lies: on the input edge from `source` to
+/// `target` (both input vertices, kept by the refinement), at the point
+/// `source + t * (target - source)`, with `0 < t < 1`. The point stored in the mesh is the traits'
+/// `Construct_point_on_segment_3` applied to the input points of `source`, `target` and `t`, so it
+/// can be recomputed bit for bit (and lies exactly on the segment with an exact kernel).
+template <typename VertexDescriptor>
+struct Split_vertex_origin
+{
+  VertexDescriptor source{};
+  VertexDescriptor target{};
+  double t = 0.;
+};
+
+namespace internal_np {
+// Tags of the package's own named parameters; lookup works like CGAL's own.
+enum split_rule_t { split_rule };
+enum processing_order_t { processing_order };
+enum vertex_origin_map_t { vertex_origin_map };
+enum maximum_number_of_splits_t { maximum_number_of_splits };
+} // namespace internal_np
+
+/// Named parameters of the package. Each function starts a chain, or extends the pack given as its
+/// second argument; CGAL's own members (`.vertex_point_map()`, `.geom_traits()`, `.visitor()`, ...)
+/// can be appended to any pack:
+/// \code
+/// namespace DMP = CGAL::Delaunay_mesh::parameters;
+/// auto np = DMP::processing_order(Processing_order::QUEUE,
+///                                 DMP::split_rule(Split_rule::DYER)).vertex_point_map(vpm);
+/// \endcode
+namespace parameters {
+
+// CGAL's own parameters (`vertex_point_map()`, `geom_traits()`, `default_values()`, the lookup
+// helpers...) are reachable through this namespace too.
+using namespace CGAL::parameters;
+
+#define CGAL_DELAUNAY_MESH_NAMED_PARAMETER(NAME)                                                      \
+  template <typename T>                                                                             \
+  CGAL::Named_function_parameters<T, internal_np::NAME##_t> NAME(const T& value)                    \
+  {                                                                                                 \
+    return CGAL::Named_function_parameters<T, internal_np::NAME##_t>(value);                        \
+  }                                                                                                 \
+  template <typename T, typename T2, typename Tag2, typename Base2>                                 \
+  CGAL::Named_function_parameters<T, internal_np::NAME##_t,                                         \
+                                  CGAL::Named_function_parameters<T2, Tag2, Base2> >                \
+  NAME(const T& value, const CGAL::Named_function_parameters<T2, Tag2, Base2>& base)                \
+  {                                                                                                 \
+    return CGAL::Named_function_parameters<T, internal_np::NAME##_t,                               \
+                                           CGAL::Named_function_parameters<T2, Tag2, Base2> >(      \
+        value, base);                                                                               \
+  }
+
+/// \ingroup PkgDelaunayMeshRef
+/// `split_rule(Split_rule r [, np])`: the split rule (default `Split_rule::GEOMETRY_AWARE`).
+CGAL_DELAUNAY_MESH_NAMED_PARAMETER(split_rule)
+/// \ingroup PkgDelaunayMeshRef
+/// `processing_order(Processing_order o [, np])`: the order of the work list (default `STACK`).
+CGAL_DELAUNAY_MESH_NAMED_PARAMETER(processing_order)
+/// \ingroup PkgDelaunayMeshRef
+/// `vertex_origin_map(map [, np])`: a writable vertex property map whose value type is
+/// `Split_vertex_origin<vertex_descriptor>`; it receives the origin of every inserted vertex.
+CGAL_DELAUNAY_MESH_NAMED_PARAMETER(vertex_origin_map)
+/// \ingroup PkgDelaunayMeshRef
+/// `maximum_number_of_splits(std::size_t n [, np])`: a cap on the number of splits; exceeding it
+/// throws `Split_limit_exceeded` (default: no cap).
+CGAL_DELAUNAY_MESH_NAMED_PARAMETER(maximum_number_of_splits)
+
+#undef CGAL_DELAUNAY_MESH_NAMED_PARAMETER
+
+} // namespace parameters
+} // namespace Delaunay_mesh
+} // namespace CGAL
+
+#endif // CGAL_DELAUNAY_MESH_PARAMETERS_H

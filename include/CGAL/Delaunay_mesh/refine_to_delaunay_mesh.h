@@ -1,0 +1,157 @@
+// Copyright (c) 2026 The Delaunay_mesh developers.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// Construction of a Delaunay mesh with the input's surface: Liu, Xu, Fan, He, "Efficient
+// Construction and Simplification of Delaunay Meshes", ACM TOG 34(6), 2015, Algorithm 2.
+
+#ifndef CGAL_DELAUNAY_MESH_REFINE_TO_DELAUNAY_MESH_H
+#define CGAL_DELAUNAY_MESH_REFINE_TO_DELAUNAY_MESH_H
+
+#include <CGAL/Delaunay_mesh/Delaunay_mesh_traits_3.h>
+#include <CGAL/Delaunay_mesh/exceptions.h>
+#include <CGAL/Delaunay_mesh/internal/named_parameters.h>
+#include <CGAL/Delaunay_mesh/internal/refinement.h>
+#include <CGAL/Delaunay_mesh/internal/validation.h>
+#include <CGAL/Delaunay_mesh/is_delaunay_mesh.h>
+#include <CGAL/Delaunay_mesh/parameters.h>
+#include <CGAL/Delaunay_mesh/refinement_visitor.h>
+
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/property_map.h>
+
+#include <boost/graph/graph_traits.hpp>
+
+#include <cstddef>
+#include <limits>
+
+namespace CGAL {
+namespace Delaunay_mesh {
+
+/// \ingroup PkgDelaunayMeshRef
+/// Checks that `tm` can be given to `refine_to_delaunay_mesh()` and throws `Invalid_input` naming
+/// the first problem found otherwise: empty mesh, invalid halfedge structure, a face that is not a
+/// triangle, a non-manifold vertex, a non-finite coordinate, a zero-area face (exactly collinear
+/// points), in this order. Isolated vertices are allowed (and left alone).
+///
+/// \tparam TriangleMesh a model of `FaceGraph`
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{a property map associating points to the vertices of `tm`}
+///     \cgalParamDefault{`boost::get(CGAL::vertex_point, tm)`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{geom_traits}
+///     \cgalParamDescription{an instance of a model of `DelaunayMeshTraits_3`}
+///     \cgalParamDefault{`Delaunay_mesh_traits_3<K>`, `K` the kernel of the point type}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
+void validate_input_mesh(const TriangleMesh& tm, const NamedParameters& np = parameters::default_values())
+{
+  typedef internal::Mesh_geometry<TriangleMesh, NamedParameters> G;
+  internal::check_input_mesh(tm, G::vertex_point_map(tm, np), G::traits(np));
+}
+
+/// \ingroup PkgDelaunayMeshRef
+/// Turns the triangle mesh `tm` into a Delaunay mesh with exactly the same surface: every interior
+/// edge gets opposite angles summing to at most pi and every boundary edge an opposite angle of at
+/// most pi/2, decided by the exact predicates of the traits on the coordinates actually stored.
+///
+/// The algorithm is Algorithm 2 of Liu et al. 2015. Non-locally-Delaunay (NLD) edges whose two
+/// triangles lie in one plane are flipped (geometry unchanged); every other NLD edge is split at a
+/// point of the input edge that contains it, chosen by the split rule among the candidate samples of
+/// that input edge (eq. 1-2 of the paper), after which the NLD edges of the planar region around the
+/// new vertex are flipped and the new non-flippable NLD edges are pushed on the work list. Boundary
+/// NLD edges are split where both halves get an opposite angle of at most pi/2.
+///
+/// Input vertices keep their descriptors and their points bit for bit. Every new vertex lies on an
+/// input edge and its point is constructed from that edge's two input points and a parameter
+/// (`Split_vertex_origin`); with an exact kernel it lies exactly on the edge. Flippability is read
+/// from the input: two triangles are coplanar when they lie in the same input face or in input faces
+/// that are exactly coplanar, never from a tolerance on constructed points.
+///
+/// \tparam TriangleMesh a model of `MutableFaceGraph`
+/// \tparam NamedParameters a sequence of named parameters
+///
+/// \param tm the mesh, modified in place
+/// \param np optional named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{a property map associating points to the vertices of `tm`}
+///     \cgalParamType{a class model of `ReadWritePropertyMap` with `boost::graph_traits<TriangleMesh>::%vertex_descriptor`
+///                    as key type and `%Point_3` as value type}
+///     \cgalParamDefault{`boost::get(CGAL::vertex_point, tm)`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{geom_traits}
+///     \cgalParamDescription{an instance of a model of `DelaunayMeshTraits_3`}
+///     \cgalParamDefault{`Delaunay_mesh_traits_3<K>`, `K` the kernel of the point type}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{visitor}
+///     \cgalParamDescription{callbacks on flips, splits and progress}
+///     \cgalParamType{a model of `DelaunayRefinementVisitor`}
+///     \cgalParamDefault{`Default_refinement_visitor`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{split_rule}
+///     \cgalParamDescription{where a non-flippable NLD edge is split (`Delaunay_mesh::parameters::split_rule()`)}
+///     \cgalParamType{`Split_rule`}
+///     \cgalParamDefault{`Split_rule::GEOMETRY_AWARE`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{processing_order}
+///     \cgalParamDescription{the order of the work list (`Delaunay_mesh::parameters::processing_order()`)}
+///     \cgalParamType{`Processing_order`}
+///     \cgalParamDefault{`Processing_order::STACK`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_origin_map}
+///     \cgalParamDescription{receives the input edge and parameter of every inserted vertex
+///                           (`Delaunay_mesh::parameters::vertex_origin_map()`)}
+///     \cgalParamType{a class model of `WritablePropertyMap` with `vertex_descriptor` as key type and
+///                    `Split_vertex_origin<vertex_descriptor>` as value type}
+///     \cgalParamDefault{none}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{maximum_number_of_splits}
+///     \cgalParamDescription{a cap on the number of inserted vertices
+///                           (`Delaunay_mesh::parameters::maximum_number_of_splits()`)}
+///     \cgalParamType{`std::size_t`}
+///     \cgalParamDefault{no cap}
+///     \cgalParamExtra{when reached, `Split_limit_exceeded` is thrown; the mesh is then valid and
+///                     has the input's surface, but is not yet Delaunay}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+///
+/// \returns what was done (`Refinement_statistics`)
+/// \throws Invalid_input before any modification if `validate_input_mesh()` rejects `tm`
+/// \throws Split_limit_exceeded if the cap on splits is reached
+template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
+Refinement_statistics refine_to_delaunay_mesh(TriangleMesh& tm,
+                                              const NamedParameters& np = parameters::default_values())
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  typedef boost::graph_traits<TriangleMesh> GT;
+  typedef internal::Mutable_mesh_geometry<TriangleMesh, NamedParameters> G;
+  typedef typename G::Vertex_point_map Vertex_point_map;
+  typedef typename G::Traits Traits;
+  typedef Split_vertex_origin<typename GT::vertex_descriptor> Origin;
+  typedef CGAL::Constant_property_map<typename GT::vertex_descriptor, Origin> No_origin_map;
+
+  const Vertex_point_map vpm = G::vertex_point_map(tm, np);
+  const Traits traits = G::traits(np);
+  auto visitor = choose_parameter<Default_refinement_visitor>(get_parameter(np, CGAL::internal_np::visitor));
+  auto origin_map = choose_parameter<No_origin_map>(get_parameter(np, internal_np::vertex_origin_map));
+
+  internal::Refinement_options options;
+  options.rule = choose_parameter(get_parameter(np, internal_np::split_rule), Split_rule::GEOMETRY_AWARE);
+  options.order = choose_parameter(get_parameter(np, internal_np::processing_order), Processing_order::STACK);
+  options.maximum_number_of_splits =
+      choose_parameter(get_parameter(np, internal_np::maximum_number_of_splits),
+                       (std::numeric_limits<std::size_t>::max)());
+
+  internal::Delaunay_refinement<TriangleMesh, Vertex_point_map, Traits, decltype(visitor), decltype(origin_map)>
+      refinement(tm, vpm, traits, visitor, origin_map, options);
+  return refinement.run();
+}
+
+} // namespace Delaunay_mesh
+} // namespace CGAL
+
+#endif // CGAL_DELAUNAY_MESH_REFINE_TO_DELAUNAY_MESH_H

@@ -1,0 +1,53 @@
+// Copyright (c) 2026 The Delaunay_mesh developers.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// The statistics returned by the refinement and the default (no-op) visitor.
+
+#ifndef CGAL_DELAUNAY_MESH_REFINEMENT_VISITOR_H
+#define CGAL_DELAUNAY_MESH_REFINEMENT_VISITOR_H
+
+#include <CGAL/Delaunay_mesh/is_delaunay_mesh.h>
+#include <CGAL/Delaunay_mesh/parameters.h>
+
+#include <cstddef>
+
+namespace CGAL {
+namespace Delaunay_mesh {
+
+/// \ingroup PkgDelaunayMeshRef
+/// What `refine_to_delaunay_mesh()` did.
+struct Refinement_statistics
+{
+  std::size_t input_vertices = 0;     ///< vertices of the input (isolated ones included)
+  std::size_t input_edges = 0;        ///< edges of the input
+  NLD_edge_counts nld_before;         ///< the input's NLD edges by class
+  std::size_t flips = 0;              ///< edge flips performed (all inside planar regions)
+  std::size_t splits = 0;             ///< vertices inserted (interior and boundary splits)
+  std::size_t boundary_splits = 0;    ///< of which on boundary edges
+  std::size_t candidate_misses = 0;   ///< splits whose candidate sample fell outside the chosen interval
+  std::size_t nld_after = 0;          ///< NLD edges of the output, counted exactly (0 on success)
+  double seconds = 0.;                ///< wall-clock time of the whole call, validation included
+};
+
+/// \ingroup PkgDelaunayMeshRef
+/// The default visitor of `refine_to_delaunay_mesh()`: every callback does nothing. Derive from it
+/// and hide the callbacks you need. A visitor is passed by value: keep its state behind a pointer
+/// or reference.
+///
+/// \cgalModels `DelaunayRefinementVisitor`
+struct Default_refinement_visitor
+{
+  /// called after the edge of `h` was flipped; `h` is the new edge
+  template <class HalfedgeDescriptor>
+  void on_flip(HalfedgeDescriptor /*h*/) {}
+  /// called after vertex `v` was inserted at `origin`
+  template <class VertexDescriptor>
+  void on_split(VertexDescriptor /*v*/, const Split_vertex_origin<VertexDescriptor>& /*origin*/) {}
+  /// called from time to time: `splits` done so far, `pending` edges still in the work list
+  void on_progress(std::size_t /*splits*/, std::size_t /*pending*/) {}
+};
+
+} // namespace Delaunay_mesh
+} // namespace CGAL
+
+#endif // CGAL_DELAUNAY_MESH_REFINEMENT_VISITOR_H
