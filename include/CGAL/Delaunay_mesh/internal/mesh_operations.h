@@ -1,0 +1,67 @@
+// Copyright (c) 2026 The Delaunay_mesh developers.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// The two local operations of the refinement, on CGAL's Euler operations.
+//
+//   split (a, b) at s:                 flip (p, q) to (r, s):
+//
+//         c                 c                r                r
+//        / \               /|\              / \              /|\
+//       /   \             / | \            /   \            / | \
+//      a --h-> b   =>    a--s--b          p --h-> q   =>   p  |  q
+//       \   /             \ | /            \   /            \ | /
+//        \ /               \|/              \ /              \|/
+//         d                 d                s                s
+
+#ifndef CGAL_DELAUNAY_MESH_INTERNAL_MESH_OPERATIONS_H
+#define CGAL_DELAUNAY_MESH_INTERNAL_MESH_OPERATIONS_H
+
+#include <CGAL/boost/graph/Euler_operations.h>
+#include <CGAL/boost/graph/helpers.h>
+
+#include <boost/graph/graph_traits.hpp>
+
+namespace CGAL {
+namespace Delaunay_mesh {
+namespace internal {
+
+/// Splits the edge of `h` (from a to b, with a face) at a new vertex of point `p` and joins the new
+/// vertex to the apex of each incident triangle. Returns the halfedge from a to the new vertex s
+/// (then `next` of it runs from s to b). `on_new_face(f, old_face)` is called for each new face and
+/// `on_new_edge(e, old_edge)` for each new edge, `old_edge` pointing to the edge it was cut from, or
+/// null for the two spokes s-c, s-d.
+template <class TriangleMesh, class VertexPointMap, class Point, class OnNewFace, class OnNewEdge>
+typename boost::graph_traits<TriangleMesh>::halfedge_descriptor
+split_edge_and_triangulate(typename boost::graph_traits<TriangleMesh>::halfedge_descriptor h,
+                           const Point& p, TriangleMesh& tm, VertexPointMap& vpm,
+                           OnNewFace on_new_face, OnNewEdge on_new_edge)
+{
+  typedef boost::graph_traits<TriangleMesh> GT;
+  typedef typename GT::halfedge_descriptor halfedge_descriptor;
+  const bool has_left = !is_border(h, tm), has_right = !is_border(opposite(h, tm), tm);
+
+  const halfedge_descriptor h_as = CGAL::Euler::split_edge(h, tm); // a -> s; h is now s -> b
+  put(vpm, target(h_as, tm), p);
+  const auto old_edge = edge(h, tm);
+  on_new_edge(edge(h_as, tm), &old_edge);
+
+  if(has_left) { // a, s, b, c: cut s-c
+    const halfedge_descriptor h_sc = CGAL::Euler::split_face(h_as, next(h, tm), tm);
+    on_new_face(face(opposite(h_sc, tm), tm), face(h_sc, tm));
+    on_new_edge(edge(h_sc, tm), nullptr);
+  }
+  if(has_right) { // b, s, a, d: cut s-d
+    const halfedge_descriptor h_bs = opposite(h, tm);
+    const halfedge_descriptor h_sd =
+        CGAL::Euler::split_face(h_bs, next(opposite(h_as, tm), tm), tm);
+    on_new_face(face(opposite(h_sd, tm), tm), face(h_sd, tm));
+    on_new_edge(edge(h_sd, tm), nullptr);
+  }
+  return h_as;
+}
+
+} // namespace internal
+} // namespace Delaunay_mesh
+} // namespace CGAL
+
+#endif // CGAL_DELAUNAY_MESH_INTERNAL_MESH_OPERATIONS_H

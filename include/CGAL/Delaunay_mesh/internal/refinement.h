@@ -1,0 +1,411 @@
+// Copyright (c) 2026 The Delaunay_mesh developers.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// The driver of Liu, Xu, Fan, He 2015, Algorithm 2 (geometry-aware NLD edge refinement), extended
+// to meshes with boundary.
+//
+//   1  C_e for every input edge e (eq. 1-2, implicit: candidate_samples.h)
+//   2  flip every flippable NLD edge; push every other NLD edge on the work list S
+//   3  while S is not empty:
+//   4    pop ẽ; skip it if it became locally Delaunay; flip it if it became flippable
+//   5    find the input edge e ⊇ ẽ and the split parameter (split rule: I_s and C_e)
+//   6    split ẽ; flip the flippable NLD edges of the planar region around the new vertex (Lawson);
+//        push the non-flippable NLD edges met on the way
+//
+// Every decision (Delaunay or not, flippable or not) is taken by exact predicates on the stored
+// coordinates or on the input's planar regions, so the loop ends exactly when the output passes
+// an exact check.
+
+#ifndef CGAL_DELAUNAY_MESH_INTERNAL_REFINEMENT_H
+#define CGAL_DELAUNAY_MESH_INTERNAL_REFINEMENT_H
+
+#include <CGAL/Delaunay_mesh/exceptions.h>
+#include <CGAL/Delaunay_mesh/internal/butterfly.h>
+#include <CGAL/Delaunay_mesh/internal/candidate_samples.h>
+#include <CGAL/Delaunay_mesh/internal/local_delaunay.h>
+#include <CGAL/Delaunay_mesh/internal/mesh_operations.h>
+#include <CGAL/Delaunay_mesh/internal/planar_regions.h>
+#include <CGAL/Delaunay_mesh/internal/split_rules.h>
+#include <CGAL/Delaunay_mesh/internal/validation.h>
+#include <CGAL/Delaunay_mesh/parameters.h>
+#include <CGAL/Delaunay_mesh/refinement_visitor.h>
+
+#include <CGAL/boost/graph/Euler_operations.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/properties.h>
+#include <CGAL/Real_timer.h>
+
+#include <boost/graph/graph_traits.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <deque>
+#include <limits>
+#include <stdexcept>
+#include <vector>
+
+namespace CGAL {
+namespace Delaunay_mesh {
+namespace internal {
+
+struct Refinement_options
+{
+  Split_rule rule = Split_rule::GEOMETRY_AWARE;
+  Processing_order order = Processing_order::STACK;
+  std::size_t maximum_number_of_splits = (std::numeric_limits<std::size_t>::max)();
+};
+
+template <class TriangleMesh, class VertexPointMap, class Traits, class Visitor, class OriginMap>
+class Delaunay_refinement
+{
+  typedef boost::graph_traits<TriangleMesh> GT;
+  typedef typename GT::vertex_descriptor vertex_descriptor;
+  typedef typename GT::halfedge_descriptor halfedge_descriptor;
+  typedef typename GT::edge_descriptor edge_descriptor;
+  typedef typename GT::face_descriptor face_descriptor;
+  typedef typename Traits::Point_3 Point_3;
+
+  /// A vertex inserted on input edge `input_edge` at parameter `t`; -1 for input vertices.
+  struct Vertex_data
+  {
+    std::int32_t input_edge = -1;
+    double t = 0.;
+  };
+  /// The input edge an edge lies on (-1 for edges created by flips or spokes), and whether it
+  /// is in the work list S.
+  struct Edge_data
+  {
+    std::int32_t input_edge = -1;
+    bool queued = false;
+  };
+  struct Input_edge
+  {
+    vertex_descriptor source, target;
+    Candidate_samples::Edge_pool pool;
+  };
+
+  typedef typename boost::property_map<TriangleMesh, CGAL::dynamic_vertex_property_t<Vertex_data> >::type Vertex_data_map;
+  typedef typename boost::property_map<TriangleMesh, CGAL::dynamic_edge_property_t<Edge_data> >::type Edge_data_map;
+  typedef typename boost::property_map<TriangleMesh, CGAL::dynamic_face_property_t<std::int32_t> >::type Face_int_map;
+
+public:
+  Delaunay_refinement(TriangleMesh& tm, VertexPointMap vpm, const Traits& traits, Visitor visitor,
+                      OriginMap origin_map, const Refinement_options& options)
+    : tm_(tm), vpm_(vpm), traits_(traits), visitor_(visitor), origin_map_(origin_map), options_(options),
+      vertex_data_(get(CGAL::dynamic_vertex_property_t<Vertex_data>(), tm)),
+      edge_data_(get(CGAL::dynamic_edge_property_t<Edge_data>(), tm)),
+      region_(get(CGAL::dynamic_face_property_t<std::int32_t>(), tm))
+  {}
+
+  Refinement_statistics run()
+  {
+    CGAL::Real_timer timer;
+    timer.start();
+    check_input_mesh(tm_, vpm_, traits_); // throws before anything is modified
+
+    stats_.input_vertices = num_vertices(tm_);
+    stats_.input_edges = num_edges(tm_);
+    initialize();
+
+    // Step 2: flip what can be flipped, queue the rest.
+    for(const edge_descriptor e : edges(tm_))
+      examine(e);
+    flip_until_locally_delaunay();
+
+    // Step 3: the work list.
+    std::size_t iterations = 0;
+    while(!work_.empty()) {
+      edge_descriptor e;
+      if(options_.order == Processing_order::STACK) {
+        e = work_.back();
+        work_.pop_back();
+      } else {
+        e = work_.front();
+        work_.pop_front();
+      }
+      set_queued(e, false);
+      const halfedge_descriptor h = face_halfedge(e, tm_);
+      if(delaunay_sign(h, tm_, vpm_, traits_) != CGAL::NEGATIVE)
+        continue;
+      if(!is_border_edge(h, tm_) && is_flippable(h)) {
+        flips_.push_back(e);
+        flip_until_locally_delaunay();
+        continue;
+      }
+      split(h);
+      if((++iterations & 255) == 0)
+        visitor_.on_progress(stats_.splits, work_.size());
+    }
+    visitor_.on_progress(stats_.splits, 0);
+
+    for(const edge_descriptor e : edges(tm_))
+      if(delaunay_sign(face_halfedge(e, tm_), tm_, vpm_, traits_) == CGAL::NEGATIVE)
+        ++stats_.nld_after;
+    stats_.seconds = timer.time();
+    return stats_;
+  }
+
+private:
+  // --- set-up ---------------------------------------------------------------------------------
+
+  std::array<double, 3> xyz(vertex_descriptor v) const
+  {
+    const Point_3& p = get(vpm_, v);
+    return {{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}};
+  }
+
+  void initialize()
+  {
+    // Input edges, their lengths and l_min; angles and theta_min.
+    double l_min = (std::numeric_limits<double>::max)();
+    for(const edge_descriptor e : edges(tm_)) {
+      const halfedge_descriptor h = halfedge(e, tm_);
+      Input_edge ie;
+      ie.source = source(h, tm_);
+      ie.target = target(h, tm_);
+      Edge_data d;
+      d.input_edge = std::int32_t(input_edges_.size());
+      put(edge_data_, e, d);
+      input_edges_.push_back(ie);
+      l_min = (std::min)(l_min, std::sqrt(squared_distance_3d(xyz(ie.source), xyz(ie.target))));
+    }
+    double theta_min = CGAL_PI;
+    std::int32_t face_index = 0;
+    for(const face_descriptor f : faces(tm_)) {
+      put(region_, f, face_index++);
+      const halfedge_descriptor h = halfedge(f, tm_);
+      const std::array<double, 3> p[3] = {xyz(source(h, tm_)), xyz(target(h, tm_)),
+                                          xyz(target(next(h, tm_), tm_))};
+      for(int i = 0; i < 3; ++i) {
+        const auto& o = p[i];
+        const auto& u = p[(i + 1) % 3];
+        const auto& v = p[(i + 2) % 3];
+        const double ux = u[0] - o[0], uy = u[1] - o[1], uz = u[2] - o[2];
+        const double vx = v[0] - o[0], vy = v[1] - o[1], vz = v[2] - o[2];
+        const double cx = uy * vz - uz * vy, cy = uz * vx - ux * vz, cz = ux * vy - uy * vx;
+        theta_min = (std::min)(theta_min, std::atan2(std::sqrt(cx * cx + cy * cy + cz * cz),
+                                                     ux * vx + uy * vy + uz * vz));
+      }
+    }
+    candidates_ = Candidate_samples(l_min, theta_min);
+    for(Input_edge& ie : input_edges_)
+      ie.pool = candidates_.pool(std::sqrt(squared_distance_3d(xyz(ie.source), xyz(ie.target))));
+
+    // Planar regions (face ids are in region_ right now).
+    compute_planar_regions(tm_, vpm_, traits_, region_, region_);
+
+    // The input's NLD edges by class (region-based flippability equals exact coplanarity here).
+    for(const edge_descriptor e : edges(tm_)) {
+      const halfedge_descriptor h = face_halfedge(e, tm_);
+      if(delaunay_sign(h, tm_, vpm_, traits_) != CGAL::NEGATIVE)
+        continue;
+      if(is_border_edge(h, tm_))
+        ++stats_.nld_before.boundary;
+      else if(is_flippable(h))
+        ++stats_.nld_before.flippable;
+      else
+        ++stats_.nld_before.non_flippable;
+    }
+  }
+
+  // --- classification and work lists -----------------------------------------------------------
+
+  bool is_flippable(halfedge_descriptor h) const
+  {
+    return get(region_, face(h, tm_)) == get(region_, face(opposite(h, tm_), tm_)) &&
+           is_flip_valid_in_plane(h, tm_, vpm_, traits_);
+  }
+
+  void set_queued(edge_descriptor e, bool queued)
+  {
+    Edge_data d = get(edge_data_, e);
+    d.queued = queued;
+    put(edge_data_, e, d);
+  }
+
+  /// Sends an NLD edge to the flip list if it is flippable, to the work list S otherwise.
+  void examine(edge_descriptor e)
+  {
+    const halfedge_descriptor h = face_halfedge(e, tm_);
+    if(delaunay_sign(h, tm_, vpm_, traits_) != CGAL::NEGATIVE)
+      return;
+    if(!is_border_edge(h, tm_) && is_flippable(h)) {
+      flips_.push_back(e);
+      return;
+    }
+    if(!get(edge_data_, e).queued) {
+      set_queued(e, true);
+      work_.push_back(e);
+    }
+  }
+
+  /// Lawson's flips inside the planar regions, from the edges in `flips_`.
+  void flip_until_locally_delaunay()
+  {
+    std::size_t flips_here = 0;
+    while(!flips_.empty()) {
+      const edge_descriptor e = flips_.back();
+      flips_.pop_back();
+      const halfedge_descriptor h = halfedge(e, tm_);
+      if(is_border_edge(h, tm_) || delaunay_sign(h, tm_, vpm_, traits_) != CGAL::NEGATIVE)
+        continue;
+      if(!is_flippable(h)) {
+        examine(e);
+        continue;
+      }
+      const halfedge_descriptor ho = opposite(h, tm_);
+      const edge_descriptor around[4] = {edge(next(h, tm_), tm_), edge(prev(h, tm_), tm_),
+                                         edge(next(ho, tm_), tm_), edge(prev(ho, tm_), tm_)};
+      CGAL::Euler::flip_edge(h, tm_);
+      Edge_data d = get(edge_data_, e);
+      d.input_edge = -1; // the new diagonal crosses a planar region: on no input edge
+      put(edge_data_, e, d);
+      ++stats_.flips;
+      visitor_.on_flip(h);
+      // In a planar region each flip lowers the lifted surface, so the flips end; this cap only
+      // guards against a cycle made by rounding of split points (inexact kernels).
+      if(++flips_here > 16 * num_edges(tm_) + 1024)
+        throw std::runtime_error("Delaunay_mesh: edge flips do not terminate (numerical cycle)");
+      for(const edge_descriptor a : around)
+        examine(a);
+    }
+  }
+
+  // --- splitting ---------------------------------------------------------------------------------
+
+  double parameter_on(vertex_descriptor v, std::int32_t input_edge) const
+  {
+    const Input_edge& ie = input_edges_[input_edge];
+    if(v == ie.source) return 0.;
+    if(v == ie.target) return 1.;
+    return get(vertex_data_, v).t;
+  }
+
+  bool is_input_vertex(vertex_descriptor v) const { return get(vertex_data_, v).input_edge < 0; }
+
+  /// The far vertex of the triangle across the wing halfedge `g` (which lies in the butterfly),
+  /// laid out on the other side of the wing from `inner`.
+  void lay_out_wing(Butterfly& w, int i, halfedge_descriptor g, const Point_2d& P, const Point_2d& Q,
+                    const Point_2d& inner) const
+  {
+    const halfedge_descriptor go = opposite(g, tm_);
+    if(is_border(go, tm_)) {
+      w.wing[i] = Wing_kind::BOUNDARY;
+      return;
+    }
+    if(get(region_, face(go, tm_)) == get(region_, face(g, tm_))) {
+      w.wing[i] = Wing_kind::FLIPPABLE;
+      return;
+    }
+    w.wing[i] = Wing_kind::INTERIOR;
+    // g runs between the 3D points of P and Q (in either direction).
+    const auto x = xyz(target(next(go, tm_), tm_));
+    const vertex_descriptor vp = (i == 0 || i == 3) ? source(h_, tm_) : target(h_, tm_);
+    const vertex_descriptor vq = (i < 2) ? target(next(h_, tm_), tm_) : target(next(opposite(h_, tm_), tm_), tm_);
+    const double cross = (Q.x - P.x) * (inner.y - P.y) - (Q.y - P.y) * (inner.x - P.x);
+    w.x[i] = lay_out_triangle(P, Q, squared_distance_3d(x, xyz(vp)), squared_distance_3d(x, xyz(vq)), cross < 0.);
+  }
+
+  Butterfly unfold(halfedge_descriptor h)
+  {
+    h_ = h;
+    const halfedge_descriptor ho = opposite(h, tm_);
+    const bool has_d = !is_border(ho, tm_);
+    const auto a = xyz(source(h, tm_)), b = xyz(target(h, tm_)), c = xyz(target(next(h, tm_), tm_));
+    std::array<double, 3> d{};
+    if(has_d)
+      d = xyz(target(next(ho, tm_), tm_));
+    Butterfly w;
+    unfold_core(w, a, b, c, has_d ? &d : nullptr);
+    const Point_2d A{0., 0.}, B{w.L, 0.};
+    lay_out_wing(w, 0, prev(h, tm_), A, w.c, B); // w1 = (a, c)
+    lay_out_wing(w, 1, next(h, tm_), B, w.c, A); // w2 = (c, b)
+    if(has_d) {
+      lay_out_wing(w, 2, prev(ho, tm_), B, w.d, A); // w3 = (b, d)
+      lay_out_wing(w, 3, next(ho, tm_), A, w.d, B); // w4 = (d, a)
+    }
+    return w;
+  }
+
+  void split(halfedge_descriptor h)
+  {
+    const std::int32_t e_in = get(edge_data_, edge(h, tm_)).input_edge;
+    if(e_in < 0)
+      throw std::logic_error("Delaunay_mesh: a non-flippable NLD edge does not lie on an input edge");
+    if(stats_.splits >= options_.maximum_number_of_splits)
+      throw Split_limit_exceeded(options_.maximum_number_of_splits);
+
+    const vertex_descriptor a = source(h, tm_), b = target(h, tm_);
+    const double t_a = parameter_on(a, e_in), t_b = parameter_on(b, e_in);
+    const Input_edge& ie = input_edges_[e_in];
+
+    Split_decision decision;
+    if(options_.rule == Split_rule::GEOMETRY_AWARE) {
+      decision = Geometry_aware_split_rule()(unfold(h), t_a, t_b, ie.pool);
+    } else {
+      const double L = std::sqrt(squared_distance_3d(xyz(a), xyz(b)));
+      decision = Dyer_split_rule()(L, is_input_vertex(a), is_input_vertex(b), t_a, t_b);
+    }
+    if(!decision.in_interval)
+      ++stats_.candidate_misses;
+
+    const bool on_boundary = is_border_edge(h, tm_);
+    const Point_3 p = traits_.construct_point_on_segment_3_object()(get(vpm_, ie.source), get(vpm_, ie.target),
+                                                                    decision.t);
+    const halfedge_descriptor h_as = split_edge_and_triangulate(
+        h, p, tm_, vpm_,
+        [this](face_descriptor f_new, face_descriptor f_old) { put(region_, f_new, get(region_, f_old)); },
+        [this](edge_descriptor e_new, const edge_descriptor* e_old) {
+          Edge_data d;
+          d.input_edge = e_old ? get(edge_data_, *e_old).input_edge : -1;
+          put(edge_data_, e_new, d);
+        });
+    const vertex_descriptor s = target(h_as, tm_);
+    Vertex_data vd;
+    vd.input_edge = e_in;
+    vd.t = decision.t;
+    put(vertex_data_, s, vd);
+    Split_vertex_origin<vertex_descriptor> origin;
+    origin.source = ie.source;
+    origin.target = ie.target;
+    origin.t = decision.t;
+    put(origin_map_, s, origin);
+    ++stats_.splits;
+    if(on_boundary)
+      ++stats_.boundary_splits;
+    visitor_.on_split(s, origin);
+
+    // Every edge of the triangles around s has new opposite angles.
+    for(const halfedge_descriptor g : CGAL::halfedges_around_target(s, tm_)) {
+      examine(edge(g, tm_));
+      if(!is_border(g, tm_))
+        examine(edge(prev(g, tm_), tm_));
+    }
+    flip_until_locally_delaunay();
+  }
+
+  TriangleMesh& tm_;
+  VertexPointMap vpm_;
+  Traits traits_;
+  Visitor visitor_;
+  OriginMap origin_map_;
+  Refinement_options options_;
+  Vertex_data_map vertex_data_;
+  Edge_data_map edge_data_;
+  Face_int_map region_;
+
+  std::vector<Input_edge> input_edges_;
+  Candidate_samples candidates_;
+  std::deque<edge_descriptor> work_; // S
+  std::vector<edge_descriptor> flips_;
+  halfedge_descriptor h_;            // the edge being unfolded
+  Refinement_statistics stats_;
+};
+
+} // namespace internal
+} // namespace Delaunay_mesh
+} // namespace CGAL
+
+#endif // CGAL_DELAUNAY_MESH_INTERNAL_REFINEMENT_H
