@@ -36,6 +36,10 @@ public:
   /// angle at `r` in (p, q, r) and beta the angle at `s` in (q, p, s); an interior edge pq is
   /// locally Delaunay iff it is not NEGATIVE (cocircular, ZERO, counts as Delaunay).
   typedef internal::Filtered_if_possible<K, internal::Cotangent_sum_sign_3_impl> Cotangent_sum_sign_3;
+  /// `CGAL::Sign operator()(a, b, c, q0, q1, q2)`: the orientation of the triangle (a, b, c) seen
+  /// along the normal of the triangle (q0, q1, q2), i.e. the sign of
+  /// det(b - a, c - a, (q1 - q0) x (q2 - q0)).
+  typedef internal::Filtered_if_possible<K, internal::Orientation_along_normal_3_impl> Orientation_along_normal_3;
   typedef typename K::Coplanar_3 Coplanar_3;
   typedef typename K::Coplanar_orientation_3 Coplanar_orientation_3;
   typedef typename K::Collinear_3 Collinear_3;
@@ -58,6 +62,7 @@ public:
 
   Cotangent_sign_3 cotangent_sign_3_object() const { return Cotangent_sign_3(); }
   Cotangent_sum_sign_3 cotangent_sum_sign_3_object() const { return Cotangent_sum_sign_3(); }
+  Orientation_along_normal_3 orientation_along_normal_3_object() const { return Orientation_along_normal_3(); }
   Coplanar_3 coplanar_3_object() const { return kernel_.coplanar_3_object(); }
   Coplanar_orientation_3 coplanar_orientation_3_object() const { return kernel_.coplanar_orientation_3_object(); }
   Collinear_3 collinear_3_object() const { return kernel_.collinear_3_object(); }

@@ -53,11 +53,13 @@ CGAL::Sign delaunay_sign(typename boost::graph_traits<TriangleMesh>::halfedge_de
 }
 
 /// Whether the interior edge of `h` can be flipped without changing the surface, given that its two
-/// triangles lie in one plane: the new edge rs does not exist yet and the quadrilateral p r q s is
-/// strictly convex, so that both new triangles have positive area and keep the orientation.
-template <class TriangleMesh, class VertexPointMap, class Traits>
+/// triangles lie in the plane of the reference triangle (q0, q1, q2), oriented like the mesh: the new
+/// edge rs does not exist yet and the quadrilateral p s q r is strictly convex, i.e. both new
+/// triangles (p, s, r) and (s, q, r) are positively oriented along the reference normal.
+template <class TriangleMesh, class VertexPointMap, class Traits, class Point>
 bool is_flip_valid_in_plane(typename boost::graph_traits<TriangleMesh>::halfedge_descriptor h,
-                            const TriangleMesh& tm, const VertexPointMap& vpm, const Traits& traits)
+                            const TriangleMesh& tm, const VertexPointMap& vpm, const Traits& traits,
+                            const Point& q0, const Point& q1, const Point& q2)
 {
   const auto vr = target(next(h, tm), tm);
   const auto vs = target(next(opposite(h, tm), tm), tm);
@@ -67,8 +69,17 @@ bool is_flip_valid_in_plane(typename boost::graph_traits<TriangleMesh>::halfedge
   const auto& q = get(vpm, target(h, tm));
   const auto& r = get(vpm, vr);
   const auto& s = get(vpm, vs);
-  const auto orient = traits.coplanar_orientation_3_object();
-  return orient(p, q, r, s) == CGAL::NEGATIVE && orient(r, s, p, q) == CGAL::NEGATIVE;
+  const auto orient = traits.orientation_along_normal_3_object();
+  return orient(p, s, r, q0, q1, q2) == CGAL::POSITIVE && orient(s, q, r, q0, q1, q2) == CGAL::POSITIVE;
+}
+
+/// The same, for two triangles that are exactly coplanar: the reference is the triangle of `h`.
+template <class TriangleMesh, class VertexPointMap, class Traits>
+bool is_flip_valid_in_plane(typename boost::graph_traits<TriangleMesh>::halfedge_descriptor h,
+                            const TriangleMesh& tm, const VertexPointMap& vpm, const Traits& traits)
+{
+  return is_flip_valid_in_plane(h, tm, vpm, traits, get(vpm, source(h, tm)), get(vpm, target(h, tm)),
+                                get(vpm, target(next(h, tm), tm)));
 }
 
 /// Whether the two triangles of the interior edge of `h` are coplanar with zero dihedral angle

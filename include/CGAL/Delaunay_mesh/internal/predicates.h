@@ -86,6 +86,29 @@ struct Cotangent_sum_sign_3_impl
   }
 };
 
+/// Orientation of the triangle (a, b, c) seen along the normal (q1 - q0) x (q2 - q0) of a
+/// reference triangle: the sign of det(b - a, c - a, (q1 - q0) x (q2 - q0)). Unlike
+/// `Coplanar_orientation_3`, it picks no projection, so it stays meaningful for points that are
+/// coplanar only up to the rounding of constructed coordinates.
+template <class K>
+struct Orientation_along_normal_3_impl
+{
+  typedef CGAL::Sign result_type;
+  typedef typename K::Point_3 Point_3;
+  typedef typename K::FT FT;
+
+  result_type operator()(const Point_3& a, const Point_3& b, const Point_3& c, const Point_3& q0,
+                         const Point_3& q1, const Point_3& q2) const
+  {
+    const FT ux = b.x() - a.x(), uy = b.y() - a.y(), uz = b.z() - a.z();
+    const FT vx = c.x() - a.x(), vy = c.y() - a.y(), vz = c.z() - a.z();
+    const FT sx = q1.x() - q0.x(), sy = q1.y() - q0.y(), sz = q1.z() - q0.z();
+    const FT tx = q2.x() - q0.x(), ty = q2.y() - q0.y(), tz = q2.z() - q0.z();
+    const FT nx = sy * tz - sz * ty, ny = sz * tx - sx * tz, nz = sx * ty - sy * tx;
+    return CGAL::sign((uy * vz - uz * vy) * nx + (uz * vx - ux * vz) * ny + (ux * vy - uy * vx) * nz);
+  }
+};
+
 /// Selects the filtered version of `Pred` for kernels with filtered predicates (Epick, Epeck).
 template <class K, template <class> class Pred, bool filtered = K::Has_filtered_predicates>
 struct Filtered_if_possible : public Pred<K>

@@ -194,7 +194,18 @@ private:
       ie.pool = candidates_.pool(std::sqrt(squared_distance_3d(xyz(ie.source), xyz(ie.target))));
 
     // Planar regions (face ids are in region_ right now).
-    compute_planar_regions(tm_, vpm_, traits_, region_, region_);
+    const std::size_t n_regions = compute_planar_regions(tm_, vpm_, traits_, region_, region_);
+    // Each region's plane and orientation, from one of its input faces (input points are exact).
+    region_reference_.assign(n_regions, std::array<vertex_descriptor, 3>());
+    std::vector<bool> seen(n_regions, false);
+    for(const face_descriptor f : faces(tm_)) {
+      const std::int32_t r = get(region_, f);
+      if(seen[r])
+        continue;
+      seen[r] = true;
+      const halfedge_descriptor h = halfedge(f, tm_);
+      region_reference_[r] = {{source(h, tm_), target(h, tm_), target(next(h, tm_), tm_)}};
+    }
 
     // The input's NLD edges by class (region-based flippability equals exact coplanarity here).
     for(const edge_descriptor e : edges(tm_)) {
@@ -214,8 +225,11 @@ private:
 
   bool is_flippable(halfedge_descriptor h) const
   {
-    return get(region_, face(h, tm_)) == get(region_, face(opposite(h, tm_), tm_)) &&
-           is_flip_valid_in_plane(h, tm_, vpm_, traits_);
+    const std::int32_t region = get(region_, face(h, tm_));
+    if(region != get(region_, face(opposite(h, tm_), tm_)))
+      return false;
+    const std::array<vertex_descriptor, 3>& ref = region_reference_[region];
+    return is_flip_valid_in_plane(h, tm_, vpm_, traits_, get(vpm_, ref[0]), get(vpm_, ref[1]), get(vpm_, ref[2]));
   }
 
   void set_queued(edge_descriptor e, bool queued)
@@ -329,31 +343,54 @@ private:
     return w;
   }
 
+  /// An edge that a flip can never remove: on the border, or between two planar regions.
+  bool is_region_boundary(halfedge_descriptor g) const
+  {
+    return is_border_edge(g, tm_) || get(region_, face(g, tm_)) != get(region_, face(opposite(g, tm_), tm_));
+  }
+
   void split(halfedge_descriptor h)
   {
     const std::int32_t e_in = get(edge_data_, edge(h, tm_)).input_edge;
+#ifdef CGAL_DELAUNAY_MESH_DEBUG_SPLITS
+    if(e_in < 0) {
+      const halfedge_descriptor ho = opposite(h, tm_);
+      for(auto v : {source(h, tm_), target(h, tm_), target(next(h, tm_), tm_), target(next(ho, tm_), tm_)}) {
+        auto vd = get(vertex_data_, v);
+        std::cerr.precision(17);
+        std::cerr << get(vpm_, v) << " edge " << vd.input_edge << " t " << vd.t;
+        if(vd.input_edge >= 0) std::cerr << " src " << get(vpm_, input_edges_[vd.input_edge].source) << " tgt " << get(vpm_, input_edges_[vd.input_edge].target);
+        std::cerr << "\n";
+      }
+      std::cerr << "regions " << get(region_, face(h, tm_)) << " " << get(region_, face(ho, tm_)) << " sign " << int(delaunay_sign(h, tm_, vpm_, traits_)) << "\n";
+    }
+#endif
     if(e_in < 0)
       throw std::logic_error("Delaunay_mesh: a non-flippable NLD edge does not lie on an input edge");
-    if(stats_.splits >= options_.maximum_number_of_splits)
-      throw Split_limit_exceeded(options_.maximum_number_of_splits);
 
     const vertex_descriptor a = source(h, tm_), b = target(h, tm_);
     const double t_a = parameter_on(a, e_in), t_b = parameter_on(b, e_in);
-    const Input_edge& ie = input_edges_[e_in];
-
     Split_decision decision;
     if(options_.rule == Split_rule::GEOMETRY_AWARE) {
-      decision = Geometry_aware_split_rule()(unfold(h), t_a, t_b, ie.pool);
+      decision = Geometry_aware_split_rule()(unfold(h), t_a, t_b, input_edges_[e_in].pool);
     } else {
       const double L = std::sqrt(squared_distance_3d(xyz(a), xyz(b)));
       decision = Dyer_split_rule()(L, is_input_vertex(a), is_input_vertex(b), t_a, t_b);
     }
     if(!decision.in_interval)
       ++stats_.candidate_misses;
+    insert_vertex(h, e_in, decision.t);
+  }
 
+  /// Splits the edge of `h` (with a face) at parameter `t` of its input edge, then restores the
+  /// local Delaunay property by flips inside the planar regions and queues what flips cannot fix.
+  void insert_vertex(halfedge_descriptor h, std::int32_t e_in, double t)
+  {
+    if(stats_.splits >= options_.maximum_number_of_splits)
+      throw Split_limit_exceeded(options_.maximum_number_of_splits);
+    const Input_edge& ie = input_edges_[e_in];
     const bool on_boundary = is_border_edge(h, tm_);
-    const Point_3 p = traits_.construct_point_on_segment_3_object()(get(vpm_, ie.source), get(vpm_, ie.target),
-                                                                    decision.t);
+    const Point_3 p = traits_.construct_point_on_segment_3_object()(get(vpm_, ie.source), get(vpm_, ie.target), t);
     const halfedge_descriptor h_as = split_edge_and_triangulate(
         h, p, tm_, vpm_,
         [this](face_descriptor f_new, face_descriptor f_old) { put(region_, f_new, get(region_, f_old)); },
@@ -365,12 +402,12 @@ private:
     const vertex_descriptor s = target(h_as, tm_);
     Vertex_data vd;
     vd.input_edge = e_in;
-    vd.t = decision.t;
+    vd.t = t;
     put(vertex_data_, s, vd);
     Split_vertex_origin<vertex_descriptor> origin;
     origin.source = ie.source;
     origin.target = ie.target;
-    origin.t = decision.t;
+    origin.t = t;
     put(origin_map_, s, origin);
     ++stats_.splits;
     if(on_boundary)
@@ -397,6 +434,7 @@ private:
   Face_int_map region_;
 
   std::vector<Input_edge> input_edges_;
+  std::vector<std::array<vertex_descriptor, 3> > region_reference_; // an input face of each region
   Candidate_samples candidates_;
   std::deque<edge_descriptor> work_; // S
   std::vector<edge_descriptor> flips_;

@@ -44,7 +44,8 @@ struct Geometry_aware_split_rule
   {
     const Split_interval I = best_split_interval(w);
     const double f_lo = I.lo / w.L, f_hi = I.hi / w.L;
-    const double t_target = parameter_between(t_a, t_b, 0.5 * (f_lo + f_hi));
+    const double f_target = 0.5 * (f_lo + f_hi); // the middle: the widest margin to both ends
+    const double t_target = parameter_between(t_a, t_b, f_target);
     const double t1 = t_a + (t_b - t_a) * f_lo, t2 = t_a + (t_b - t_a) * f_hi;
     Split_decision d;
     bool inside = false;

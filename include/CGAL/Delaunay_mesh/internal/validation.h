@@ -10,7 +10,8 @@
 #include <CGAL/Delaunay_mesh/exceptions.h>
 
 #include <CGAL/boost/graph/helpers.h>
-#include <CGAL/Polygon_mesh_processing/manifoldness.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/properties.h>
 
 #include <boost/graph/graph_traits.hpp>
 
@@ -43,6 +44,14 @@ void check_input_mesh(const TriangleMesh& tm, const VertexPointMap& vpm, const T
     ++i;
   }
 
+  // A vertex is manifold iff walking around it from halfedge(v) meets every halfedge that ends at
+  // it (one pass over the halfedges; PMP's per-vertex test is linear in the mesh size).
+  auto incoming = get(CGAL::dynamic_vertex_property_t<std::size_t>(), tm);
+  for(typename GT::vertex_descriptor v : vertices(tm))
+    put(incoming, v, std::size_t(0));
+  for(typename GT::halfedge_descriptor h : halfedges(tm))
+    put(incoming, target(h, tm), get(incoming, target(h, tm)) + 1);
+
   i = 0;
   for(typename GT::vertex_descriptor v : vertices(tm)) {
     const auto& p = get(vpm, v);
@@ -52,8 +61,16 @@ void check_input_mesh(const TriangleMesh& tm, const VertexPointMap& vpm, const T
         throw Invalid_input(Input_problem::NON_FINITE_COORDINATE, i);
     }
     // An isolated vertex is not part of the surface: it is left alone.
-    if(halfedge(v, tm) != GT::null_halfedge() && CGAL::Polygon_mesh_processing::is_non_manifold_vertex(v, tm))
-      throw Invalid_input(Input_problem::NON_MANIFOLD_VERTEX, i, "its faces do not form one fan");
+    if(halfedge(v, tm) != GT::null_halfedge()) {
+      std::size_t around = 0, borders = 0;
+      for(typename GT::halfedge_descriptor h : CGAL::halfedges_around_target(halfedge(v, tm), tm)) {
+        ++around;
+        if(is_border(h, tm))
+          ++borders;
+      }
+      if(around != get(incoming, v) || borders > 1)
+        throw Invalid_input(Input_problem::NON_MANIFOLD_VERTEX, i, "its faces do not form one fan");
+    }
     ++i;
   }
 
