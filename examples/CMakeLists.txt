@@ -1,0 +1,26 @@
+# The examples of the package. Each reads a mesh path from its first argument (default: a mesh of
+# the libcgal-demo data extracted into ${DELAUNAY_MESH_DATA_DIR}) and is also a CTest test.
+
+set(DELAUNAY_MESH_EXAMPLES
+    refine_surface_mesh
+    refine_polyhedron_epeck
+    refine_with_named_parameters
+    check_delaunay)
+
+foreach(name IN LISTS DELAUNAY_MESH_EXAMPLES)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE CGAL::Delaunay_mesh)
+  target_compile_definitions(${name} PRIVATE DELAUNAY_MESH_DATA_DIR="${DELAUNAY_MESH_DATA_DIR}")
+  if(BUILD_TESTING)
+    add_test(NAME example_${name} COMMAND ${name})
+  endif()
+endforeach()
+
+if(BUILD_TESTING)
+  # A mesh with boundary, and an example writing its result.
+  add_test(NAME example_refine_surface_mesh_with_holes
+           COMMAND refine_surface_mesh ${DELAUNAY_MESH_DATA_DIR}/elephant-with-holes.off
+                   ${CMAKE_CURRENT_BINARY_DIR}/elephant-with-holes_dm.off)
+  add_test(NAME example_check_delaunay_with_holes
+           COMMAND check_delaunay ${DELAUNAY_MESH_DATA_DIR}/elephant-with-holes.off)
+endif()

@@ -1,0 +1,96 @@
+// The named parameters of refine_to_delaunay_mesh(): split rule, processing order, a visitor, and
+// a cap on the number of splits.
+//
+//   refine_with_named_parameters [IN.off]
+
+#include <CGAL/Delaunay_mesh/Delaunay_mesh_traits_3.h>
+#include <CGAL/Delaunay_mesh/is_delaunay_mesh.h>
+#include <CGAL/Delaunay_mesh/refine_to_delaunay_mesh.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/helpers.h>
+
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <string>
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef CGAL::Surface_mesh<K::Point_3> Mesh;
+namespace DM = CGAL::Delaunay_mesh;
+namespace DMP = CGAL::Delaunay_mesh::parameters;
+
+// A visitor counting what the refinement does. Visitors are copied, so the counts live behind a
+// shared pointer; only the callbacks of interest hide those of Default_refinement_visitor.
+struct Counts
+{
+  std::size_t flips = 0, splits = 0, progress_calls = 0;
+};
+struct Counting_visitor : DM::Default_refinement_visitor
+{
+  std::shared_ptr<Counts> counts = std::make_shared<Counts>();
+
+  template <class HalfedgeDescriptor>
+  void on_flip(HalfedgeDescriptor) { ++counts->flips; }
+  template <class VertexDescriptor>
+  void on_split(VertexDescriptor, const DM::Split_vertex_origin<VertexDescriptor>&) { ++counts->splits; }
+  void on_progress(std::size_t /*splits*/, std::size_t /*pending*/) { ++counts->progress_calls; }
+};
+
+int main(int argc, char** argv)
+{
+  const std::string path = argc > 1 ? argv[1] : DELAUNAY_MESH_DATA_DIR "/elephant.off";
+  Mesh input;
+  if(!CGAL::IO::read_polygon_mesh(path, input) || !CGAL::is_triangle_mesh(input)) {
+    std::cerr << "cannot read a triangle mesh from " << path << "\n";
+    return 1;
+  }
+  std::cout << path << ": " << num_vertices(input) << " vertices\n\n"
+            << "rule      order   splits  flips  vertices  seconds\n";
+
+  // 1. Both split rules in both orders. Package parameters take an optional pack to extend, and
+  //    CGAL's own parameters (.visitor(), .geom_traits(), .vertex_point_map()) chain onto any pack.
+  const std::pair<DM::Split_rule, const char*> rules[] = {{DM::Split_rule::GEOMETRY_AWARE, "geometry"},
+                                                          {DM::Split_rule::DYER, "dyer"}};
+  const std::pair<DM::Processing_order, const char*> orders[] = {{DM::Processing_order::STACK, "stack"},
+                                                                 {DM::Processing_order::QUEUE, "queue"}};
+  for(const auto& rule : rules) {
+    for(const auto& order : orders) {
+      Mesh mesh = input;
+      Counting_visitor visitor;
+      const DM::Refinement_statistics s = DM::refine_to_delaunay_mesh(
+          mesh, DMP::processing_order(order.first, DMP::split_rule(rule.first))
+                    .visitor(visitor)
+                    .vertex_point_map(get(CGAL::vertex_point, mesh))
+                    .geom_traits(DM::Delaunay_mesh_traits_3<K>()));
+      std::printf("%-9s %-7s %6zu %6zu %9zu %8.3f\n", rule.second, order.second, s.splits, s.flips,
+                  std::size_t(num_vertices(mesh)), s.seconds);
+      // The visitor saw every operation the statistics count.
+      if(visitor.counts->splits != s.splits || visitor.counts->flips != s.flips ||
+         !DM::is_delaunay_mesh(mesh)) {
+        std::cerr << "error: unexpected result\n";
+        return 1;
+      }
+    }
+  }
+
+  // 2. A cap on the number of splits. When it is reached, Split_limit_exceeded is thrown; the mesh
+  //    is then a valid mesh with the input's surface, only not yet a Delaunay mesh.
+  Mesh mesh = input;
+  const std::size_t cap = 3;
+  try {
+    const DM::Refinement_statistics s = DM::refine_to_delaunay_mesh(mesh, DMP::maximum_number_of_splits(cap));
+    std::cout << "\nwith at most " << cap << " splits: done, " << s.splits << " were enough\n";
+  } catch(const DM::Split_limit_exceeded& e) {
+    std::cout << "\nwith at most " << e.limit() << " splits: " << e.what() << "\n"
+              << "  the mesh is still valid (" << std::boolalpha << CGAL::is_valid_polygon_mesh(mesh)
+              << "), has " << num_vertices(mesh) << " vertices and "
+              << DM::count_non_locally_delaunay_edges(mesh).total() << " NLD edges left\n";
+    // Refining again (without a cap) finishes the job.
+    DM::refine_to_delaunay_mesh(mesh);
+    std::cout << "  refined again: " << num_vertices(mesh) << " vertices, Delaunay mesh: "
+              << DM::is_delaunay_mesh(mesh) << "\n";
+  }
+  return DM::is_delaunay_mesh(mesh) ? 0 : 1;
+}

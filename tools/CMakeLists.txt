@@ -1,0 +1,16 @@
+# The command-line tool `delaunay_mesh` and its tests.
+
+include(GNUInstallDirs)
+
+add_executable(delaunay_mesh delaunay_mesh.cpp)
+target_link_libraries(delaunay_mesh PRIVATE CGAL::Delaunay_mesh)
+install(TARGETS delaunay_mesh RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+if(BUILD_TESTING)
+  # A CGAL-free helper: are the input's vertices bit-identical at the start of the output?
+  add_executable(dm_same_vertices same_vertices.cpp)
+  add_test(NAME cli
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.sh
+                   $<TARGET_FILE:delaunay_mesh> $<TARGET_FILE:dm_same_vertices>
+                   ${DELAUNAY_MESH_DATA_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_test)
+endif()

@@ -1,0 +1,173 @@
+#!/usr/bin/env bash
+# Tests of the command-line tool (registered as the CTest test `cli`).
+#   test_cli.sh DELAUNAY_MESH DM_SAME_VERTICES DATA_DIR WORK_DIR
+# Exit codes, error messages, that OUT is never written on error, refine + check on the demo
+# meshes, and that input coordinates survive bit for bit in OFF, PLY and OBJ.
+set -euo pipefail
+
+tool=$1 same=$2 data=$3 work=$4
+rm -rf "$work"
+mkdir -p "$work"
+cd "$work"
+
+failures=0
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+pass() { echo "ok:   $*"; }
+
+# expect CODE DESCRIPTION -- COMMAND...: run COMMAND (stdout in out.txt, stderr in err.txt) and
+# check its exit code.
+expect() {
+  local code=$1 what=$2
+  shift 3
+  local rc=0
+  "$@" >out.txt 2>err.txt || rc=$?
+  if [[ $rc -eq $code ]]; then pass "$what (exit $rc)"; else
+    fail "$what: exit $rc, expected $code"; sed 's/^/      /' out.txt err.txt; fi
+}
+# expect_error CODE DESCRIPTION MESSAGE IN: `refine IN result.off` must fail with CODE, print
+# MESSAGE on stderr, and leave no result.off (nor a temporary file) behind.
+expect_error() {
+  local code=$1 what=$2 message=$3 input=$4
+  rm -f result.off
+  expect "$code" "$what" -- "$tool" refine "$input" result.off
+  grep -qi -- "$message" err.txt || fail "$what: stderr lacks '$message': $(cat err.txt)"
+  [[ ! -e result.off ]] || fail "$what: result.off was written"
+  ! ls result.off.partial-* >/dev/null 2>&1 || fail "$what: a temporary file was left behind"
+}
+contains() { grep -q -- "$2" "$1" || fail "$1 lacks '$2'"; }
+
+# --- help and usage -----------------------------------------------------------------------------
+for h in --help -h help; do
+  expect 0 "delaunay_mesh $h" -- "$tool" "$h"
+  contains out.txt "Exit codes"
+done
+expect 1 "no command" -- "$tool"
+expect 1 "unknown command" -- "$tool" frobnicate x.off
+expect 1 "refine without OUT" -- "$tool" refine "$data/elephant.off"
+expect 1 "unknown option" -- "$tool" refine "$data/elephant.off" x.off --colour red
+expect 1 "bad --kernel" -- "$tool" refine "$data/elephant.off" x.off --kernel float
+expect 1 "bad --rule" -- "$tool" refine "$data/elephant.off" x.off --rule=random
+expect 1 "bad --max-splits" -- "$tool" refine "$data/elephant.off" x.off --max-splits -3
+expect 1 "STL output" -- "$tool" refine "$data/elephant.off" x.stl
+expect 1 "check with two files" -- "$tool" check a.off b.off
+[[ ! -e x.off && ! -e x.stl ]] || fail "an output was written after a usage error"
+
+# --- input errors -------------------------------------------------------------------------------
+printf 'OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n' >quad.off
+printf 'OFF\n5 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n2 0.5 0\n3 1 4 2\n4 0 1 2 3\n' >mixed.off
+printf 'OFF\n3 1 0\n0 0 0\nnan 0 0\n1 1 0\n3 0 1 2\n' >nan.off
+printf 'v 0 0 0\nv 1 0 0\nv 0 inf 0\nf 1 2 3\n' >inf.obj
+printf 'OFF\n4 2 0\n0 0 0\n1 0 0\n2 0 0\n0 1 0\n3 0 1 3\n3 0 2 1\n' >zero_area.off
+printf 'OFF\n4 2 0\n0 0 0\n1 0 0\n2 0 0\n0 1 0\n3 0 1 3\n3 1 1 3\n' >repeated.off
+printf 'OFF\n5 3 0\n0 0 0\n1 0 0\n0 1 0\n0 -1 0\n0 0 1\n3 0 1 2\n3 1 0 3\n3 0 1 4\n' >nm_edge.off
+printf 'OFF\n5 2 0\n0 0 0\n1 0 0\n0 1 0\n-1 0 0\n0 -1 1\n3 0 1 2\n3 0 3 4\n' >nm_vertex.off
+printf 'OFF\n3 1 0\n0 0 0\n1 0 0\n1 1 0\n3 0 1 9\n' >bad_index.off
+printf 'OFF\n3 0 0\n0 0 0\n1 0 0\n1 1 0\n' >no_face.off
+printf 'this is not a mesh\n' >garbage.off
+
+expect_error 2 "missing file" "cannot open" does_not_exist.off
+expect_error 2 "unsupported extension" "unsupported format" "$data/../meshes/elephant.off.gz"
+expect_error 2 "quad face" "not a triangle mesh" quad.off
+expect_error 2 "quad among triangles" "not a triangle mesh" mixed.off
+expect_error 2 "quad mesh of the demo data" "not a triangle mesh" "$data/cube_quad.off"
+expect_error 2 "NaN coordinate" "non-finite" nan.off
+expect_error 2 "infinite coordinate (OBJ)" "non-finite" inf.obj
+expect_error 2 "zero-area face" "zero-area face" zero_area.off
+expect_error 2 "face with a repeated vertex" "zero-area face" repeated.off
+expect_error 2 "non-manifold edge" "non-manifold" nm_edge.off
+expect_error 2 "non-manifold vertex" "non-manifold" nm_vertex.off
+expect_error 2 "face index out of range" "cannot parse" bad_index.off
+expect_error 2 "no face" "no face" no_face.off
+expect_error 2 "garbage" "cannot parse" garbage.off
+expect 2 "check of a quad mesh" -- "$tool" check quad.off
+expect 2 "stats of a non-manifold mesh" -- "$tool" stats nm_edge.off
+
+# An existing OUT is left untouched by a failed run.
+echo keep >kept.off
+expect 2 "failed run over an existing OUT" -- "$tool" refine quad.off kept.off
+[[ $(cat kept.off) == keep ]] || fail "kept.off was overwritten by a failed run"
+
+# --- processing and output errors ---------------------------------------------------------------
+expect 3 "--max-splits 2 on elephant.off" -- "$tool" refine "$data/elephant.off" capped.off --max-splits 2 --stats capped.json
+contains err.txt "cap of 2 splits"
+[[ ! -e capped.off && ! -e capped.json ]] || fail "an output was written after a processing error"
+expect 4 "unwritable OUT" -- "$tool" refine "$data/elephant.off" no_such_dir/out.off
+contains err.txt "cannot write"
+
+# --- refine, then check -------------------------------------------------------------------------
+for mesh in elephant elephant-with-holes; do
+  expect 5 "check $mesh.off (not a Delaunay mesh)" -- "$tool" check "$data/$mesh.off"
+  contains out.txt "not a Delaunay mesh"
+  expect 0 "refine $mesh.off" -- "$tool" refine "$data/$mesh.off" "$mesh.off" --stats "$mesh.json"
+  contains out.txt "^refined .*$mesh.off: .* V -> .* V, .* splits.* 0 NLD left"
+  [[ ! -s err.txt ]] || fail "refine $mesh.off wrote to stderr (not a terminal): $(cat err.txt)"
+  contains "$mesh.json" '"nld_after": 0'
+  contains "$mesh.json" '"splits": '
+  expect 0 "check refined $mesh.off" -- "$tool" check "$mesh.off"
+  contains out.txt "Delaunay mesh (all"
+  expect 0 "input vertices of $mesh.off bit-exact in the output" -- "$same" "$data/$mesh.off" "$mesh.off"
+  expect 0 "stats of refined $mesh.off" -- "$tool" stats "$mesh.off"
+  contains out.txt "Delaunay mesh:     yes"
+done
+expect 0 "stats elephant-with-holes.off" -- "$tool" stats "$data/elephant-with-holes.off"
+contains out.txt "boundary cycles:"
+contains out.txt "components:        1"
+
+# Isolated vertices (used by no face) are not part of the surface: kept, at their place in the file.
+printf 'OFF\n5 1 0\n0 0 0\n0.1 0.2 0.3\n2 0 0\n1 0.25 0\n-7 8 9\n3 0 2 3\n' >isolated.off
+expect 0 "refine a mesh with isolated vertices" -- "$tool" refine isolated.off isolated_dm.off
+expect 0 "  its vertices (isolated ones included) keep their place" -- "$same" isolated.off isolated_dm.off
+expect 0 "  it is a Delaunay mesh" -- "$tool" check isolated_dm.off
+expect 0 "  stats" -- "$tool" stats isolated.off
+contains out.txt "vertices:          5 (2 isolated)"
+expect 0 "refine cube-ouvert.off (an isolated vertex)" -- "$tool" refine "$data/cube-ouvert.off" cube-ouvert.off
+expect 0 "  its vertices keep their place" -- "$same" "$data/cube-ouvert.off" cube-ouvert.off
+
+# --- every option, and the other formats --------------------------------------------------------
+for kernel in epick epeck; do
+  for rule in geometry dyer; do
+    for order in stack queue; do
+      name="el_${kernel}_${rule}_${order}.off"
+      expect 0 "refine --kernel $kernel --rule $rule --order $order" -- \
+        "$tool" refine "$data/elephant.off" "$name" --kernel "$kernel" --rule "$rule" --order "$order"
+      expect 0 "  its input vertices are bit-exact" -- "$same" "$data/elephant.off" "$name"
+      if [[ $kernel == epick ]]; then
+        expect 0 "  it is a Delaunay mesh" -- "$tool" check "$name"
+      fi
+    done
+  done
+done
+
+# Through PLY and OBJ, every coordinate of the refined mesh (inserted ones too) survives: refining
+# an already Delaunay mesh changes nothing, so reading it back must give the OFF output exactly.
+for ext in ply obj; do
+  expect 0 "refine elephant.off to .$ext" -- "$tool" refine "$data/elephant.off" "elephant.$ext"
+  expect 0 "check elephant.$ext" -- "$tool" check "elephant.$ext"
+  expect 0 "elephant.$ext back to OFF" -- "$tool" refine "elephant.$ext" "from_$ext.off"
+  contains out.txt " 0 splits"
+  expect 0 "all vertices bit-exact through .$ext" -- "$same" elephant.off "from_$ext.off"
+  expect 0 "  and no vertex added" -- "$same" "from_$ext.off" elephant.off
+done
+
+# STL input (ASCII; CGAL merges the repeated corners): a tetrahedron.
+facet() {
+  printf ' facet normal 0 0 0\n  outer loop\n   vertex %s\n   vertex %s\n   vertex %s\n  endloop\n endfacet\n' "$@"
+}
+{
+  echo "solid tet"
+  facet "0 0 0" "0 1 0" "1 0 0"
+  facet "0 0 0" "1 0 0" "0 0 1"
+  facet "0 0 0" "0 0 1" "0 1 0"
+  facet "1 0 0" "0 1 0" "0 0 1"
+  echo "endsolid tet"
+} >tet.stl
+expect 0 "refine an STL tetrahedron" -- "$tool" refine tet.stl tet.off
+expect 0 "check it" -- "$tool" check tet.off
+expect 0 "stats of it" -- "$tool" stats tet.off
+contains out.txt "faces:             4"
+
+if [[ $failures -ne 0 ]]; then
+  echo "$failures check(s) failed"
+  exit 1
+fi
+echo "all command-line checks passed"
