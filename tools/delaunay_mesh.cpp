@@ -141,7 +141,7 @@ dm_tool::Read_report read_valid_mesh(const std::string& path, Mesh& mesh)
 std::string seconds_string(double seconds)
 {
   std::ostringstream os;
-  os << std::fixed << std::setprecision(seconds < 10. ? 2 : 1) << seconds << " s";
+  os << std::fixed << std::setprecision(seconds < 10. ? 3 : 1) << seconds << " s";
   return os.str();
 }
 
