@@ -40,7 +40,6 @@ struct Point_2d
 enum class Wing_kind
 {
   ABSENT,      ///< no such wing (the side of e is a border)
-  FLIPPABLE,   ///< the triangle across it lies in the same planar region: a flip will fix it
   INTERIOR,    ///< a non-flippable interior edge, with far vertex x_i
   BOUNDARY     ///< a boundary edge
 };
@@ -52,6 +51,10 @@ struct Butterfly
   bool has_d = false;
   std::array<Wing_kind, 4> wing{{Wing_kind::ABSENT, Wing_kind::ABSENT, Wing_kind::ABSENT, Wing_kind::ABSENT}};
   std::array<Point_2d, 4> x;      // far vertices of t1..t4, valid for INTERIOR wings
+  // Ring distances: where the wing's apex is a split vertex on an input edge from the wing's end
+  // (a or b), the abscissa x of s that makes the triangle (a, s, apex) or (s, b, apex) isosceles
+  // at that end; NaN otherwise.
+  std::array<double, 4> ring{{std::nan(""), std::nan(""), std::nan(""), std::nan("")}};
 };
 
 inline double squared_distance_3d(const std::array<double, 3>& p, const std::array<double, 3>& q)

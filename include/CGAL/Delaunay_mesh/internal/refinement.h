@@ -113,7 +113,6 @@ public:
     for(const edge_descriptor e : edges(tm_))
       examine(e);
     flip_until_locally_delaunay();
-
     // Step 3: the work list.
     std::size_t iterations = 0;
     while(!work_.empty()) {
@@ -305,14 +304,21 @@ private:
                     const Point_2d& inner) const
   {
     const halfedge_descriptor go = opposite(g, tm_);
+    const vertex_descriptor end = (i == 0 || i == 3) ? source(h_, tm_) : target(h_, tm_);
+    const vertex_descriptor apex = (i < 2) ? target(next(h_, tm_), tm_) : target(next(opposite(h_, tm_), tm_), tm_);
+    const std::int32_t apex_edge = get(vertex_data_, apex).input_edge;
+    if(apex_edge >= 0 && (input_edges_[apex_edge].source == end || input_edges_[apex_edge].target == end)) {
+      const Point_2d& A = (i < 2) ? w.c : w.d;
+      const double r = (i == 0 || i == 3) ? std::sqrt(A.x * A.x + A.y * A.y)
+                                          : std::sqrt((w.L - A.x) * (w.L - A.x) + A.y * A.y);
+      w.ring[i] = (i == 0 || i == 3) ? r : w.L - r;
+    }
     if(is_border(go, tm_)) {
       w.wing[i] = Wing_kind::BOUNDARY;
       return;
     }
-    if(get(region_, face(go, tm_)) == get(region_, face(g, tm_))) {
-      w.wing[i] = Wing_kind::FLIPPABLE;
-      return;
-    }
+    // A wing inside a planar region is counted too: although a flip could repair it, the flip
+    // reshapes the region around s and measured runs need fewer splits when it is avoided.
     w.wing[i] = Wing_kind::INTERIOR;
     // g runs between the 3D points of P and Q (in either direction).
     const auto x = xyz(target(next(go, tm_), tm_));

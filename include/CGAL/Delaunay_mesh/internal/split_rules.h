@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace CGAL {
 namespace Delaunay_mesh {
@@ -44,7 +45,23 @@ struct Geometry_aware_split_rule
   {
     const Split_interval I = best_split_interval(w);
     const double f_lo = I.lo / w.L, f_hi = I.hi / w.L;
-    const double f_target = 0.5 * (f_lo + f_hi); // the middle: the widest margin to both ends
+    // The middle of I_s (the widest margin to both ends), unless a ring distance lies inside I_s:
+    // then the ring nearest to the middle, which makes an isosceles triangle at a vertex and so
+    // stops the cascades of splits around small angles.
+    double f_target = 0.5 * (f_lo + f_hi);
+    if(I.feasible) {
+      double best = std::numeric_limits<double>::infinity();
+      const double margin = 0.05 * (f_hi - f_lo);
+      for(const double x : w.ring) {
+        const double f = x / w.L;
+        if(!(f > f_lo + margin && f < f_hi - margin))
+          continue;
+        if(std::abs(f - 0.5 * (f_lo + f_hi)) < best) {
+          best = std::abs(f - 0.5 * (f_lo + f_hi));
+          f_target = f;
+        }
+      }
+    }
     const double t_target = parameter_between(t_a, t_b, f_target);
     const double t1 = t_a + (t_b - t_a) * f_lo, t2 = t_a + (t_b - t_a) * f_hi;
     Split_decision d;
