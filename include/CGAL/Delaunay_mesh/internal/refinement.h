@@ -159,6 +159,7 @@ private:
   {
     // Input edges, their lengths and l_min; angles and theta_min.
     double l_min = (std::numeric_limits<double>::max)();
+    input_edges_.reserve(num_edges(tm_));
     for(const edge_descriptor e : edges(tm_)) {
       const halfedge_descriptor h = halfedge(e, tm_);
       Input_edge ie;
