@@ -1,0 +1,613 @@
+// Copyright (c) 2026 The Delaunay_mesh developers.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// Shared checks around refine_to_delaunay_mesh(), templated on the mesh type: a snapshot of the
+// input, a recording visitor, the post-conditions of a refinement, bad-input checks and the split
+// cap. Every check uses Catch2 assertions (NDEBUG-proof).
+
+#ifndef DELAUNAY_MESH_TEST_REFINE_CHECKS_H
+#define DELAUNAY_MESH_TEST_REFINE_CHECKS_H
+
+#include "test_utils.h"
+
+#include <CGAL/Delaunay_mesh/refine_to_delaunay_mesh.h>
+
+#include <algorithm>
+#include <chrono>
+#include <iostream>
+
+namespace dmt {
+
+namespace DM = CGAL::Delaunay_mesh;
+namespace DMP = CGAL::Delaunay_mesh::parameters;
+
+template <class Mesh>
+struct Mesh_types
+{
+  typedef boost::graph_traits<Mesh> GT;
+  typedef typename GT::vertex_descriptor VD;
+  typedef typename GT::halfedge_descriptor HD;
+  typedef typename boost::property_map<Mesh, CGAL::vertex_point_t>::type VPM;
+  typedef typename boost::property_traits<VPM>::value_type Point;
+  typedef typename CGAL::Kernel_traits<Point>::Kernel K;
+  typedef DM::Delaunay_mesh_traits_3<K> Traits;
+  typedef DM::Split_vertex_origin<VD> Origin;
+};
+
+/// Counts the callbacks and records every split; its state lives behind a pointer (visitors are
+/// copied).
+template <class VD>
+struct Recording_visitor : public DM::Default_refinement_visitor
+{
+  struct Log
+  {
+    std::size_t flips = 0, splits = 0, progress = 0;
+    std::size_t last_progress_splits = 0;
+    bool progress_monotone = true;
+    std::vector<std::pair<VD, DM::Split_vertex_origin<VD> > > split_log;
+  };
+  Log* log = nullptr;
+  explicit Recording_visitor(Log* l) : log(l) {}
+
+  template <class H>
+  void on_flip(H) { ++log->flips; }
+  template <class V>
+  void on_split(V v, const DM::Split_vertex_origin<V>& origin)
+  {
+    ++log->splits;
+    log->split_log.emplace_back(v, origin);
+  }
+  void on_progress(std::size_t splits, std::size_t /*pending*/)
+  {
+    ++log->progress;
+    if(splits < log->last_progress_splits)
+      log->progress_monotone = false;
+    log->last_progress_splits = splits;
+  }
+};
+
+/// What the input looked like.
+template <class Mesh>
+struct Snapshot
+{
+  typedef typename Mesh_types<Mesh>::VD VD;
+  typedef typename Mesh_types<Mesh>::Point Point;
+  std::vector<VD> vertices;
+  std::vector<Point> points;
+  std::vector<bool> isolated;
+  std::map<VD, std::size_t> index;
+  std::set<std::pair<std::size_t, std::size_t> > edges, border_edges;
+  Topology topo;
+  double area = 0., blength = 0.;
+  bool exact = false;
+  Plane_areas planes;
+  DM::NLD_edge_counts counts;
+  Exact_report report;
+
+  std::pair<std::size_t, std::size_t> key(VD a, VD b) const
+  {
+    std::size_t i = index.at(a), j = index.at(b);
+    return i < j ? std::make_pair(i, j) : std::make_pair(j, i);
+  }
+};
+
+template <class Mesh>
+Snapshot<Mesh> take_snapshot(const Mesh& tm)
+{
+  typedef typename Mesh_types<Mesh>::Point Point;
+  Snapshot<Mesh> s;
+  const auto vpm = default_vpm(tm);
+  for(auto v : vertices(tm)) {
+    s.index[v] = s.vertices.size();
+    s.vertices.push_back(v);
+    s.points.push_back(get(vpm, v));
+    s.isolated.push_back(halfedge(v, tm) == boost::graph_traits<Mesh>::null_halfedge());
+  }
+  for(auto e : edges(tm)) {
+    const auto h = halfedge(e, tm);
+    s.edges.insert(s.key(source(h, tm), target(h, tm)));
+    if(is_border_edge(h, tm))
+      s.border_edges.insert(s.key(source(h, tm), target(h, tm)));
+  }
+  s.topo = topology(tm);
+  s.area = CGAL::to_double(CGAL::Polygon_mesh_processing::area(tm));
+  s.blength = boundary_length(tm);
+  s.exact = is_exact_construction_point<Point>();
+  if(s.exact)
+    s.planes = exact_plane_areas(tm);
+  s.counts = DM::count_non_locally_delaunay_edges(tm);
+  s.report = exact_delaunay_report(tm);
+  return s;
+}
+
+inline bool close_rel(double a, double b, double tol)
+{
+  return std::abs(a - b) <= tol * (std::max)(std::abs(a), std::abs(b));
+}
+
+/// Checks the surface against the snapshot: valid triangle mesh, input vertices kept bit for bit,
+/// topology, area (exact per plane on exact kernels), boundary length. Used after a complete
+/// refinement and after an interrupted one (split cap).
+template <class Mesh>
+void check_surface_kept(const Mesh& tm, const Snapshot<Mesh>& s, const std::string& what)
+{
+  INFO(what);
+  REQUIRE(is_valid_ignoring_isolated(tm));
+  REQUIRE(CGAL::is_triangle_mesh(tm));
+  const auto vpm = default_vpm(tm);
+
+  // input vertices: all present, same descriptors, identical coordinates, isolated ones untouched
+  std::size_t found = 0;
+  for(auto v : vertices(tm))
+    if(s.index.count(v))
+      ++found;
+  REQUIRE(found == s.vertices.size());
+  std::size_t moved = 0, touched_isolated = 0;
+  std::string first_moved;
+  for(std::size_t i = 0; i < s.vertices.size(); ++i) {
+    if(!identical_points(get(vpm, s.vertices[i]), s.points[i]) && moved++ == 0)
+      first_moved = point_string(s.points[i]) + " -> " + point_string(get(vpm, s.vertices[i]));
+    const bool iso = halfedge(s.vertices[i], tm) == boost::graph_traits<Mesh>::null_halfedge();
+    if(iso != s.isolated[i])
+      ++touched_isolated;
+  }
+  INFO("first moved input vertex: " << first_moved);
+  CHECK(moved == 0);
+  CHECK(touched_isolated == 0);
+
+  const Topology t = topology(tm);
+  CHECK(t.euler() == s.topo.euler());
+  CHECK(t.boundary_cycles == s.topo.boundary_cycles);
+  CHECK(t.components == s.topo.components);
+  CHECK(t.isolated == s.topo.isolated);
+
+  const double area = CGAL::to_double(CGAL::Polygon_mesh_processing::area(tm));
+  INFO("area before " << s.area << " after " << area);
+  CHECK(close_rel(area, s.area, 1e-9));
+  const double bl = boundary_length(tm);
+  INFO("boundary length before " << s.blength << " after " << bl);
+  CHECK(close_rel(bl, s.blength, 1e-9));
+  if(s.exact) {
+    const Plane_areas planes = exact_plane_areas(tm);
+    INFO("planes before " << s.planes.size() << " after " << planes.size());
+    CHECK(planes.size() == s.planes.size());
+    CHECK(planes == s.planes); // exact: same oriented area on every supporting plane
+  }
+}
+
+/// The post-conditions of a successful refinement.
+template <class Mesh, class OriginMap>
+void check_refinement(const Mesh& tm, const Snapshot<Mesh>& s, const DM::Refinement_statistics& st,
+                      const OriginMap& omap, const typename Recording_visitor<typename Mesh_types<Mesh>::VD>::Log& log,
+                      const std::string& what)
+{
+  typedef Mesh_types<Mesh> MT;
+  typedef typename MT::VD VD;
+  typedef typename MT::Origin Origin;
+  INFO(what << ": splits " << st.splits << " (boundary " << st.boundary_splits << "), flips " << st.flips
+            << ", nld_before " << st.nld_before.total() << ", nld_after " << st.nld_after);
+  check_surface_kept(tm, s, what);
+  const auto vpm = default_vpm(tm);
+
+  // exactly Delaunay, by the independent checker, and by the package's own query
+  const Exact_report rep = exact_delaunay_report(tm, vpm);
+  INFO("after: interior NLD " << rep.interior_nld << ", boundary NLD " << rep.boundary_nld << ", degenerate faces "
+                              << rep.degenerate_faces << "; " << rep.first_problem);
+  CHECK(rep.nld() == 0);
+  CHECK(rep.degenerate_faces == 0);
+  CHECK(DM::is_delaunay_mesh(tm));
+  CHECK(DM::count_non_locally_delaunay_edges(tm).total() == 0);
+
+  // statistics
+  CHECK(st.input_vertices == s.topo.vertices);
+  CHECK(st.input_edges == s.topo.edges);
+  CHECK(st.nld_before.flippable == s.counts.flippable);
+  CHECK(st.nld_before.non_flippable == s.counts.non_flippable);
+  CHECK(st.nld_before.boundary == s.counts.boundary);
+  CHECK(st.nld_before.flippable == s.report.flippable_nld);
+  CHECK(st.nld_before.non_flippable == s.report.non_flippable_nld);
+  CHECK(st.nld_before.boundary == s.report.boundary_nld);
+  CHECK(st.nld_after == 0);
+  CHECK(st.boundary_splits <= st.splits);
+  CHECK(st.candidate_misses <= st.splits);
+  CHECK(st.seconds >= 0.);
+  const std::size_t nv = num_vertices(tm);
+  REQUIRE(nv >= s.topo.vertices);
+  CHECK(nv - s.topo.vertices == st.splits);
+  const std::size_t interior_splits = st.splits - st.boundary_splits;
+  CHECK(num_faces(tm) == s.topo.faces + 2 * interior_splits + st.boundary_splits);
+  CHECK(num_edges(tm) == s.topo.edges + 3 * interior_splits + 2 * st.boundary_splits);
+  if(s.report.nld() == 0) {
+    CHECK(st.splits == 0);
+    CHECK(st.flips == 0);
+  }
+
+  // visitor
+  CHECK(log.flips == st.flips);
+  CHECK(log.splits == st.splits);
+  CHECK(log.split_log.size() == st.splits);
+  CHECK(log.progress_monotone);
+
+  // new vertices and their origins
+  const typename MT::Traits traits;
+  const auto construct = traits.construct_point_on_segment_3_object();
+  std::map<VD, Origin> logged;
+  for(const auto& entry : log.split_log)
+    logged[entry.first] = entry.second;
+  CHECK(logged.size() == log.split_log.size()); // every vertex reported once
+
+  std::size_t new_vertices = 0, bad_origin = 0, not_input_edge = 0, bad_t = 0, not_on_segment = 0,
+              not_exact = 0, boundary_mismatch = 0, new_on_boundary = 0, log_mismatch = 0;
+  std::string first_bad;
+  for(VD v : vertices(tm)) {
+    if(s.index.count(v))
+      continue;
+    ++new_vertices;
+    const Origin o = get(omap, v);
+    const bool on_border = bool(CGAL::is_border(v, tm));
+    if(on_border)
+      ++new_on_boundary;
+    const auto lit = logged.find(v);
+    if(lit == logged.end() || lit->second.source != o.source || lit->second.target != o.target ||
+       lit->second.t != o.t)
+      ++log_mismatch;
+    if(!s.index.count(o.source) || !s.index.count(o.target) || o.source == o.target) {
+      if(bad_origin++ == 0)
+        first_bad = "vertex at " + point_string(get(vpm, v)) + " has no valid origin";
+      continue;
+    }
+    if(!(o.t > 0. && o.t < 1.))
+      ++bad_t;
+    if(!s.edges.count(s.key(o.source, o.target)))
+      ++not_input_edge;
+    if(on_border != (s.border_edges.count(s.key(o.source, o.target)) != 0))
+      ++boundary_mismatch;
+    const auto& a = s.points[s.index.at(o.source)];
+    const auto& b = s.points[s.index.at(o.target)];
+    const auto& p = get(vpm, v);
+    if(!identical_points(p, construct(a, b, o.t)) && not_exact++ == 0)
+      first_bad = "vertex at " + point_string(p) + " differs from its origin's point " +
+                  point_string(construct(a, b, o.t));
+    if constexpr(is_exact_construction_point<typename MT::Point>()) {
+      if(!CGAL::collinear(a, p, b) || !CGAL::collinear_are_strictly_ordered_along_line(a, p, b))
+        ++not_on_segment;
+    } else {
+      for(int c = 0; c < 3; ++c)
+        if(p[c] < (std::min)(a[c], b[c]) || p[c] > (std::max)(a[c], b[c]))
+          ++not_on_segment;
+    }
+  }
+  INFO("first bad new vertex: " << first_bad);
+  CHECK(new_vertices == st.splits);
+  CHECK(bad_origin == 0);
+  CHECK(bad_t == 0);
+  CHECK(not_input_edge == 0);
+  CHECK(not_exact == 0);
+  CHECK(not_on_segment == 0);
+  CHECK(boundary_mismatch == 0);
+  CHECK(new_on_boundary == st.boundary_splits);
+  CHECK(log_mismatch == 0);
+
+  // the boundary is made of pieces of input boundary edges
+  std::size_t bad_border = 0;
+  auto carrier = [&](VD v) -> std::pair<std::size_t, std::size_t> {
+    if(s.index.count(v))
+      return std::make_pair(s.index.at(v), s.index.at(v));
+    const Origin o = get(omap, v);
+    if(!s.index.count(o.source) || !s.index.count(o.target))
+      return std::make_pair(std::size_t(-1), std::size_t(-1));
+    return s.key(o.source, o.target);
+  };
+  for(auto h : halfedges(tm)) {
+    if(!is_border(h, tm))
+      continue;
+    const auto cu = carrier(source(h, tm)), cw = carrier(target(h, tm));
+    const bool ui = cu.first == cu.second, wi = cw.first == cw.second;
+    bool ok;
+    if(ui && wi)
+      ok = s.border_edges.count(std::make_pair((std::min)(cu.first, cw.first), (std::max)(cu.first, cw.first))) != 0;
+    else if(ui)
+      ok = s.border_edges.count(cw) && (cw.first == cu.first || cw.second == cu.first);
+    else if(wi)
+      ok = s.border_edges.count(cu) && (cu.first == cw.first || cu.second == cw.first);
+    else
+      ok = s.border_edges.count(cu) && cu == cw;
+    if(!ok)
+      ++bad_border;
+  }
+  CHECK(bad_border == 0);
+}
+
+/// Snapshot, refine with `base_np` plus a vertex origin map and a recording visitor, check
+/// everything. Returns the statistics.
+template <class Mesh, class NP>
+DM::Refinement_statistics refine_and_check(Mesh& tm, const std::string& what, const NP& base_np)
+{
+  typedef Mesh_types<Mesh> MT;
+  const Snapshot<Mesh> s = take_snapshot(tm);
+  auto omap = get(CGAL::dynamic_vertex_property_t<typename MT::Origin>(), tm);
+  typename Recording_visitor<typename MT::VD>::Log log;
+  Recording_visitor<typename MT::VD> visitor(&log);
+  const auto t0 = std::chrono::steady_clock::now();
+  DM::Refinement_statistics st;
+  {
+    INFO(what << ": refine_to_delaunay_mesh threw");
+    REQUIRE_NOTHROW(st = DM::refine_to_delaunay_mesh(tm, DMP::vertex_origin_map(omap, base_np).visitor(visitor)));
+  }
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::cout << "  " << what << ": V " << s.topo.vertices << " -> " << num_vertices(tm) << ", NLD before "
+            << st.nld_before.flippable << "/" << st.nld_before.non_flippable << "/" << st.nld_before.boundary
+            << " (flippable/non-flippable/boundary), splits " << st.splits << " (boundary " << st.boundary_splits
+            << ", candidate misses " << st.candidate_misses << "), flips " << st.flips << ", " << secs << " s"
+            << std::endl;
+  check_refinement(tm, s, st, omap, log, what);
+  return st;
+}
+
+template <class Mesh>
+DM::Refinement_statistics refine_and_check(Mesh& tm, const std::string& what)
+{
+  return refine_and_check(tm, what, DMP::default_values());
+}
+
+/// Runs the four combinations of split rule and processing order on copies of `tm`.
+template <class Mesh>
+void refine_all_variants(const Mesh& tm, const std::string& what)
+{
+  const DM::Split_rule rules[2] = {DM::Split_rule::GEOMETRY_AWARE, DM::Split_rule::DYER};
+  const DM::Processing_order orders[2] = {DM::Processing_order::STACK, DM::Processing_order::QUEUE};
+  for(auto rule : rules)
+    for(auto order : orders) {
+      Mesh copy = tm;
+      const std::string name = what + (rule == DM::Split_rule::DYER ? " DYER" : " GEOMETRY_AWARE") +
+                               (order == DM::Processing_order::QUEUE ? " QUEUE" : " STACK");
+      refine_and_check(copy, name, DMP::split_rule(rule, DMP::processing_order(order)));
+    }
+}
+
+// ------------------------------------------------------------------------------------------------
+// Bad inputs
+// ------------------------------------------------------------------------------------------------
+
+/// Everything of a mesh that must survive a rejected call.
+template <class Mesh>
+struct Raw_state
+{
+  typedef boost::graph_traits<Mesh> GT;
+  std::size_t nv = 0, nh = 0, nf = 0;
+  std::vector<typename Mesh_types<Mesh>::Point> points;
+  std::vector<typename GT::halfedge_descriptor> vertex_halfedge, next_halfedge, face_halfedge;
+  std::vector<typename GT::vertex_descriptor> target_vertex;
+
+  explicit Raw_state(const Mesh& tm)
+  {
+    const auto vpm = default_vpm(tm);
+    nv = num_vertices(tm);
+    nh = num_halfedges(tm);
+    nf = num_faces(tm);
+    for(auto v : vertices(tm)) {
+      points.push_back(get(vpm, v));
+      vertex_halfedge.push_back(halfedge(v, tm));
+    }
+    for(auto h : halfedges(tm)) {
+      next_halfedge.push_back(next(h, tm));
+      target_vertex.push_back(target(h, tm));
+    }
+    for(auto f : faces(tm))
+      face_halfedge.push_back(halfedge(f, tm));
+  }
+  bool operator==(const Raw_state& o) const
+  {
+    if(nv != o.nv || nh != o.nh || nf != o.nf || points.size() != o.points.size())
+      return false;
+    for(std::size_t i = 0; i < points.size(); ++i)
+      if(!identical_points(points[i], o.points[i]))
+        return false;
+    return vertex_halfedge == o.vertex_halfedge && next_halfedge == o.next_halfedge &&
+           face_halfedge == o.face_halfedge && target_vertex == o.target_vertex;
+  }
+};
+
+/// Both validate_input_mesh() and refine_to_delaunay_mesh() must throw Invalid_input with the
+/// given problem (and element index unless `index` is `dont_care`) and leave the mesh untouched.
+constexpr std::size_t dont_care = std::size_t(-2);
+
+template <class Mesh>
+void expect_invalid(Mesh& tm, DM::Input_problem problem, std::size_t index, const std::string& what)
+{
+  INFO(what << ": expected problem " << DM::to_string(problem) << ", element " << index);
+  const Raw_state<Mesh> before(tm);
+  bool thrown = false;
+  try {
+    DM::validate_input_mesh(tm);
+  } catch(const DM::Invalid_input& e) {
+    thrown = true;
+    INFO("validate_input_mesh: " << e.what());
+    CHECK(e.problem() == problem);
+    if(index != dont_care)
+      CHECK(e.element_index() == index);
+  } catch(const std::exception& e) {
+    FAIL_CHECK("validate_input_mesh threw another exception: " << e.what());
+    thrown = true;
+  }
+  CHECK(thrown);
+  CHECK(Raw_state<Mesh>(tm) == before);
+
+  thrown = false;
+  try {
+    DM::refine_to_delaunay_mesh(tm);
+  } catch(const DM::Invalid_input& e) {
+    thrown = true;
+    INFO("refine_to_delaunay_mesh: " << e.what());
+    CHECK(e.problem() == problem);
+    if(index != dont_care)
+      CHECK(e.element_index() == index);
+  } catch(const std::exception& e) {
+    FAIL_CHECK("refine_to_delaunay_mesh threw another exception: " << e.what());
+    thrown = true;
+  }
+  CHECK(thrown);
+  CHECK(Raw_state<Mesh>(tm) == before);
+}
+
+/// The split cap: a full run needs n splits; with a cap of n it succeeds identically, with a cap
+/// of n-1 (and of 1) it throws Split_limit_exceeded and leaves a valid mesh with the input's surface.
+template <class Mesh>
+void check_split_limit(const Mesh& input, const std::string& what)
+{
+  INFO(what);
+  Mesh full = input;
+  const DM::Refinement_statistics st = DM::refine_to_delaunay_mesh(full);
+  REQUIRE(st.splits >= 2);
+  const std::size_t n = st.splits;
+
+  for(std::size_t cap : {std::size_t(1), n - 1}) {
+    Mesh tm = input;
+    const Snapshot<Mesh> s = take_snapshot(tm);
+    bool thrown = false;
+    try {
+      DM::refine_to_delaunay_mesh(tm, DMP::maximum_number_of_splits(cap));
+    } catch(const DM::Split_limit_exceeded& e) {
+      thrown = true;
+      CHECK(e.limit() == cap);
+    }
+    INFO("cap " << cap << " of " << n << " needed splits");
+    CHECK(thrown);
+    CHECK(num_vertices(tm) <= s.topo.vertices + cap);
+    check_surface_kept(tm, s, what + " after Split_limit_exceeded");
+  }
+
+  Mesh tm = input;
+  DM::Refinement_statistics st2;
+  INFO("cap equal to the number of splits needed (" << n << ")");
+  REQUIRE_NOTHROW(st2 = DM::refine_to_delaunay_mesh(tm, DMP::maximum_number_of_splits(n)));
+  CHECK(st2.splits == n);
+  CHECK(st2.flips == st.flips);
+  CHECK(num_vertices(tm) == num_vertices(full));
+  CHECK(DM::is_delaunay_mesh(tm));
+}
+
+// ------------------------------------------------------------------------------------------------
+// Hand-built cases, the same for every mesh type.
+// ------------------------------------------------------------------------------------------------
+
+template <class Mesh>
+void hand_built_toy_model(const std::string& tag)
+{
+  Mesh tm = build_mesh<Mesh>(toy_model());
+  const Exact_report rep = exact_delaunay_report(tm);
+  // as designed: two non-flippable NLD edges sharing a vertex, nothing else
+  CHECK(rep.non_flippable_nld == 2);
+  CHECK(rep.flippable_nld == 0);
+  CHECK(rep.boundary_nld == 0);
+  CHECK(DM::count_non_locally_delaunay_edges(tm).non_flippable == 2);
+  const auto st = refine_and_check(tm, tag + " toy model (Figure 8)");
+  CHECK(st.splits >= 1);
+  CHECK(st.boundary_splits == 0);
+
+  for(auto order : {DM::Processing_order::STACK, DM::Processing_order::QUEUE}) {
+    Mesh copy = build_mesh<Mesh>(toy_model());
+    refine_and_check(copy, tag + " toy model, order " + std::to_string(int(order)), DMP::processing_order(order));
+  }
+}
+
+template <class Mesh>
+void hand_built_butterfly(const std::string& tag)
+{
+  Mesh tm = build_mesh<Mesh>(butterfly());
+  const Exact_report rep = exact_delaunay_report(tm);
+  CHECK(rep.non_flippable_nld == 1);
+  CHECK(rep.nld() == 1);
+  const auto st = refine_and_check(tm, tag + " butterfly", DMP::split_rule(DM::Split_rule::GEOMETRY_AWARE));
+  CHECK(st.splits == 1); // any point of about the middle third of the edge fixes everything
+  CHECK(st.boundary_splits == 0);
+}
+
+template <class Mesh>
+void hand_built_box(const std::string& tag)
+{
+  Mesh tm = build_mesh<Mesh>(badly_triangulated_box(8, 0.5));
+  const Exact_report rep = exact_delaunay_report(tm);
+  CHECK(rep.flippable_nld > 0);
+  CHECK(rep.non_flippable_nld == 0);
+  CHECK(rep.boundary_nld == 0);
+  const auto st = refine_and_check(tm, tag + " badly triangulated box");
+  CHECK(st.splits == 0);
+  CHECK(st.flips > 0);
+  CHECK(st.flips >= rep.flippable_nld);
+}
+
+template <class Mesh>
+void hand_built_strips(const std::string& tag)
+{
+  for(double fold : {0.125, 0.}) {
+    Mesh tm = build_mesh<Mesh>(obtuse_strip(5, 0.25, fold));
+    const Exact_report rep = exact_delaunay_report(tm);
+    CHECK(rep.boundary_nld == 9);
+    CHECK(rep.interior_nld == 0);
+    const auto st = refine_and_check(tm, tag + " obtuse strip, fold " + std::to_string(fold));
+    CHECK(st.boundary_splits > 0);
+    CHECK(st.boundary_splits >= 9); // every boundary NLD edge must be cut at least once
+  }
+}
+
+template <class Mesh>
+void hand_built_components(const std::string& tag)
+{
+  Soup soup = toy_model();
+  soup.append(butterfly(), 10., 0., 0.);
+  soup.append(badly_triangulated_box(8, 0.5), 0., 10., 0.);
+  soup.append(obtuse_strip(5, 0.25, 0.125), 0., 0., 10.);
+  Mesh tm = build_mesh<Mesh>(soup);
+  CHECK(count_components(tm) == 4);
+  CHECK(count_boundary_cycles(tm) == 2);
+  const auto st = refine_and_check(tm, tag + " four components");
+  CHECK(st.splits > 0);
+  CHECK(st.flips > 0);
+  CHECK(st.boundary_splits > 0);
+}
+
+template <class Mesh>
+void hand_built_torus(const std::string& tag)
+{
+  Mesh tm = build_mesh<Mesh>(torus(24, 6, 3., 1.));
+  CHECK(topology(tm).euler() == 0);
+  const Exact_report rep = exact_delaunay_report(tm);
+  CHECK(rep.non_flippable_nld > 0);
+  refine_and_check(tm, tag + " torus 24x6");
+  CHECK(topology(tm).euler() == 0);
+
+  Mesh thin = build_mesh<Mesh>(torus(40, 4, 3., 1.));
+  refine_and_check(thin, tag + " torus 40x4");
+}
+
+template <class Mesh>
+void hand_built_all(const std::string& tag)
+{
+  SECTION("toy model") { hand_built_toy_model<Mesh>(tag); }
+  SECTION("butterfly") { hand_built_butterfly<Mesh>(tag); }
+  SECTION("badly triangulated box") { hand_built_box<Mesh>(tag); }
+  SECTION("obtuse strips") { hand_built_strips<Mesh>(tag); }
+  SECTION("components") { hand_built_components<Mesh>(tag); }
+  SECTION("torus") { hand_built_torus<Mesh>(tag); }
+  SECTION("already Delaunay: nothing to do") {
+    // a regular octahedron: every angle is 60 degrees
+    Mesh tm = build_mesh<Mesh>(bipyramid({{{1., 0.}}, {{0., 1.}}, {{-1., 0.}}, {{0., -1.}}}, {{0., 0., 1.}},
+                                         {{0., 0., -1.}}));
+    REQUIRE(exact_delaunay_report(tm).nld() == 0);
+    const auto st = refine_and_check(tm, tag + " octahedron");
+    CHECK(st.splits == 0);
+    CHECK(st.flips == 0);
+  }
+}
+
+template <class Mesh>
+void real_mesh(const std::string& file, const std::string& tag)
+{
+  Mesh tm = load_mesh<Mesh>(file);
+  refine_and_check(tm, tag + " " + file);
+}
+
+} // namespace dmt
+
+#endif // DELAUNAY_MESH_TEST_REFINE_CHECKS_H

@@ -1,0 +1,37 @@
+// Copyright (c) 2026 The Delaunay_mesh developers.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// refine_to_delaunay_mesh() on Polyhedron_3 with Epeck: exactness of the new vertices and of the
+// area on a list-based mesh type.
+
+#include "refine_checks.h"
+
+#include <CGAL/Polyhedron_3.h>
+#include <CGAL/boost/graph/graph_traits_Polyhedron_3.h>
+#include <CGAL/boost/graph/properties_Polyhedron_3.h>
+
+namespace DM = CGAL::Delaunay_mesh;
+namespace DMP = CGAL::Delaunay_mesh::parameters;
+typedef dmt::Epeck K;
+typedef CGAL::Polyhedron_3<K> Poly;
+static const std::string TAG = "Polyhedron/Epeck";
+
+TEST_CASE("Polyhedron/Epeck elephant", "[refine][real][poly][epeck]") { dmt::real_mesh<Poly>("elephant.off", TAG); }
+TEST_CASE("Polyhedron/Epeck camel", "[refine][real][poly][epeck]") { dmt::real_mesh<Poly>("camel.off", TAG); }
+TEST_CASE("Polyhedron/Epeck elephant-with-holes", "[refine][real][boundary][poly][epeck]")
+{
+  dmt::real_mesh<Poly>("elephant-with-holes.off", TAG);
+}
+TEST_CASE("Polyhedron/Epeck mech-holes-shark", "[refine][real][boundary][poly][epeck]")
+{
+  dmt::real_mesh<Poly>("mech-holes-shark.off", TAG);
+}
+TEST_CASE("Polyhedron/Epeck hand-built cases", "[refine][hand-built][poly][epeck]") { dmt::hand_built_all<Poly>(TAG); }
+TEST_CASE("Polyhedron/Epeck DYER + QUEUE on the toy model and a torus", "[refine][variants][poly][epeck]")
+{
+  for(const auto& soup : {dmt::toy_model(), dmt::torus(24, 6, 3., 1.)}) {
+    Poly tm = dmt::build_mesh<Poly>(soup);
+    dmt::refine_and_check(tm, TAG + " DYER QUEUE",
+                          DMP::split_rule(DM::Split_rule::DYER, DMP::processing_order(DM::Processing_order::QUEUE)));
+  }
+}

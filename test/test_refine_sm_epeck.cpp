@@ -1,0 +1,43 @@
+// Copyright (c) 2026 The Delaunay_mesh developers.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// refine_to_delaunay_mesh() on Surface_mesh with Epeck: new vertices exactly on their input edges,
+// area preserved exactly (per supporting plane), real meshes, hand-built cases, the split cap.
+
+#include "refine_checks.h"
+
+#include <CGAL/Surface_mesh.h>
+
+namespace DM = CGAL::Delaunay_mesh;
+namespace DMP = CGAL::Delaunay_mesh::parameters;
+typedef dmt::Epeck K;
+typedef CGAL::Surface_mesh<K::Point_3> Mesh;
+static const std::string TAG = "SM/Epeck";
+
+TEST_CASE("SM/Epeck elephant", "[refine][real][sm][epeck]") { dmt::real_mesh<Mesh>("elephant.off", TAG); }
+TEST_CASE("SM/Epeck fandisk", "[refine][real][sm][epeck]") { dmt::real_mesh<Mesh>("fandisk.off", TAG); }
+TEST_CASE("SM/Epeck ChineseDragon-10kv", "[refine][real][large][sm][epeck]")
+{
+  dmt::real_mesh<Mesh>("ChineseDragon-10kv.off", TAG);
+}
+TEST_CASE("SM/Epeck elephant-with-holes", "[refine][real][boundary][sm][epeck]")
+{
+  dmt::real_mesh<Mesh>("elephant-with-holes.off", TAG);
+}
+TEST_CASE("SM/Epeck mech-holes-shark", "[refine][real][boundary][sm][epeck]")
+{
+  dmt::real_mesh<Mesh>("mech-holes-shark.off", TAG);
+}
+TEST_CASE("SM/Epeck DYER and QUEUE", "[refine][variants][sm][epeck]")
+{
+  Mesh tm = dmt::load_mesh<Mesh>("elephant-with-holes.off");
+  Mesh copy = tm;
+  dmt::refine_and_check(tm, TAG + " elephant-with-holes DYER", DMP::split_rule(DM::Split_rule::DYER));
+  dmt::refine_and_check(copy, TAG + " elephant-with-holes QUEUE", DMP::processing_order(DM::Processing_order::QUEUE));
+}
+TEST_CASE("SM/Epeck hand-built cases", "[refine][hand-built][sm][epeck]") { dmt::hand_built_all<Mesh>(TAG); }
+TEST_CASE("SM/Epeck split cap", "[refine][split-limit][sm][epeck]")
+{
+  dmt::check_split_limit(dmt::build_mesh<Mesh>(dmt::obtuse_strip(5, 0.25, 0.125)), TAG + " strip");
+  dmt::check_split_limit(dmt::load_mesh<Mesh>("elephant.off"), TAG + " elephant");
+}
