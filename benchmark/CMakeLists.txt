@@ -1,0 +1,36 @@
+# Benchmarks of the package. They are not tests: nothing here is registered with add_test.
+#
+#   cmake --build <build> --target refine_benchmark
+#   <build>/bin/refine_benchmark --out benchmark/RESULTS.md
+#
+# One translation unit (Surface_mesh<Epick>, Surface_mesh<Epeck>, Polyhedron_3<Epick>).
+
+add_executable(refine_benchmark refine_benchmark.cpp)
+target_link_libraries(refine_benchmark PRIVATE CGAL::Delaunay_mesh)
+target_compile_definitions(refine_benchmark PRIVATE
+  DELAUNAY_MESH_DATA_DIR="${DELAUNAY_MESH_DATA_DIR}"
+  DELAUNAY_MESH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  DELAUNAY_MESH_BENCHMARK_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+
+# The package revision named in the report: git at configure time, unless given.
+set(DELAUNAY_MESH_BENCHMARK_REVISION "" CACHE STRING
+    "Package revision written in the benchmark report (default: from git, at configure time)")
+set(_dm_revision "${DELAUNAY_MESH_BENCHMARK_REVISION}")
+if(NOT _dm_revision)
+  set(_dm_revision "unknown")
+  find_package(Git QUIET)
+  if(GIT_FOUND)
+    execute_process(COMMAND ${GIT_EXECUTABLE} -C ${PROJECT_SOURCE_DIR} log -1 --format=%h
+                    OUTPUT_VARIABLE _dm_head OUTPUT_STRIP_TRAILING_WHITESPACE
+                    RESULT_VARIABLE _dm_rc ERROR_QUIET)
+    if(_dm_rc EQUAL 0 AND _dm_head)
+      set(_dm_revision "${_dm_head}")
+      execute_process(COMMAND ${GIT_EXECUTABLE} -C ${PROJECT_SOURCE_DIR} status --porcelain -- include
+                      OUTPUT_VARIABLE _dm_dirty OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+      if(_dm_dirty)
+        string(APPEND _dm_revision " + uncommitted changes in include/")
+      endif()
+    endif()
+  endif()
+endif()
+target_compile_definitions(refine_benchmark PRIVATE DELAUNAY_MESH_BENCHMARK_REVISION="${_dm_revision}")
