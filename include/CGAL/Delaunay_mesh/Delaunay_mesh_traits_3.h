@@ -35,7 +35,7 @@ public:
   /// `CGAL::Sign operator()(p, q, r, s)`: the sign of cot(alpha) + cot(beta) where alpha is the
   /// angle at `r` in (p, q, r) and beta the angle at `s` in (q, p, s); an interior edge pq is
   /// locally Delaunay iff it is not NEGATIVE (cocircular, ZERO, counts as Delaunay).
-  typedef internal::Filtered_if_possible<K, internal::Cotangent_sum_sign_3_impl> Cotangent_sum_sign_3;
+  typedef internal::Cotangent_sum_sign_3<K> Cotangent_sum_sign_3;
   /// `CGAL::Sign operator()(a, b, c, q0, q1, q2)`: the orientation of the triangle (a, b, c) seen
   /// along the normal of the triangle (q0, q1, q2), i.e. the sign of
   /// det(b - a, c - a, (q1 - q0) x (q2 - q0)).

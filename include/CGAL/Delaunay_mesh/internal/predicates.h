@@ -21,6 +21,9 @@
 #include <CGAL/enum.h>
 #include <CGAL/number_utils.h>
 
+#include <cmath>
+#include <type_traits>
+
 namespace CGAL {
 namespace Delaunay_mesh {
 namespace internal {
@@ -109,6 +112,55 @@ struct Orientation_along_normal_3_impl
   }
 };
 
+/// A static floating-point filter for `Cotangent_sum_sign_3` on kernels with `double` coordinates:
+/// the expression is evaluated in double precision together with the same expression on absolute
+/// values, which bounds its rounding error (each quantity below carries a relative error of at most
+/// gamma_k = k u / (1 - k u), u = 2^-53, with k <= 20 here, relative to its absolute-value version;
+/// the bounds used are 50 times larger). When a sign is not certain, or magnitudes leave the safe
+/// range, returns false and the caller falls back to the dynamic filter.
+inline bool static_cotangent_sum_sign(const double* p, const double* q, const double* r, const double* s,
+                                      CGAL::Sign& result)
+{
+  struct Terms { double d, d_abs, n2, n2_abs; };
+  const auto terms = [](const double* a, const double* b, const double* o) {
+    const double ux = a[0] - o[0], uy = a[1] - o[1], uz = a[2] - o[2];
+    const double vx = b[0] - o[0], vy = b[1] - o[1], vz = b[2] - o[2];
+    Terms t;
+    t.d = ux * vx + uy * vy + uz * vz;
+    t.d_abs = std::abs(ux * vx) + std::abs(uy * vy) + std::abs(uz * vz);
+    const double cx = uy * vz - uz * vy, cy = uz * vx - ux * vz, cz = ux * vy - uy * vx;
+    const double ax = std::abs(uy * vz) + std::abs(uz * vy), ay = std::abs(uz * vx) + std::abs(ux * vz),
+                 az = std::abs(ux * vy) + std::abs(uy * vx);
+    t.n2 = cx * cx + cy * cy + cz * cz;
+    t.n2_abs = ax * ax + ay * ay + az * az;
+    return t;
+  };
+  const Terms tr = terms(p, q, r), ts = terms(p, q, s);
+  for(const double m : {tr.d_abs, ts.d_abs, tr.n2_abs, ts.n2_abs})
+    if(!(m > 1e-120 && m < 1e120))
+      return false;
+  const double eps_d = 1e-14, eps_n = 1e-13, eps_c = 1e-12;
+  if(!(tr.n2 > eps_n * tr.n2_abs) || !(ts.n2 > eps_n * ts.n2_abs))
+    return false; // a (nearly) degenerate triangle: let the exact path decide
+  const auto certain_sign = [eps_d](const Terms& t, CGAL::Sign& sg) {
+    if(t.d > eps_d * t.d_abs) { sg = CGAL::POSITIVE; return true; }
+    if(t.d < -eps_d * t.d_abs) { sg = CGAL::NEGATIVE; return true; }
+    return false;
+  };
+  CGAL::Sign sr, ss;
+  if(!certain_sign(tr, sr) || !certain_sign(ts, ss))
+    return false;
+  if(sr == ss) {
+    result = sr;
+    return true;
+  }
+  const double A = tr.d * tr.d * ts.n2, B = ts.d * ts.d * tr.n2;
+  const double bound = eps_c * (tr.d_abs * tr.d_abs * ts.n2_abs + ts.d_abs * ts.d_abs * tr.n2_abs);
+  if(A - B > bound) { result = sr; return true; }
+  if(B - A > bound) { result = ss; return true; }
+  return false;
+}
+
 /// Selects the filtered version of `Pred` for kernels with filtered predicates (Epick, Epeck).
 template <class K, template <class> class Pred, bool filtered = K::Has_filtered_predicates>
 struct Filtered_if_possible : public Pred<K>
@@ -125,6 +177,33 @@ struct Filtered_if_possible<K, Pred, true>
                                    typename K::C2E, typename K::C2F>
       Base;
   using Base::operator();
+};
+
+/// `Cotangent_sum_sign_3`: a static filter first where coordinates are doubles, then the dynamic
+/// filter (interval arithmetic), then exact arithmetic.
+template <class K, bool double_coordinates = std::is_same<typename K::FT, double>::value>
+struct Cotangent_sum_sign_3 : public Filtered_if_possible<K, Cotangent_sum_sign_3_impl>
+{
+  typedef Filtered_if_possible<K, Cotangent_sum_sign_3_impl> Base;
+  using Base::operator();
+};
+
+template <class K>
+struct Cotangent_sum_sign_3<K, true> : public Filtered_if_possible<K, Cotangent_sum_sign_3_impl>
+{
+  typedef Filtered_if_possible<K, Cotangent_sum_sign_3_impl> Base;
+  typedef CGAL::Sign result_type;
+  typedef typename K::Point_3 Point_3;
+
+  result_type operator()(const Point_3& p, const Point_3& q, const Point_3& r, const Point_3& s) const
+  {
+    const double P[3] = {p.x(), p.y(), p.z()}, Q[3] = {q.x(), q.y(), q.z()}, R[3] = {r.x(), r.y(), r.z()},
+                 S[3] = {s.x(), s.y(), s.z()};
+    CGAL::Sign result;
+    if(static_cotangent_sum_sign(P, Q, R, S, result))
+      return result;
+    return Base::operator()(p, q, r, s);
+  }
 };
 
 } // namespace internal

@@ -109,9 +109,16 @@ public:
     stats_.input_edges = num_edges(tm_);
     initialize();
 
-    // Step 2: flip what can be flipped, queue the rest.
-    for(const edge_descriptor e : edges(tm_))
+    // Step 2: flip what can be flipped, queue the rest; count the input's NLD edges by class on
+    // the way (region-based flippability equals exact coplanarity on the input).
+    for(const edge_descriptor e : edges(tm_)) {
+      const std::size_t flippable = flips_.size(), queued = work_.size();
       examine(e);
+      if(flips_.size() > flippable)
+        ++stats_.nld_before.flippable;
+      else if(work_.size() > queued)
+        ++(is_border_edge(halfedge(e, tm_), tm_) ? stats_.nld_before.boundary : stats_.nld_before.non_flippable);
+    }
     flip_until_locally_delaunay();
     // Step 3: the work list.
     std::size_t iterations = 0;
@@ -207,18 +214,6 @@ private:
       region_reference_[r] = {{source(h, tm_), target(h, tm_), target(next(h, tm_), tm_)}};
     }
 
-    // The input's NLD edges by class (region-based flippability equals exact coplanarity here).
-    for(const edge_descriptor e : edges(tm_)) {
-      const halfedge_descriptor h = face_halfedge(e, tm_);
-      if(delaunay_sign(h, tm_, vpm_, traits_) != CGAL::NEGATIVE)
-        continue;
-      if(is_border_edge(h, tm_))
-        ++stats_.nld_before.boundary;
-      else if(is_flippable(h))
-        ++stats_.nld_before.flippable;
-      else
-        ++stats_.nld_before.non_flippable;
-    }
   }
 
   // --- classification and work lists -----------------------------------------------------------
@@ -398,6 +393,19 @@ private:
     const Input_edge& ie = input_edges_[e_in];
     const bool on_boundary = is_border_edge(h, tm_);
     const Point_3 p = traits_.construct_point_on_segment_3_object()(get(vpm_, ie.source), get(vpm_, ie.target), t);
+    // With an inexact kernel a sub-edge can become too short for its rounded split point to give
+    // two proper triangles; stop with a clear error rather than create a zero-area face.
+    const auto collinear = traits_.collinear_3_object();
+    const Point_3& pa = get(vpm_, source(h, tm_));
+    const Point_3& pb = get(vpm_, target(h, tm_));
+    for(const halfedge_descriptor side : {h, opposite(h, tm_)}) {
+      if(is_border(side, tm_))
+        continue;
+      const Point_3& apex = get(vpm_, target(next(side, tm_), tm_));
+      if(collinear(pa, p, apex) || collinear(p, pb, apex))
+        throw std::runtime_error("Delaunay_mesh: a split point would create a zero-area triangle (the "
+                                 "rounding of an inexact kernel reached its limit; use an exact kernel)");
+    }
     const halfedge_descriptor h_as = split_edge_and_triangulate(
         h, p, tm_, vpm_,
         [this](face_descriptor f_new, face_descriptor f_old) { put(region_, f_new, get(region_, f_old)); },
