@@ -354,19 +354,6 @@ private:
   void split(halfedge_descriptor h)
   {
     const std::int32_t e_in = get(edge_data_, edge(h, tm_)).input_edge;
-#ifdef CGAL_DELAUNAY_MESH_DEBUG_SPLITS
-    if(e_in < 0) {
-      const halfedge_descriptor ho = opposite(h, tm_);
-      for(auto v : {source(h, tm_), target(h, tm_), target(next(h, tm_), tm_), target(next(ho, tm_), tm_)}) {
-        auto vd = get(vertex_data_, v);
-        std::cerr.precision(17);
-        std::cerr << get(vpm_, v) << " edge " << vd.input_edge << " t " << vd.t;
-        if(vd.input_edge >= 0) std::cerr << " src " << get(vpm_, input_edges_[vd.input_edge].source) << " tgt " << get(vpm_, input_edges_[vd.input_edge].target);
-        std::cerr << "\n";
-      }
-      std::cerr << "regions " << get(region_, face(h, tm_)) << " " << get(region_, face(ho, tm_)) << " sign " << int(delaunay_sign(h, tm_, vpm_, traits_)) << "\n";
-    }
-#endif
     if(e_in < 0)
       throw std::logic_error("Delaunay_mesh: a non-flippable NLD edge does not lie on an input edge");
 
