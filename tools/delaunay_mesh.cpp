@@ -138,6 +138,11 @@ dm_tool::Read_report read_valid_mesh(const std::string& path, Mesh& mesh)
   return report;
 }
 
+std::string plural(std::size_t n, const std::string& noun)
+{
+  return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
+}
+
 std::string seconds_string(double seconds)
 {
   std::ostringstream os;
@@ -196,8 +201,9 @@ int refine(const Refine_options& o)
     });
 
   std::cout << "refined " << o.input << ": " << report.file_vertices << " V -> " << points.size() << " V, "
-            << s.nld_before.total() << " NLD edges (" << dm_tool::describe(s.nld_before) << "), "
-            << s.splits << " splits (" << s.boundary_splits << " on the boundary), " << s.flips << " flips, "
+            << plural(s.nld_before.total(), "NLD edge") << " (" << dm_tool::describe(s.nld_before) << "), "
+            << plural(s.splits, "split") << " (" << s.boundary_splits << " on the boundary), "
+            << plural(s.flips, "flip") << ", "
             << s.nld_after << " NLD left, " << seconds_string(s.seconds) << " -> " << o.output << "\n";
   if(nld_rounded != 0)
     std::cerr << "delaunay_mesh: warning: rounding the inserted points to doubles for " << o.output

@@ -5,7 +5,12 @@
 # meshes, and that input coordinates survive bit for bit in OFF, PLY and OBJ.
 set -euo pipefail
 
-tool=$1 same=$2 data=$3 work=$4
+if [[ $# -ne 4 ]]; then
+  echo "usage: test_cli.sh DELAUNAY_MESH DM_SAME_VERTICES DATA_DIR WORK_DIR" >&2
+  exit 2
+fi
+tool=$(realpath "$1") same=$(realpath "$2") data=$(realpath "$3") work=$4
+[[ -x $tool && -x $same && -f $data/elephant.off ]] || { echo "missing tool, helper or $data/elephant.off" >&2; exit 2; }
 rm -rf "$work"
 mkdir -p "$work"
 cd "$work"
@@ -99,7 +104,7 @@ for mesh in elephant elephant-with-holes; do
   expect 5 "check $mesh.off (not a Delaunay mesh)" -- "$tool" check "$data/$mesh.off"
   contains out.txt "not a Delaunay mesh"
   expect 0 "refine $mesh.off" -- "$tool" refine "$data/$mesh.off" "$mesh.off" --stats "$mesh.json"
-  contains out.txt "^refined .*$mesh.off: .* V -> .* V, .* splits.* 0 NLD left"
+  contains out.txt "^refined .*$mesh.off: .* V -> .* V, .* split.* 0 NLD left"
   [[ ! -s err.txt ]] || fail "refine $mesh.off wrote to stderr (not a terminal): $(cat err.txt)"
   contains "$mesh.json" '"nld_after": 0'
   contains "$mesh.json" '"splits": '
@@ -165,6 +170,7 @@ expect 0 "refine an STL tetrahedron" -- "$tool" refine tet.stl tet.off
 expect 0 "check it" -- "$tool" check tet.off
 expect 0 "stats of it" -- "$tool" stats tet.off
 contains out.txt "faces:             4"
+contains out.txt "vertices:          4 (0 isolated)"
 
 if [[ $failures -ne 0 ]]; then
   echo "$failures check(s) failed"
