@@ -211,12 +211,13 @@ void check_refinement(const Mesh& tm, const Snapshot<Mesh>& s, const DM::Refinem
   CHECK(st.boundary_splits <= st.splits);
   CHECK(st.candidate_misses <= st.splits);
   CHECK(st.seconds >= 0.);
-  const std::size_t nv = num_vertices(tm);
+  const Topology after = topology(tm);
+  const std::size_t nv = after.vertices;
   REQUIRE(nv >= s.topo.vertices);
   CHECK(nv - s.topo.vertices == st.splits);
   const std::size_t interior_splits = st.splits - st.boundary_splits;
-  CHECK(num_faces(tm) == s.topo.faces + 2 * interior_splits + st.boundary_splits);
-  CHECK(num_edges(tm) == s.topo.edges + 3 * interior_splits + 2 * st.boundary_splits);
+  CHECK(after.faces == s.topo.faces + 2 * interior_splits + st.boundary_splits);
+  CHECK(after.edges == s.topo.edges + 3 * interior_splits + 2 * st.boundary_splits);
   if(s.report.nld() == 0) {
     CHECK(st.splits == 0);
     CHECK(st.flips == 0);
@@ -473,7 +474,7 @@ void check_split_limit(const Mesh& input, const std::string& what)
     }
     INFO("cap " << cap << " of " << n << " needed splits");
     CHECK(thrown);
-    CHECK(num_vertices(tm) <= s.topo.vertices + cap);
+    CHECK(topology(tm).vertices <= s.topo.vertices + cap);
     check_surface_kept(tm, s, what + " after Split_limit_exceeded");
   }
 

@@ -8,6 +8,7 @@
 #include "refine_checks.h"
 
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/copy_face_graph.h>
 
 namespace DM = CGAL::Delaunay_mesh;
 namespace DMP = CGAL::Delaunay_mesh::parameters;
@@ -187,4 +188,88 @@ TEST_CASE("SM/Epick split cap", "[refine][split-limit][sm][epick]")
 {
   dmt::check_split_limit(dmt::load_mesh<Mesh>("elephant.off"), TAG + " elephant");
   dmt::check_split_limit(dmt::build_mesh<Mesh>(dmt::obtuse_strip(5, 0.25, 0.125)), TAG + " strip");
+}
+
+TEST_CASE("SM/Epick power-of-two scaling changes nothing", "[refine][robustness][sm][epick]")
+{
+  for(const char* name : {"elephant-with-holes.off", "fandisk.off"}) {
+    const Mesh input = dmt::load_mesh<Mesh>(name);
+    Mesh ref = input;
+    const auto s0 = dmt::refine_and_check(ref, TAG + " " + name + " x1");
+    for(int e : {-60, 60}) {
+      Mesh tm = input;
+      const double f = std::ldexp(1., e);
+      for(V v : vertices(tm))
+        tm.point(v) = Point(tm.point(v).x() * f, tm.point(v).y() * f, tm.point(v).z() * f);
+      const auto s1 = dmt::refine_and_check(tm, TAG + " " + name + " x 2^" + std::to_string(e));
+      // every test of the method is scale invariant and scaling by 2^e is exact
+      CHECK(s1.splits == s0.splits);
+      CHECK(s1.flips == s0.flips);
+      CHECK(s1.boundary_splits == s0.boundary_splits);
+    }
+  }
+}
+
+TEST_CASE("SM/Epick far from the origin (coordinates with few significant bits left)", "[refine][robustness][sm][epick]")
+{
+  Mesh tm = dmt::load_mesh<Mesh>("fandisk.off");
+  for(V v : vertices(tm))
+    tm.point(v) = Point(tm.point(v).x() + 1e4, tm.point(v).y() + 1e4, tm.point(v).z() + 1e4);
+  dmt::refine_and_check(tm, TAG + " fandisk + 1e4");
+}
+
+TEST_CASE("SM/Epick tilted planar region with random diagonals next to a ridge", "[refine][hand-built][sm][epick]")
+{
+  // plane x + y + z = 0 with integer coordinates: exactly planar in a tilted plane; the split
+  // points (rounded) are not, the flips must still be decided from the input's planarity
+  for(unsigned seed : {1u, 2u, 3u}) {
+    Mesh tm = dmt::build_mesh<Mesh>(dmt::tilted_grid_with_ridge(12, seed));
+    const auto rep = dmt::exact_delaunay_report(tm);
+    CHECK(rep.flippable_nld > 0);
+    CHECK(rep.boundary_nld > 0);
+    const auto st = dmt::refine_and_check(tm, TAG + " tilted grid " + std::to_string(seed));
+    CHECK(st.flips >= rep.flippable_nld);
+  }
+}
+
+TEST_CASE("SM/Epick a Surface_mesh with garbage (removed elements before the input)", "[refine][robustness][sm][epick]")
+{
+  const Mesh input = dmt::load_mesh<Mesh>("elephant-with-holes.off");
+  Mesh tm;
+  const V a = tm.add_vertex(Point(100, 0, 0)), b = tm.add_vertex(Point(101, 0, 0)), c = tm.add_vertex(Point(100, 1, 0));
+  const auto f = tm.add_face(a, b, c);
+  CGAL::copy_face_graph(input, tm);
+  CGAL::Euler::remove_face(halfedge(f, tm), tm); // removes the triangle and its three vertices
+  REQUIRE(tm.has_garbage());
+  REQUIRE(dmt::topology(tm).vertices == dmt::topology(input).vertices);
+  const auto st = dmt::refine_and_check(tm, TAG + " elephant-with-holes with garbage");
+  CHECK(st.input_vertices == dmt::topology(input).vertices);
+}
+
+TEST_CASE("SM/Epick cube-ouvert.off from libcgal-demo with an isolated vertex", "[refine][real][sm][epick]")
+{
+  Mesh tm;
+  REQUIRE(CGAL::IO::read_OFF(dmt::data_file("cube-ouvert.off"), tm));
+  REQUIRE(dmt::count_isolated_vertices(tm) == 1);
+  REQUIRE(dmt::is_valid_ignoring_isolated(tm));
+  dmt::refine_and_check(tm, TAG + " cube-ouvert");
+}
+
+TEST_CASE("SM/Epick quality: one obtuse boundary triangle needs one split", "[quality][!mayfail][sm][epick]")
+{
+  // The triangle (0,0,0), (2,0,0), (1,w,0): splitting the long edge at the apex's foot (1,0,0),
+  // t = 0.5 exactly, leaves four right angles (locally Delaunay). Measured with the driver of
+  // 2026-12: w = 0.5 -> 1 split, 0.25 -> 16, 0.1 -> 86, 0.01 -> 9718, 0.001 -> 997018 (the split
+  // lands just outside the admissible interval [0.5 - w^2/4, 0.5 + w^2/4] and a staircase follows).
+  for(double w : {0.5, 0.25, 0.1, 0.01}) {
+    dmt::Soup s;
+    s.add(0, 0, 0);
+    s.add(2, 0, 0);
+    s.add(1, w, 0);
+    s.tri(0, 1, 2);
+    Mesh tm = dmt::build_mesh<Mesh>(s);
+    const auto st = dmt::refine_and_check(tm, TAG + " obtuse triangle w = " + std::to_string(w));
+    INFO("w = " << w);
+    CHECK(st.splits <= 4);
+  }
 }

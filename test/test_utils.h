@@ -572,6 +572,41 @@ inline Soup obtuse_strip(int n, double w, double fold)
   return s;
 }
 
+/// A grid in the tilted plane x + y + z = 0 (integer coordinates, exactly planar) whose squares get
+/// random diagonals (flippable NLD edges), with a ridge of obtuse triangles out of the plane along
+/// one side (boundary NLD edges).
+inline Soup tilted_grid_with_ridge(int n, unsigned seed)
+{
+  Soup s;
+  unsigned state = seed;
+  auto coin = [&state]() {
+    state = state * 1103515245u + 12345u;
+    return (state >> 16) & 1u;
+  };
+  auto id = [n](int i, int j) { return std::size_t(i * (n + 1) + j); };
+  for(int i = 0; i <= n; ++i)
+    for(int j = 0; j <= n; ++j)
+      s.add(double(i), double(j), double(-i - j));
+  for(int i = 0; i < n; ++i)
+    for(int j = 0; j < n; ++j) {
+      if(coin()) {
+        s.tri(id(i, j), id(i + 1, j), id(i + 1, j + 1));
+        s.tri(id(i, j), id(i + 1, j + 1), id(i, j + 1));
+      } else {
+        s.tri(id(i, j), id(i + 1, j), id(i, j + 1));
+        s.tri(id(i + 1, j), id(i + 1, j + 1), id(i, j + 1));
+      }
+    }
+  const std::size_t base = s.points.size();
+  for(int j = 0; j <= n; ++j)
+    s.add(n + 0.5, j + 0.5, -(n + 0.5) - (j + 0.5) + 0.3);
+  for(int j = 0; j < n; ++j) {
+    s.tri(id(n, j), base + j, id(n, j + 1));
+    s.tri(id(n, j + 1), base + j, base + j + 1);
+  }
+  return s;
+}
+
 /// A torus (genus 1) from an n x m grid of quads, each cut by a diagonal. Radii R, r. Coordinates
 /// rounded to multiples of 2^-20 (exact doubles, reproducible).
 inline Soup torus(int n, int m, double R, double r)
@@ -733,9 +768,10 @@ template <class Mesh>
 Topology topology(const Mesh& tm)
 {
   Topology t;
-  t.vertices = num_vertices(tm);
-  t.edges = num_edges(tm);
-  t.faces = num_faces(tm);
+  // iterate rather than num_vertices() & co: a Surface_mesh with garbage counts removed elements
+  t.vertices = std::size_t(std::distance(vertices(tm).begin(), vertices(tm).end()));
+  t.edges = std::size_t(std::distance(edges(tm).begin(), edges(tm).end()));
+  t.faces = std::size_t(std::distance(faces(tm).begin(), faces(tm).end()));
   t.boundary_cycles = count_boundary_cycles(tm);
   t.components = count_components(tm);
   t.isolated = count_isolated_vertices(tm);

@@ -174,7 +174,7 @@ TEST_CASE("valid inputs are accepted", "[validation][sm][epick]")
   CHECK_NOTHROW(DM::validate_input_mesh(tm, DMP::vertex_point_map(get(CGAL::vertex_point, tm))));
 }
 
-TEST_CASE("isolated vertices are allowed (documented: 'Isolated vertices are allowed')", "[validation][sm][epick]")
+TEST_CASE("isolated vertices are allowed as documented", "[validation][sm][epick]")
 {
   // CGAL 5.5's is_valid_polygon_mesh() rejects a vertex without halfedge, so the validation must
   // not rely on it alone for such vertices.
