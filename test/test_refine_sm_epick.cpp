@@ -255,13 +255,14 @@ TEST_CASE("SM/Epick cube-ouvert.off from libcgal-demo with an isolated vertex", 
   dmt::refine_and_check(tm, TAG + " cube-ouvert");
 }
 
-TEST_CASE("SM/Epick quality: one obtuse boundary triangle needs one split", "[quality][!mayfail][sm][epick]")
+TEST_CASE("SM/Epick quality: one obtuse boundary triangle needs few splits", "[quality][sm][epick]")
 {
   // The triangle (0,0,0), (2,0,0), (1,w,0): splitting the long edge at the apex's foot (1,0,0),
-  // t = 0.5 exactly, leaves four right angles (locally Delaunay). Measured with the driver of
-  // 2026-12: w = 0.5 -> 1 split, 0.25 -> 16, 0.1 -> 86, 0.01 -> 9718, 0.001 -> 997018 (the split
-  // lands just outside the admissible interval [0.5 - w^2/4, 0.5 + w^2/4] and a staircase follows).
-  for(double w : {0.5, 0.25, 0.1, 0.01}) {
+  // t = 0.5 exactly, leaves four right angles (locally Delaunay). The first driver took
+  // w = 0.5 -> 1 split, 0.25 -> 16, 0.1 -> 86, 0.01 -> 9718, 0.001 -> 997018 (the nearest candidate
+  // landed outside the admissible interval [0.5 - w^2/4, 0.5 + w^2/4] and a staircase followed);
+  // the split rule now falls back to its exact target: 1 or 2 splits.
+  for(double w : {0.5, 0.25, 0.1, 0.01, 0.001}) {
     dmt::Soup s;
     s.add(0, 0, 0);
     s.add(2, 0, 0);

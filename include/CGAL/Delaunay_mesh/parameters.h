@@ -21,7 +21,10 @@ enum class Split_rule
 {
   /// Liu et al. 2015, Algorithm 2: unfold the butterfly of the edge, intersect the interval
   /// \f$ I_0 \f$ (both halves Delaunay) with as many of \f$ I_1 \dots I_4 \f$ (neighbour edges stay
-  /// Delaunay) as possible, and take the candidate sample nearest the middle of that interval.
+  /// Delaunay) as possible, giving \f$ I_s \f$, and split at the candidate sample of the input edge
+  /// nearest to a target inside \f$ I_s \f$: a distance that makes an isosceles triangle at a
+  /// vertex if one fits, else the point of \f$ I_s \f$ nearest the middle of \f$ I_0 \f$. When no
+  /// candidate lies in \f$ I_s \f$, the target itself is used.
   GEOMETRY_AWARE,
   /// Dyer, Zhang, Möller 2007: split at distance \f$ 2^k \f$ (the power of two nearest half the
   /// edge length) from an endpoint that is an input vertex; at the midpoint if neither is.

@@ -67,7 +67,14 @@ void validate_input_mesh(const TriangleMesh& tm, const NamedParameters& np = par
 /// input edge and its point is constructed from that edge's two input points and a parameter
 /// (`Split_vertex_origin`); with an exact kernel it lies exactly on the edge. Flippability is read
 /// from the input: two triangles are coplanar when they lie in the same input face or in input faces
-/// that are exactly coplanar, never from a tolerance on constructed points.
+/// that are exactly coplanar, never from a tolerance on constructed points. With an inexact kernel
+/// the new points are rounded: the output is then Delaunay, exactly, on the rounded coordinates it
+/// stores, and lies within rounding of the input surface.
+///
+/// The loop ends when no NLD edge is left; each split is drawn from the paper's finite candidate
+/// pools whenever one of them fits the chosen interval. Where none fits, the split rule falls back
+/// to an exact target point, so termination is observed (every triangle mesh of libcgal-demo), not
+/// proven: `parameters::maximum_number_of_splits()` bounds the work when that matters.
 ///
 /// \tparam TriangleMesh a model of `MutableFaceGraph`
 /// \tparam NamedParameters a sequence of named parameters

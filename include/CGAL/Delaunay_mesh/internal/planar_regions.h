@@ -14,6 +14,7 @@
 
 #include <boost/graph/graph_traits.hpp>
 
+#include <algorithm>
 #include <cstdint>
 #include <numeric>
 #include <vector>
@@ -28,7 +29,7 @@ template <class TriangleMesh, class VertexPointMap, class Traits, class FaceIdMa
 std::size_t compute_planar_regions(const TriangleMesh& tm, const VertexPointMap& vpm, const Traits& traits,
                                    const FaceIdMap& face_id, RegionMap& region)
 {
-  std::vector<std::int32_t> parent(num_faces(tm));
+  std::vector<std::int32_t> parent(faces(tm).size());
   std::iota(parent.begin(), parent.end(), 0);
   auto find = [&parent](std::int32_t i) {
     while(parent[i] != i) {

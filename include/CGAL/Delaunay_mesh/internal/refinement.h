@@ -105,8 +105,8 @@ public:
     timer.start();
     check_input_mesh(tm_, vpm_, traits_); // throws before anything is modified
 
-    stats_.input_vertices = num_vertices(tm_);
-    stats_.input_edges = num_edges(tm_);
+    stats_.input_vertices = std::size_t(vertices(tm_).size()); // not num_vertices(): it counts removed elements of a Surface_mesh
+    stats_.input_edges = std::size_t(edges(tm_).size());
     initialize();
 
     // Step 2: flip what can be flipped, queue the rest; count the input's NLD edges by class on

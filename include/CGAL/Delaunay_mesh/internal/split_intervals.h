@@ -34,6 +34,7 @@ namespace internal {
 struct Split_interval
 {
   double lo = 0., hi = 0.;  // the chosen interval I_s, in distance from a
+  double lo0 = 0., hi0 = 0.; // I_0
   int wings_kept = 0;       // how many counted wings stay locally Delaunay inside it
   int wings_counted = 0;    // how many wings were counted
   bool feasible = true;     // false if I_0 came out empty in floating point
@@ -74,6 +75,8 @@ inline Split_interval best_split_interval(const Butterfly& w)
   hi0 = (std::min)(hi0, L);
 
   Split_interval best;
+  best.lo0 = lo0;
+  best.hi0 = hi0;
   if(!(lo0 < hi0)) {
     best.lo = best.hi = (std::min)(L, (std::max)(0., 0.5 * (lo0 + hi0)));
     best.feasible = false;

@@ -23,6 +23,49 @@ namespace CGAL {
 namespace Delaunay_mesh {
 namespace internal {
 
+/// The checks of `CGAL::is_valid_polygon_mesh()`, except that isolated vertices (without halfedge)
+/// are allowed. Returns null if the structure is valid, what is wrong otherwise. Every walk is
+/// bounded, so a corrupt structure cannot make it loop.
+template <class TriangleMesh>
+const char* halfedge_structure_problem(const TriangleMesh& tm)
+{
+  typedef boost::graph_traits<TriangleMesh> GT;
+  const std::size_t n_h = num_halfedges(tm);
+  for(typename GT::halfedge_descriptor h : halfedges(tm)) {
+    const typename GT::halfedge_descriptor o = opposite(h, tm), n = next(h, tm);
+    if(o == GT::null_halfedge() || n == GT::null_halfedge() || o == h || opposite(o, tm) != h)
+      return "broken opposite or next pointer";
+    if(prev(n, tm) != h || next(prev(h, tm), tm) != h)
+      return "next and prev disagree";
+    if(face(n, tm) != face(h, tm))
+      return "a face cycle changes face";
+    if(face(h, tm) == face(o, tm))
+      return "both sides of an edge are the same face (or both are holes)";
+    if(target(o, tm) != source(h, tm) || target(h, tm) == target(n, tm))
+      return "inconsistent halfedge end vertices";
+  }
+  for(typename GT::face_descriptor f : faces(tm)) {
+    const typename GT::halfedge_descriptor h = halfedge(f, tm);
+    if(h == GT::null_halfedge() || face(h, tm) != f)
+      return "a face does not point to one of its halfedges";
+  }
+  for(typename GT::vertex_descriptor v : vertices(tm)) {
+    const typename GT::halfedge_descriptor h0 = halfedge(v, tm);
+    if(h0 == GT::null_halfedge())
+      continue; // isolated vertex
+    if(target(h0, tm) != v)
+      return "a vertex does not point to a halfedge ending at it";
+    std::size_t n = 0;
+    typename GT::halfedge_descriptor h = h0;
+    do {
+      if(target(h, tm) != v || ++n > n_h)
+        return "the halfedges around a vertex do not form a cycle";
+      h = opposite(next(h, tm), tm);
+    } while(h != h0);
+  }
+  return nullptr;
+}
+
 template <class TriangleMesh, class VertexPointMap, class Traits>
 void check_input_mesh(const TriangleMesh& tm, const VertexPointMap& vpm, const Traits& traits)
 {
@@ -31,9 +74,8 @@ void check_input_mesh(const TriangleMesh& tm, const VertexPointMap& vpm, const T
   if(faces(tm).empty())
     throw Invalid_input(Input_problem::EMPTY_MESH, Invalid_input::no_element);
 
-  if(!CGAL::is_valid_polygon_mesh(tm))
-    throw Invalid_input(Input_problem::INVALID_HALFEDGE_GRAPH, Invalid_input::no_element,
-                        "CGAL::is_valid_polygon_mesh() failed");
+  if(const char* problem = halfedge_structure_problem(tm))
+    throw Invalid_input(Input_problem::INVALID_HALFEDGE_GRAPH, Invalid_input::no_element, problem);
 
   std::size_t i = 0;
   for(typename GT::face_descriptor f : faces(tm)) {
