@@ -23,6 +23,7 @@
 #include <map>
 #include <sstream>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace {
@@ -43,6 +44,7 @@ const char* const help_text =
     "Options of refine:\n"
     "  --kernel epick|epeck   epick (default): split points constructed in double;\n"
     "                         epeck: constructed exactly, rounded to doubles on output\n"
+    "                         (and refined again where the rounding broke an edge)\n"
     "  --rule geometry|dyer   split rule: Liu et al. 2015 (default) or Dyer et al. 2007\n"
     "  --order stack|queue    order of the work list of edges to split (default: stack)\n"
     "  --max-splits N         stop with exit code 3 once N splits are not enough\n"
@@ -176,6 +178,31 @@ int refine(const Refine_options& o)
     throw Tool_error(dm_tool::EXIT_PROCESSING, o.input + ": " + e.what());
   }
   visitor.line->finish();
+  if constexpr(std::is_same<K, CGAL::Exact_predicates_exact_constructions_kernel>::value) {
+    // Exact split points are rounded to doubles on output, which can break the Delaunay property
+    // of a few edges; refine the rounded mesh again (its points are now exact doubles) until the
+    // coordinates that get written pass the exact check.
+    for(int round = 0; round < 16; ++round) {
+      for(const auto v : vertices(mesh)) {
+        const auto& p = mesh.point(v);
+        mesh.point(v) = typename K::Point_3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+      }
+      if(DM::is_delaunay_mesh(mesh))
+        break;
+      DM::Refinement_statistics again;
+      try {
+        again = DM::refine_to_delaunay_mesh(mesh, DMP::maximum_number_of_splits(o.max_splits - (std::min)(o.max_splits, s.splits)));
+      } catch(const std::exception& e) {
+        throw Tool_error(dm_tool::EXIT_PROCESSING, o.input + ": after rounding: " + e.what());
+      }
+      s.splits += again.splits;
+      s.boundary_splits += again.boundary_splits;
+      s.flips += again.flips;
+      s.candidate_misses += again.candidate_misses;
+      s.seconds += again.seconds;
+      s.nld_after = again.nld_after;
+    }
+  }
   if(s.nld_after != 0)
     throw Tool_error(dm_tool::EXIT_PROCESSING, o.input + ": the refinement left " + std::to_string(s.nld_after) +
                                                    " edges that are not locally Delaunay");
@@ -206,8 +233,8 @@ int refine(const Refine_options& o)
             << plural(s.flips, "flip") << ", "
             << s.nld_after << " NLD left, " << seconds_string(s.seconds) << " -> " << o.output << "\n";
   if(nld_rounded != 0)
-    std::cerr << "delaunay_mesh: warning: rounding the inserted points to doubles for " << o.output
-              << " makes " << nld_rounded << " edge(s) not locally Delaunay (use --kernel epick to avoid this)\n";
+    throw Tool_error(dm_tool::EXIT_PROCESSING, o.output + ": rounding the inserted points to doubles left " +
+                                                   std::to_string(nld_rounded) + " edge(s) not locally Delaunay");
   return dm_tool::EXIT_OK;
 }
 

@@ -164,8 +164,10 @@ private:
 
   void initialize()
   {
-    // Input edges, their lengths and l_min; angles and theta_min.
+    // Input edges, their lengths and l_min; theta_min, the smallest angle of the input.
     double l_min = (std::numeric_limits<double>::max)();
+    std::vector<double> lengths;
+    lengths.reserve(num_edges(tm_));
     input_edges_.reserve(num_edges(tm_));
     for(const edge_descriptor e : edges(tm_)) {
       const halfedge_descriptor h = halfedge(e, tm_);
@@ -176,29 +178,33 @@ private:
       d.input_edge = std::int32_t(input_edges_.size());
       put(edge_data_, e, d);
       input_edges_.push_back(ie);
-      l_min = (std::min)(l_min, std::sqrt(squared_distance_3d(xyz(ie.source), xyz(ie.target))));
+      lengths.push_back(std::sqrt(squared_distance_3d(xyz(ie.source), xyz(ie.target))));
+      l_min = (std::min)(l_min, lengths.back());
     }
-    double theta_min = CGAL_PI;
+    // A triangle's smallest angle (at most pi/3) faces its shortest side; its sine is
+    // |u x v| / (|u| |v|) for the two longer sides u, v, so no trigonometry is needed per face.
+    double sin_theta_min = 1.;
     std::int32_t face_index = 0;
     for(const face_descriptor f : faces(tm_)) {
       put(region_, f, face_index++);
       const halfedge_descriptor h = halfedge(f, tm_);
       const std::array<double, 3> p[3] = {xyz(source(h, tm_)), xyz(target(h, tm_)),
                                           xyz(target(next(h, tm_), tm_))};
-      for(int i = 0; i < 3; ++i) {
-        const auto& o = p[i];
-        const auto& u = p[(i + 1) % 3];
-        const auto& v = p[(i + 2) % 3];
-        const double ux = u[0] - o[0], uy = u[1] - o[1], uz = u[2] - o[2];
-        const double vx = v[0] - o[0], vy = v[1] - o[1], vz = v[2] - o[2];
-        const double cx = uy * vz - uz * vy, cy = uz * vx - ux * vz, cz = ux * vy - uy * vx;
-        theta_min = (std::min)(theta_min, std::atan2(std::sqrt(cx * cx + cy * cy + cz * cz),
-                                                     ux * vx + uy * vy + uz * vz));
-      }
+      const double l2[3] = {squared_distance_3d(p[1], p[2]), squared_distance_3d(p[2], p[0]),
+                            squared_distance_3d(p[0], p[1])}; // side i faces p[i]
+      const int i = int(std::min_element(l2, l2 + 3) - l2);
+      const auto& o = p[i];
+      const auto& u = p[(i + 1) % 3];
+      const auto& v = p[(i + 2) % 3];
+      const double ux = u[0] - o[0], uy = u[1] - o[1], uz = u[2] - o[2];
+      const double vx = v[0] - o[0], vy = v[1] - o[1], vz = v[2] - o[2];
+      const double cx = uy * vz - uz * vy, cy = uz * vx - ux * vz, cz = ux * vy - uy * vx;
+      sin_theta_min = (std::min)(sin_theta_min, std::sqrt((cx * cx + cy * cy + cz * cz) /
+                                                          (l2[(i + 1) % 3] * l2[(i + 2) % 3])));
     }
-    candidates_ = Candidate_samples(l_min, theta_min);
-    for(Input_edge& ie : input_edges_)
-      ie.pool = candidates_.pool(std::sqrt(squared_distance_3d(xyz(ie.source), xyz(ie.target))));
+    candidates_ = Candidate_samples(l_min, std::asin(sin_theta_min));
+    for(std::size_t k = 0; k < input_edges_.size(); ++k)
+      input_edges_[k].pool = candidates_.pool(lengths[k]);
 
     // Planar regions (face ids are in region_ right now).
     const std::size_t n_regions = compute_planar_regions(tm_, vpm_, traits_, region_, region_);
