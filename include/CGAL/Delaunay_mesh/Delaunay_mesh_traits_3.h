@@ -40,6 +40,9 @@ public:
   /// along the normal of the triangle (q0, q1, q2), i.e. the sign of
   /// det(b - a, c - a, (q1 - q0) x (q2 - q0)).
   typedef internal::Filtered_if_possible<K, internal::Orientation_along_normal_3_impl> Orientation_along_normal_3;
+  /// `CGAL::Sign operator()(v, w, x, y)`: the sign of ((x - v) x (y - v)) . ((x - w) x (y - w)),
+  /// POSITIVE iff moving the corner v of the triangle (v, x, y) to w keeps it oriented the same way.
+  typedef internal::Filtered_if_possible<K, internal::Normal_agreement_3_impl> Normal_agreement_3;
   typedef typename K::Coplanar_3 Coplanar_3;
   typedef typename K::Coplanar_orientation_3 Coplanar_orientation_3;
   typedef typename K::Collinear_3 Collinear_3;
@@ -63,6 +66,7 @@ public:
   Cotangent_sign_3 cotangent_sign_3_object() const { return Cotangent_sign_3(); }
   Cotangent_sum_sign_3 cotangent_sum_sign_3_object() const { return Cotangent_sum_sign_3(); }
   Orientation_along_normal_3 orientation_along_normal_3_object() const { return Orientation_along_normal_3(); }
+  Normal_agreement_3 normal_agreement_3_object() const { return Normal_agreement_3(); }
   Coplanar_3 coplanar_3_object() const { return kernel_.coplanar_3_object(); }
   Coplanar_orientation_3 coplanar_orientation_3_object() const { return kernel_.coplanar_orientation_3_object(); }
   Collinear_3 collinear_3_object() const { return kernel_.collinear_3_object(); }

@@ -59,6 +59,8 @@ enum split_rule_t { split_rule };
 enum processing_order_t { processing_order };
 enum vertex_origin_map_t { vertex_origin_map };
 enum maximum_number_of_splits_t { maximum_number_of_splits };
+enum target_number_of_vertices_t { target_number_of_vertices };
+enum maximum_error_t { maximum_error };
 } // namespace internal_np
 
 /// Named parameters of the package. Each function starts a chain, or extends the pack given as its
@@ -105,6 +107,14 @@ CGAL_DELAUNAY_MESH_NAMED_PARAMETER(vertex_origin_map)
 /// `maximum_number_of_splits(std::size_t n [, np])`: a cap on the number of splits; exceeding it
 /// throws `Split_limit_exceeded` (default: no cap).
 CGAL_DELAUNAY_MESH_NAMED_PARAMETER(maximum_number_of_splits)
+
+/// \ingroup PkgDelaunayMeshRef
+/// `target_number_of_vertices(std::size_t n [, np])`: `simplify_delaunay_mesh()` stops at `n` vertices.
+CGAL_DELAUNAY_MESH_NAMED_PARAMETER(target_number_of_vertices)
+/// \ingroup PkgDelaunayMeshRef
+/// `maximum_error(double e [, np])`: `simplify_delaunay_mesh()` stops before a removal whose quadric
+/// error exceeds `e`.
+CGAL_DELAUNAY_MESH_NAMED_PARAMETER(maximum_error)
 
 #undef CGAL_DELAUNAY_MESH_NAMED_PARAMETER
 

@@ -112,6 +112,28 @@ struct Orientation_along_normal_3_impl
   }
 };
 
+/// Sign of the dot product of the normals (x - v) x (y - v) and (x - w) x (y - w): whether moving
+/// the corner v of the triangle (v, x, y) to w keeps its orientation (POSITIVE), degenerates it or
+/// folds it over.
+template <class K>
+struct Normal_agreement_3_impl
+{
+  typedef CGAL::Sign result_type;
+  typedef typename K::Point_3 Point_3;
+  typedef typename K::FT FT;
+
+  result_type operator()(const Point_3& v, const Point_3& w, const Point_3& x, const Point_3& y) const
+  {
+    const FT ax = x.x() - v.x(), ay = x.y() - v.y(), az = x.z() - v.z();
+    const FT bx = y.x() - v.x(), by = y.y() - v.y(), bz = y.z() - v.z();
+    const FT cx = x.x() - w.x(), cy = x.y() - w.y(), cz = x.z() - w.z();
+    const FT dx = y.x() - w.x(), dy = y.y() - w.y(), dz = y.z() - w.z();
+    const FT n1x = ay * bz - az * by, n1y = az * bx - ax * bz, n1z = ax * by - ay * bx;
+    const FT n2x = cy * dz - cz * dy, n2y = cz * dx - cx * dz, n2z = cx * dy - cy * dx;
+    return CGAL::sign(n1x * n2x + n1y * n2y + n1z * n2z);
+  }
+};
+
 /// A static floating-point filter for `Cotangent_sum_sign_3` on kernels with `double` coordinates:
 /// the expression is evaluated in double precision together with the same expression on absolute
 /// values, which bounds its rounding error (each quantity below carries a relative error of at most

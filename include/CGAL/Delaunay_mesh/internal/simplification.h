@@ -1,0 +1,249 @@
+// Copyright (c) 2026 The Delaunay_mesh developers.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// The driver of Liu, Xu, Fan, He 2015, Algorithm 3 (Delaunay mesh simplification), with type-I
+// removals (Definition 5):
+//
+//   1  each vertex v gets (e_v, Q_v, eps_v): Q_v its Garland-Heckbert quadric, e_v the collapse
+//      v -> v' of least error eps_v = v'^T (Q_v + Q_v') v' among those that keep the mesh Delaunay
+//   2  a priority queue of the vertices keyed on eps_v
+//   3  while |V| > N_v: take the top vertex, re-check its collapse (exactly), contract e_v,
+//      Q_v' += Q_v, and update v' and its 1-ring
+//
+// Type-II removals (Definition 6: collapse, then flips inside the hole) are not implemented yet.
+// Every collapse is verified by exact predicates just before it is made, so each intermediate mesh
+// is a Delaunay mesh.
+
+#ifndef CGAL_DELAUNAY_MESH_INTERNAL_SIMPLIFICATION_H
+#define CGAL_DELAUNAY_MESH_INTERNAL_SIMPLIFICATION_H
+
+#include <CGAL/Delaunay_mesh/exceptions.h>
+#include <CGAL/Delaunay_mesh/internal/local_delaunay.h>
+#include <CGAL/Delaunay_mesh/internal/quadrics.h>
+#include <CGAL/Delaunay_mesh/internal/removability.h>
+#include <CGAL/Delaunay_mesh/internal/validation.h>
+
+#include <CGAL/Modifiable_priority_queue.h>
+#include <CGAL/Real_timer.h>
+#include <CGAL/boost/graph/Euler_operations.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/properties.h>
+
+#include <boost/graph/graph_traits.hpp>
+
+#include <array>
+#include <cstddef>
+#include <limits>
+#include <vector>
+
+namespace CGAL {
+namespace Delaunay_mesh {
+
+/// \ingroup PkgDelaunayMeshRef
+/// Why `simplify_delaunay_mesh()` stopped.
+enum class Simplification_stop
+{
+  TARGET_REACHED,        ///< the mesh has the requested number of vertices
+  ERROR_BOUND,           ///< the next removal would exceed the error bound
+  NO_REMOVABLE_VERTEX    ///< no vertex can be removed while keeping the mesh Delaunay
+};
+
+/// \ingroup PkgDelaunayMeshRef
+/// What `simplify_delaunay_mesh()` did.
+struct Simplification_statistics
+{
+  std::size_t input_vertices = 0;   ///< vertices of the input (isolated ones excluded)
+  std::size_t output_vertices = 0;  ///< vertices left (isolated ones excluded)
+  std::size_t type_I_removals = 0;  ///< removals by a collapse alone (Definition 5)
+  std::size_t type_II_removals = 0; ///< removals by a collapse and flips (Definition 6; not implemented yet: 0)
+  double final_error = 0.;          ///< the quadric error of the last removal
+  Simplification_stop stop = Simplification_stop::TARGET_REACHED;
+  double seconds = 0.;
+};
+
+namespace internal {
+
+template <class TriangleMesh, class VertexPointMap, class Traits, class VertexConstrainedMap, class EdgeConstrainedMap>
+class Delaunay_simplification
+{
+  typedef boost::graph_traits<TriangleMesh> GT;
+  typedef typename GT::vertex_descriptor vertex_descriptor;
+  typedef typename GT::halfedge_descriptor halfedge_descriptor;
+  typedef typename GT::edge_descriptor edge_descriptor;
+  typedef typename GT::face_descriptor face_descriptor;
+
+  struct Vertex_record // the quadruple (e_v, Q_v, eps_v) of the paper, plus bookkeeping
+  {
+    Quadric Q;
+    halfedge_descriptor e;     // e_v, from v to v'
+    double eps = std::numeric_limits<double>::infinity();
+    bool fixed = false;        // constrained by the user
+  };
+  typedef typename boost::property_map<TriangleMesh, CGAL::dynamic_vertex_property_t<std::size_t> >::type Id_map;
+
+  struct Compare_error
+  {
+    const Delaunay_simplification* s;
+    bool operator()(vertex_descriptor a, vertex_descriptor b) const { return s->record(a).eps < s->record(b).eps; }
+  };
+  struct Vertex_id
+  {
+    typedef boost::readable_property_map_tag category;
+    typedef std::size_t value_type;
+    typedef std::size_t reference;
+    typedef vertex_descriptor key_type;
+    const Delaunay_simplification* s;
+    friend std::size_t get(const Vertex_id& m, vertex_descriptor v) { return m.s->vertex_id(v); }
+  };
+  typedef CGAL::Modifiable_priority_queue<vertex_descriptor, Compare_error, Vertex_id> Queue;
+
+public:
+  std::size_t vertex_id(vertex_descriptor v) const { return get(id_, v); }
+
+  Delaunay_simplification(TriangleMesh& tm, VertexPointMap vpm, const Traits& traits, VertexConstrainedMap vcm,
+                          EdgeConstrainedMap ecm)
+    : tm_(tm), vpm_(vpm), traits_(traits), vcm_(vcm), ecm_(ecm), id_(get(CGAL::dynamic_vertex_property_t<std::size_t>(), tm))
+  {}
+
+  Simplification_statistics run(std::size_t target_vertices, double maximum_error)
+  {
+    CGAL::Real_timer timer;
+    timer.start();
+    Simplification_statistics stats;
+
+    std::size_t n = 0;
+    for(const vertex_descriptor v : vertices(tm_)) {
+      put(id_, v, n++);
+      if(halfedge(v, tm_) != GT::null_halfedge())
+        ++stats.input_vertices;
+    }
+    records_.assign(n, Vertex_record());
+    for(const vertex_descriptor v : vertices(tm_))
+      record(v).fixed = get(vcm_, v);
+    for(const face_descriptor f : faces(tm_)) {
+      const halfedge_descriptor h = halfedge(f, tm_);
+      const vertex_descriptor a = source(h, tm_), b = target(h, tm_), c = target(next(h, tm_), tm_);
+      const Quadric Q = Quadric::of_triangle(xyz(a), xyz(b), xyz(c));
+      for(const vertex_descriptor v : {a, b, c})
+        record(v).Q += Q;
+    }
+
+    Queue queue(n, Compare_error{this}, Vertex_id{this});
+    for(const vertex_descriptor v : vertices(tm_)) {
+      if(halfedge(v, tm_) == GT::null_halfedge())
+        continue;
+      evaluate(v);
+      if(record(v).eps < std::numeric_limits<double>::infinity())
+        queue.push(v);
+    }
+
+    std::size_t live = stats.input_vertices;
+    stats.stop = Simplification_stop::TARGET_REACHED;
+    while(live > target_vertices) {
+      if(queue.empty()) {
+        stats.stop = Simplification_stop::NO_REMOVABLE_VERTEX;
+        break;
+      }
+      const vertex_descriptor v = queue.top();
+      Vertex_record& r = record(v);
+      if(r.eps > maximum_error) {
+        stats.stop = Simplification_stop::ERROR_BOUND;
+        break;
+      }
+      queue.pop();
+      // e_v was valid when it was computed; neighbours may have changed since: check it again.
+      const halfedge_descriptor g = r.e;
+      if(!is_type_I_collapse(g, tm_, vpm_, traits_, is_fixed(), is_feature())) {
+        evaluate(v);
+        if(record(v).eps < std::numeric_limits<double>::infinity())
+          queue.push(v);
+        continue;
+      }
+      const vertex_descriptor w = target(g, tm_);
+      const auto pw = get(vpm_, w);
+      const Quadric Q = r.Q + record(w).Q;
+      const bool w_fixed = record(w).fixed;
+      stats.final_error = r.eps;
+      if(queue.contains(w))
+        queue.erase(w);
+      // Euler::collapse_edge keeps the target of halfedge(e), which may be v: then v takes w's
+      // point and w's record, so the survivor is w in all but its descriptor.
+      const vertex_descriptor kept = CGAL::Euler::collapse_edge(edge(g, tm_), tm_);
+      put(vpm_, kept, pw);
+      record(kept).Q = Q;
+      record(kept).fixed = w_fixed;
+      --live;
+      ++stats.type_I_removals;
+
+      // Update v' and its 1-ring.
+      std::vector<vertex_descriptor> ring{kept};
+      for(const vertex_descriptor u : CGAL::vertices_around_target(kept, tm_))
+        ring.push_back(u);
+      for(const vertex_descriptor u : ring) {
+        evaluate(u);
+        const bool finite = record(u).eps < std::numeric_limits<double>::infinity();
+        if(queue.contains(u)) {
+          if(finite)
+            queue.update(u);
+          else
+            queue.erase(u);
+        } else if(finite) {
+          queue.push(u);
+        }
+      }
+    }
+    stats.output_vertices = live;
+    stats.seconds = timer.time();
+    return stats;
+  }
+
+private:
+  Vertex_record& record(vertex_descriptor v) { return records_[get(id_, v)]; }
+  const Vertex_record& record(vertex_descriptor v) const { return records_[get(id_, v)]; }
+
+  std::array<double, 3> xyz(vertex_descriptor v) const
+  {
+    const auto& p = get(vpm_, v);
+    return {{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}};
+  }
+
+  auto is_fixed() const
+  {
+    return [this](vertex_descriptor v) { return record(v).fixed; };
+  }
+  auto is_feature() const
+  {
+    return [this](edge_descriptor e) { return bool(get(ecm_, e)); };
+  }
+
+  /// e_v and eps_v: the admissible collapse of v of least quadric error, or none.
+  void evaluate(vertex_descriptor v)
+  {
+    Vertex_record& r = record(v);
+    r.eps = std::numeric_limits<double>::infinity();
+    if(r.fixed)
+      return;
+    for(const halfedge_descriptor g : CGAL::halfedges_around_source(v, tm_)) {
+      const vertex_descriptor w = target(g, tm_);
+      const double eps = (r.Q + record(w).Q).error(xyz(w));
+      if(eps < r.eps && is_type_I_collapse(g, tm_, vpm_, traits_, is_fixed(), is_feature())) {
+        r.eps = eps;
+        r.e = g;
+      }
+    }
+  }
+
+  TriangleMesh& tm_;
+  VertexPointMap vpm_;
+  Traits traits_;
+  VertexConstrainedMap vcm_;
+  EdgeConstrainedMap ecm_;
+  Id_map id_;
+  std::vector<Vertex_record> records_;
+};
+
+} // namespace internal
+} // namespace Delaunay_mesh
+} // namespace CGAL
+
+#endif // CGAL_DELAUNAY_MESH_INTERNAL_SIMPLIFICATION_H

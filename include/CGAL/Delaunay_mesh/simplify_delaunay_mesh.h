@@ -1,0 +1,128 @@
+// Copyright (c) 2026 The Delaunay_mesh developers.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// Simplification of a Delaunay mesh that keeps it Delaunay: Liu, Xu, Fan, He, "Efficient
+// Construction and Simplification of Delaunay Meshes", ACM TOG 34(6), 2015, Algorithm 3.
+
+#ifndef CGAL_DELAUNAY_MESH_SIMPLIFY_DELAUNAY_MESH_H
+#define CGAL_DELAUNAY_MESH_SIMPLIFY_DELAUNAY_MESH_H
+
+#include <CGAL/Delaunay_mesh/exceptions.h>
+#include <CGAL/Delaunay_mesh/internal/local_delaunay.h>
+#include <CGAL/Delaunay_mesh/internal/named_parameters.h>
+#include <CGAL/Delaunay_mesh/internal/simplification.h>
+#include <CGAL/Delaunay_mesh/internal/validation.h>
+#include <CGAL/Delaunay_mesh/parameters.h>
+
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/property_map.h>
+
+#include <boost/graph/graph_traits.hpp>
+
+#include <cstddef>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+
+namespace CGAL {
+namespace Delaunay_mesh {
+
+/// \ingroup PkgDelaunayMeshRef
+/// Removes vertices of the Delaunay mesh `tm` in the order of least quadric error, each by a
+/// half-edge collapse onto a neighbour, as long as the mesh stays a Delaunay mesh: Algorithm 3 of
+/// Liu et al. 2015 with its type-I removable vertices (type-II removals, which also flip edges, are
+/// not implemented yet). No point is moved or created: every vertex left is an input vertex with
+/// its input point, so exact kernels work unchanged. The mesh stays a valid 2-manifold with its
+/// genus and boundary cycles; a boundary vertex, or a vertex on exactly two constrained edges, is
+/// removed only along them; constrained vertices are kept.
+///
+/// Every collapse is checked with the exact predicates of the traits, so the result, and each
+/// intermediate mesh, is a Delaunay mesh.
+///
+/// \tparam TriangleMesh a model of `MutableFaceGraph`
+/// \tparam NamedParameters a sequence of named parameters
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{target_number_of_vertices}
+///     \cgalParamDescription{stop at this many vertices (`Delaunay_mesh::parameters::target_number_of_vertices()`)}
+///     \cgalParamType{`std::size_t`}
+///     \cgalParamDefault{4}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{maximum_error}
+///     \cgalParamDescription{stop before a removal of larger quadric error (`Delaunay_mesh::parameters::maximum_error()`)}
+///     \cgalParamType{`double`}
+///     \cgalParamDefault{no bound}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_is_constrained_map}
+///     \cgalParamDescription{vertices that must be kept}
+///     \cgalParamType{a class model of `ReadablePropertyMap` with `vertex_descriptor` as key and `bool` as value type}
+///     \cgalParamDefault{no constrained vertex}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{edge_is_constrained_map}
+///     \cgalParamDescription{feature edges: a vertex on exactly two of them is removed only along them, any other vertex on one is kept}
+///     \cgalParamType{a class model of `ReadablePropertyMap` with `edge_descriptor` as key and `bool` as value type}
+///     \cgalParamDefault{no constrained edge}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{a property map associating points to the vertices of `tm`}
+///     \cgalParamDefault{`boost::get(CGAL::vertex_point, tm)`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{geom_traits}
+///     \cgalParamDescription{an instance of a model of `DelaunayMeshTraits_3`}
+///     \cgalParamDefault{`Delaunay_mesh_traits_3<K>`, `K` the kernel of the point type}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+///
+/// \returns what was done, and why it stopped (`Simplification_statistics`)
+/// \throws Invalid_input before any modification if `validate_input_mesh()` rejects `tm`, or with
+///         `Input_problem::NOT_A_DELAUNAY_MESH` naming the first NLD edge if `tm` is not a Delaunay mesh
+/// \throws std::invalid_argument before any modification if the target is below 4 or above the
+///         number of vertices
+template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
+Simplification_statistics simplify_delaunay_mesh(TriangleMesh& tm,
+                                                 const NamedParameters& np = parameters::default_values())
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  typedef boost::graph_traits<TriangleMesh> GT;
+  typedef internal::Mutable_mesh_geometry<TriangleMesh, NamedParameters> G;
+  typedef CGAL::Constant_property_map<typename GT::vertex_descriptor, bool> No_vertex_constraint;
+  typedef CGAL::Constant_property_map<typename GT::edge_descriptor, bool> No_edge_constraint;
+
+  const auto vpm = G::vertex_point_map(tm, np);
+  const auto traits = G::traits(np);
+  const auto vcm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_is_constrained),
+                                    No_vertex_constraint(false));
+  const auto ecm = choose_parameter(get_parameter(np, CGAL::internal_np::edge_is_constrained),
+                                    No_edge_constraint(false));
+  const std::size_t target = choose_parameter(get_parameter(np, internal_np::target_number_of_vertices), std::size_t(4));
+  const double max_error = choose_parameter(get_parameter(np, internal_np::maximum_error),
+                                            std::numeric_limits<double>::infinity());
+
+  internal::check_input_mesh(tm, vpm, traits);
+  std::size_t i = 0, n_vertices = 0;
+  for(const auto e : edges(tm)) {
+    if(internal::delaunay_sign(internal::face_halfedge(e, tm), tm, vpm, traits) == CGAL::NEGATIVE)
+      throw Invalid_input(Input_problem::NOT_A_DELAUNAY_MESH, i,
+                          "simplify_delaunay_mesh() needs a Delaunay mesh (see refine_to_delaunay_mesh())");
+    ++i;
+  }
+  for(const auto v : vertices(tm))
+    if(halfedge(v, tm) != GT::null_halfedge())
+      ++n_vertices;
+  if(target < 4 || target > n_vertices)
+    throw std::invalid_argument("Delaunay_mesh: the target of " + std::to_string(target) +
+                                " vertices is not between 4 and the " + std::to_string(n_vertices) +
+                                " vertices of the mesh");
+
+  internal::Delaunay_simplification<TriangleMesh, std::remove_const_t<decltype(vpm)>, std::remove_const_t<decltype(traits)>,
+                                    std::remove_const_t<decltype(vcm)>, std::remove_const_t<decltype(ecm)> >
+      simplification(tm, vpm, traits, vcm, ecm);
+  return simplification.run(target, max_error);
+}
+
+} // namespace Delaunay_mesh
+} // namespace CGAL
+
+#endif // CGAL_DELAUNAY_MESH_SIMPLIFY_DELAUNAY_MESH_H
