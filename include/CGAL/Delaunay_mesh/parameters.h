@@ -61,6 +61,7 @@ enum vertex_origin_map_t { vertex_origin_map };
 enum maximum_number_of_splits_t { maximum_number_of_splits };
 enum target_number_of_vertices_t { target_number_of_vertices };
 enum maximum_error_t { maximum_error };
+enum levels_t { levels };
 } // namespace internal_np
 
 /// Named parameters of the package. Each function starts a chain, or extends the pack given as its
@@ -115,6 +116,10 @@ CGAL_DELAUNAY_MESH_NAMED_PARAMETER(target_number_of_vertices)
 /// `maximum_error(double e [, np])`: `simplify_delaunay_mesh()` stops before a removal whose quadric
 /// error exceeds `e`.
 CGAL_DELAUNAY_MESH_NAMED_PARAMETER(maximum_error)
+/// \ingroup PkgDelaunayMeshRef
+/// `levels(std::vector<std::size_t> counts [, np])`: `simplify_delaunay_mesh()` calls the visitor's
+/// `on_level()` when the mesh reaches each of these vertex counts, in one pass.
+CGAL_DELAUNAY_MESH_NAMED_PARAMETER(levels)
 
 #undef CGAL_DELAUNAY_MESH_NAMED_PARAMETER
 

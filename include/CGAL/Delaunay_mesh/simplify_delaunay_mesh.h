@@ -13,13 +13,18 @@
 #include <CGAL/Delaunay_mesh/internal/simplification.h>
 #include <CGAL/Delaunay_mesh/internal/validation.h>
 #include <CGAL/Delaunay_mesh/parameters.h>
+#include <CGAL/Delaunay_mesh/simplification_visitor.h>
 
 #include <CGAL/Named_function_parameters.h>
+#include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/property_map.h>
 
 #include <boost/graph/graph_traits.hpp>
 
+#include <algorithm>
 #include <cstddef>
+#include <functional>
+#include <vector>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -48,6 +53,17 @@ namespace Delaunay_mesh {
 ///     \cgalParamDescription{stop at this many vertices (`Delaunay_mesh::parameters::target_number_of_vertices()`)}
 ///     \cgalParamType{`std::size_t`}
 ///     \cgalParamDefault{4}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{levels}
+///     \cgalParamDescription{vertex counts at which the visitor's `on_level()` sees the mesh, in one
+///                           pass (`Delaunay_mesh::parameters::levels()`); the target defaults to the smallest}
+///     \cgalParamType{`std::vector<std::size_t>`}
+///     \cgalParamDefault{none}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{visitor}
+///     \cgalParamDescription{callbacks on each removal and level}
+///     \cgalParamType{a model of `DelaunaySimplificationVisitor`, e.g. `Simplification_recorder`}
+///     \cgalParamDefault{`Default_simplification_visitor`}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{maximum_error}
 ///     \cgalParamDescription{stop before a removal of larger quadric error (`Delaunay_mesh::parameters::maximum_error()`)}
@@ -96,7 +112,12 @@ Simplification_statistics simplify_delaunay_mesh(TriangleMesh& tm,
                                     No_vertex_constraint(false));
   const auto ecm = choose_parameter(get_parameter(np, CGAL::internal_np::edge_is_constrained),
                                     No_edge_constraint(false));
-  const std::size_t target = choose_parameter(get_parameter(np, internal_np::target_number_of_vertices), std::size_t(4));
+  std::vector<std::size_t> levels =
+      choose_parameter(get_parameter(np, internal_np::levels), std::vector<std::size_t>());
+  std::sort(levels.begin(), levels.end(), std::greater<std::size_t>());
+  const std::size_t default_target = levels.empty() ? std::size_t(4) : levels.back();
+  const std::size_t target = choose_parameter(get_parameter(np, internal_np::target_number_of_vertices), default_target);
+  auto visitor = choose_parameter<Default_simplification_visitor>(get_parameter(np, CGAL::internal_np::visitor));
   const double max_error = choose_parameter(get_parameter(np, internal_np::maximum_error),
                                             std::numeric_limits<double>::infinity());
 
@@ -117,9 +138,65 @@ Simplification_statistics simplify_delaunay_mesh(TriangleMesh& tm,
                                 " vertices of the mesh");
 
   internal::Delaunay_simplification<TriangleMesh, std::remove_const_t<decltype(vpm)>, std::remove_const_t<decltype(traits)>,
-                                    std::remove_const_t<decltype(vcm)>, std::remove_const_t<decltype(ecm)> >
-      simplification(tm, vpm, traits, vcm, ecm);
-  return simplification.run(target, max_error);
+                                    std::remove_const_t<decltype(vcm)>, std::remove_const_t<decltype(ecm)>, decltype(visitor)>
+      simplification(tm, vpm, traits, vcm, ecm, visitor);
+  return simplification.run(target, max_error, levels);
+}
+
+/// \ingroup PkgDelaunayMeshRef
+/// Replays on `tm` the removals of `sequence` until `tm` has `target_vertices` live vertices (or
+/// the sequence ends), without any optimisation: the result is the level of that size of the
+/// simplification that recorded `sequence` (with a `Simplification_recorder`), a Delaunay mesh.
+///
+/// \pre `tm` is the mesh the sequence was recorded from (same vertices, in the same order, and same
+///      faces), or a copy of it.
+/// \tparam TriangleMesh a model of `MutableFaceGraph`
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{a property map associating points to the vertices of `tm`}
+///     \cgalParamDefault{`boost::get(CGAL::vertex_point, tm)`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+/// \returns the number of removals replayed
+/// \throws std::invalid_argument if a removal does not fit `tm` (it was recorded on another mesh)
+template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
+std::size_t replay_simplification(TriangleMesh& tm, const Simplification_sequence& sequence,
+                                  std::size_t target_vertices,
+                                  const NamedParameters& np = parameters::default_values())
+{
+  typedef boost::graph_traits<TriangleMesh> GT;
+  typedef internal::Mutable_mesh_geometry<TriangleMesh, NamedParameters> G;
+  auto vpm = G::vertex_point_map(tm, np);
+  std::vector<typename GT::vertex_descriptor> vertex;
+  std::size_t live = 0;
+  for(const auto v : vertices(tm)) {
+    vertex.push_back(v);
+    if(halfedge(v, tm) != GT::null_halfedge())
+      ++live;
+  }
+  const auto edge_between = [&](std::size_t a, std::size_t b) {
+    if(a >= vertex.size() || b >= vertex.size())
+      throw std::invalid_argument("Delaunay_mesh: replay_simplification(): a vertex of the sequence is not in the mesh");
+    const auto h = halfedge(vertex[a], vertex[b], tm);
+    if(!h.second)
+      throw std::invalid_argument("Delaunay_mesh: replay_simplification(): the sequence does not fit this mesh");
+    return h.first;
+  };
+  std::size_t replayed = 0;
+  for(const Removal& r : sequence.removals) {
+    if(live <= target_vertices)
+      break;
+    const auto h = edge_between(r.removed, r.kept);
+    const auto point = get(vpm, vertex[r.kept]);
+    const auto kept = CGAL::Euler::collapse_edge(edge(h, tm), tm);
+    put(vpm, kept, point);
+    vertex[r.kept] = kept;
+    for(const auto& f : r.flips)
+      CGAL::Euler::flip_edge(edge_between(f[0], f[1]), tm);
+    --live;
+    ++replayed;
+  }
+  return replayed;
 }
 
 } // namespace Delaunay_mesh

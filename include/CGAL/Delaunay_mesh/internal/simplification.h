@@ -22,6 +22,7 @@
 #include <CGAL/Delaunay_mesh/internal/quadrics.h>
 #include <CGAL/Delaunay_mesh/internal/removability.h>
 #include <CGAL/Delaunay_mesh/internal/validation.h>
+#include <CGAL/Delaunay_mesh/simplification_visitor.h>
 
 #include <CGAL/Modifiable_priority_queue.h>
 #include <CGAL/Real_timer.h>
@@ -63,7 +64,8 @@ struct Simplification_statistics
 
 namespace internal {
 
-template <class TriangleMesh, class VertexPointMap, class Traits, class VertexConstrainedMap, class EdgeConstrainedMap>
+template <class TriangleMesh, class VertexPointMap, class Traits, class VertexConstrainedMap, class EdgeConstrainedMap,
+          class Visitor>
 class Delaunay_simplification
 {
   typedef boost::graph_traits<TriangleMesh> GT;
@@ -78,6 +80,7 @@ class Delaunay_simplification
     halfedge_descriptor e;     // e_v, from v to v'
     double eps = std::numeric_limits<double>::infinity();
     bool fixed = false;        // constrained by the user
+    std::size_t name = 0;      // the input vertex this descriptor stands for (see Removal)
   };
   typedef typename boost::property_map<TriangleMesh, CGAL::dynamic_vertex_property_t<std::size_t> >::type Id_map;
 
@@ -101,11 +104,13 @@ public:
   std::size_t vertex_id(vertex_descriptor v) const { return get(id_, v); }
 
   Delaunay_simplification(TriangleMesh& tm, VertexPointMap vpm, const Traits& traits, VertexConstrainedMap vcm,
-                          EdgeConstrainedMap ecm)
-    : tm_(tm), vpm_(vpm), traits_(traits), vcm_(vcm), ecm_(ecm), id_(get(CGAL::dynamic_vertex_property_t<std::size_t>(), tm))
+                          EdgeConstrainedMap ecm, Visitor visitor)
+    : tm_(tm), vpm_(vpm), traits_(traits), vcm_(vcm), ecm_(ecm), visitor_(visitor),
+      id_(get(CGAL::dynamic_vertex_property_t<std::size_t>(), tm))
   {}
 
-  Simplification_statistics run(std::size_t target_vertices, double maximum_error)
+  /// `levels`: vertex counts, in decreasing order, at which `visitor.on_level()` is called.
+  Simplification_statistics run(std::size_t target_vertices, double maximum_error, std::vector<std::size_t> levels)
   {
     CGAL::Real_timer timer;
     timer.start();
@@ -118,8 +123,10 @@ public:
         ++stats.input_vertices;
     }
     records_.assign(n, Vertex_record());
-    for(const vertex_descriptor v : vertices(tm_))
+    for(const vertex_descriptor v : vertices(tm_)) {
       record(v).fixed = get(vcm_, v);
+      record(v).name = get(id_, v);
+    }
     for(const face_descriptor f : faces(tm_)) {
       const halfedge_descriptor h = halfedge(f, tm_);
       const vertex_descriptor a = source(h, tm_), b = target(h, tm_), c = target(next(h, tm_), tm_);
@@ -138,6 +145,15 @@ public:
     }
 
     std::size_t live = stats.input_vertices;
+    std::size_t next_level = 0;
+    const auto report_levels = [&]() {
+      while(next_level < levels.size() && levels[next_level] >= live) {
+        if(levels[next_level] == live)
+          visitor_.on_level(live, static_cast<const TriangleMesh&>(tm_));
+        ++next_level;
+      }
+    };
+    report_levels();
     stats.stop = Simplification_stop::TARGET_REACHED;
     while(live > target_vertices) {
       if(queue.empty()) {
@@ -163,6 +179,11 @@ public:
       const auto pw = get(vpm_, w);
       const Quadric Q = r.Q + record(w).Q;
       const bool w_fixed = record(w).fixed;
+      Removal removal;
+      removal.removed = r.name;
+      removal.kept = record(w).name;
+      removal.type = 1;
+      removal.error = r.eps;
       stats.final_error = r.eps;
       if(queue.contains(w))
         queue.erase(w);
@@ -172,8 +193,11 @@ public:
       put(vpm_, kept, pw);
       record(kept).Q = Q;
       record(kept).fixed = w_fixed;
+      record(kept).name = removal.kept;
       --live;
       ++stats.type_I_removals;
+      visitor_.on_removal(removal);
+      report_levels();
 
       // Update v' and its 1-ring.
       std::vector<vertex_descriptor> ring{kept};
@@ -238,6 +262,7 @@ private:
   Traits traits_;
   VertexConstrainedMap vcm_;
   EdgeConstrainedMap ecm_;
+  Visitor visitor_;
   Id_map id_;
   std::vector<Vertex_record> records_;
 };

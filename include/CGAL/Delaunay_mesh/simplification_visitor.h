@@ -1,0 +1,70 @@
+// Copyright (c) 2026 The Delaunay_mesh developers.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// Progressive Delaunay meshes: the record of one removal, the visitor of the simplification, and a
+// recorded removal sequence that rebuilds any level without re-running the optimisation.
+
+#ifndef CGAL_DELAUNAY_MESH_SIMPLIFICATION_VISITOR_H
+#define CGAL_DELAUNAY_MESH_SIMPLIFICATION_VISITOR_H
+
+#include <array>
+#include <cstddef>
+#include <vector>
+
+namespace CGAL {
+namespace Delaunay_mesh {
+
+/// \ingroup PkgDelaunayMeshRef
+/// One vertex removal of `simplify_delaunay_mesh()`. Vertices are named by their position in the
+/// order of `vertices(tm)` when the simplification started (isolated vertices included), so a
+/// record stays meaningful on any copy of that mesh.
+struct Removal
+{
+  std::size_t removed = 0;  ///< the vertex removed
+  std::size_t kept = 0;     ///< the neighbour it was collapsed onto (which keeps its point)
+  int type = 1;             ///< 1: collapse only (Definition 5); 2: collapse and flips (Definition 6)
+  /// for type 2, the edges flipped after the collapse, in order, each as its two end vertices
+  /// before the flip
+  std::vector<std::array<std::size_t, 2> > flips;
+  double error = 0.;        ///< the priority (quadric error, plus the Hausdorff term for type 2)
+};
+
+/// \ingroup PkgDelaunayMeshRef
+/// The removals of one simplification run, in order: `replay_simplification()` rebuilds from the
+/// same input any intermediate level (each a Delaunay mesh).
+struct Simplification_sequence
+{
+  std::vector<Removal> removals;
+};
+
+/// \ingroup PkgDelaunayMeshRef
+/// The default visitor of `simplify_delaunay_mesh()`: every callback does nothing. Derive from it
+/// and hide what you need; a visitor is copied, keep its state behind a pointer.
+///
+/// \cgalModels `DelaunaySimplificationVisitor`
+struct Default_simplification_visitor
+{
+  /// called after each removal
+  void on_removal(const Removal& /*removal*/) {}
+  /// called when the mesh reaches one of the vertex counts given by `parameters::levels()`; the
+  /// mesh is then a Delaunay mesh with `vertices` live vertices (a `Surface_mesh` may hold removed
+  /// elements: copy it, or use `collect_garbage()` on a copy)
+  template <class TriangleMesh>
+  void on_level(std::size_t /*vertices*/, const TriangleMesh& /*tm*/) {}
+};
+
+/// \ingroup PkgDelaunayMeshRef
+/// A visitor that appends every removal to a `Simplification_sequence`.
+///
+/// \cgalModels `DelaunaySimplificationVisitor`
+struct Simplification_recorder : public Default_simplification_visitor
+{
+  Simplification_sequence* sequence;
+  explicit Simplification_recorder(Simplification_sequence& s) : sequence(&s) {}
+  void on_removal(const Removal& removal) { sequence->removals.push_back(removal); }
+};
+
+} // namespace Delaunay_mesh
+} // namespace CGAL
+
+#endif // CGAL_DELAUNAY_MESH_SIMPLIFICATION_VISITOR_H
