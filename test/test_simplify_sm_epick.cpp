@@ -47,8 +47,7 @@ DM::Simplification_statistics simplify_and_check(Mesh& tm, std::size_t target, c
   INFO("type I " << st.type_I_removals << ", stop " << int(st.stop) << ", V " << after.vertices);
   CHECK(st.input_vertices == before.vertices);
   CHECK(st.output_vertices == after.vertices);
-  CHECK(st.type_I_removals == before.vertices - after.vertices);
-  CHECK(st.type_II_removals == 0);
+  CHECK(st.type_I_removals + st.type_II_removals == before.vertices - after.vertices);
   if(st.stop == DM::Simplification_stop::TARGET_REACHED)
     CHECK(after.vertices == target);
   else

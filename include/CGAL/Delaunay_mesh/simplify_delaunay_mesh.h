@@ -34,11 +34,13 @@ namespace CGAL {
 namespace Delaunay_mesh {
 
 /// \ingroup PkgDelaunayMeshRef
-/// Removes vertices of the Delaunay mesh `tm` in the order of least quadric error, each by a
-/// half-edge collapse onto a neighbour, as long as the mesh stays a Delaunay mesh: Algorithm 3 of
-/// Liu et al. 2015 with its type-I removable vertices (type-II removals, which also flip edges, are
-/// not implemented yet). No point is moved or created: every vertex left is an input vertex with
-/// its input point, so exact kernels work unchanged. The mesh stays a valid 2-manifold with its
+/// Removes vertices of the Delaunay mesh `tm` in the order of least error, each by a half-edge
+/// collapse onto a neighbour, as long as the mesh stays a Delaunay mesh: Algorithm 3 of Liu et al.
+/// 2015. A type-I vertex is removed by the collapse alone (error: the Garland-Heckbert quadric
+/// error); a type-II vertex (interior, on no feature edge) by the collapse followed by flips of the
+/// diagonals of the hole (error: plus the weighted squared Hausdorff term of eq. 3). No point is
+/// moved or created: every vertex left is an input vertex with its input point, so exact kernels
+/// work unchanged; type-II flips do change the surface, within the error reported. The mesh stays a valid 2-manifold with its
 /// genus and boundary cycles; a boundary vertex, or a vertex on exactly two constrained edges, is
 /// removed only along them; constrained vertices are kept.
 ///

@@ -29,12 +29,43 @@
 
 #include <boost/graph/graph_traits.hpp>
 
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/centroid.h>
+#include <CGAL/squared_distance_3.h>
+
+#include <algorithm>
 #include <array>
+#include <limits>
 #include <vector>
 
 namespace CGAL {
 namespace Delaunay_mesh {
 namespace internal {
+
+/// The conditions shared by both types of removal: v is not fixed; a vertex on the boundary or on
+/// feature edges lies on exactly two of them and is removed along one; the link condition holds
+/// (the collapse keeps a 2-manifold of the same topology).
+template <class TriangleMesh, class IsFixed, class IsFeature>
+bool collapse_is_allowed(typename boost::graph_traits<TriangleMesh>::halfedge_descriptor g,
+                         const TriangleMesh& tm, const IsFixed& is_fixed, const IsFeature& is_feature)
+{
+  typedef typename boost::graph_traits<TriangleMesh>::halfedge_descriptor halfedge_descriptor;
+  const auto v = source(g, tm);
+  if(is_fixed(v))
+    return false;
+  std::size_t n_lines = 0;
+  bool g_on_line = false;
+  for(const halfedge_descriptor h : CGAL::halfedges_around_target(v, tm)) {
+    if(is_border_edge(h, tm) || is_feature(edge(h, tm))) {
+      ++n_lines;
+      if(edge(h, tm) == edge(g, tm))
+        g_on_line = true;
+    }
+  }
+  if(n_lines != 0 && (n_lines != 2 || !g_on_line))
+    return false;
+  return CGAL::Euler::does_satisfy_link_condition(edge(g, tm), tm);
+}
 
 /// Whether the half-edge collapse of `g` (its source v removed, its target w kept where it is) keeps
 /// the mesh a Delaunay mesh, manifold, of the same topology and without degenerate or folded faces.
@@ -49,25 +80,9 @@ bool is_type_I_collapse(typename boost::graph_traits<TriangleMesh>::halfedge_des
   typedef typename GT::vertex_descriptor vertex_descriptor;
   typedef typename GT::halfedge_descriptor halfedge_descriptor;
 
+  if(!collapse_is_allowed(g, tm, is_fixed, is_feature))
+    return false;
   const vertex_descriptor v = source(g, tm), w = target(g, tm);
-  if(is_fixed(v))
-    return false;
-
-  // Boundary and feature lines: a vertex on one is removed only along it.
-  std::size_t n_lines = 0;
-  bool g_on_line = false;
-  for(const halfedge_descriptor h : CGAL::halfedges_around_target(v, tm)) {
-    if(is_border_edge(h, tm) || is_feature(edge(h, tm))) {
-      ++n_lines;
-      if(edge(h, tm) == edge(g, tm))
-        g_on_line = true;
-    }
-  }
-  if(n_lines != 0 && (n_lines != 2 || !g_on_line))
-    return false;
-
-  if(!CGAL::Euler::does_satisfy_link_condition(edge(g, tm), tm))
-    return false;
 
   const auto collinear = traits.collinear_3_object();
   const auto agree = traits.normal_agreement_3_object();
@@ -150,6 +165,150 @@ bool is_type_I_collapse(typename boost::graph_traits<TriangleMesh>::halfedge_des
       if(s == CGAL::NEGATIVE)
         return false;
     }
+  }
+  return true;
+}
+
+/// Type-II removable vertices (Liu et al. 2015, Definition 6, Figures 10-11): the collapse of `g`
+/// (v -> w, v interior and on no feature edge) leaves a hole, the polygon of v's ring, fanned from
+/// w; Lawson flips of the diagonals inside the hole (never of its sides, the edges opposite to v)
+/// make it Delaunay. The flips are simulated on the ring's points with the exact predicates; a flip
+/// is taken only if its two new triangles are proper and turn the same way as the two it replaces,
+/// and its new edge does not exist elsewhere. On success `flips` holds the diagonals to flip after
+/// the collapse, in order (w stands for the kept vertex), and `squared_hausdorff` the squared
+/// distance d_H^2 of eq. (3) between the centroids of the fan and the flipped triangulation.
+template <class TriangleMesh, class VertexPointMap, class Traits, class IsFixed, class IsFeature>
+bool is_type_II_collapse(
+    typename boost::graph_traits<TriangleMesh>::halfedge_descriptor g, const TriangleMesh& tm,
+    const VertexPointMap& vpm, const Traits& traits, const IsFixed& is_fixed, const IsFeature& is_feature,
+    std::vector<std::array<typename boost::graph_traits<TriangleMesh>::vertex_descriptor, 2> >& flips,
+    double& squared_hausdorff)
+{
+  typedef boost::graph_traits<TriangleMesh> GT;
+  typedef typename GT::vertex_descriptor vertex_descriptor;
+  typedef typename GT::halfedge_descriptor halfedge_descriptor;
+  typedef std::array<int, 3> Tri;
+
+  flips.clear();
+  const vertex_descriptor v = source(g, tm);
+  for(const halfedge_descriptor h : CGAL::halfedges_around_target(v, tm))
+    if(is_border_edge(h, tm) || is_feature(edge(h, tm)))
+      return false; // boundary and feature vertices: type I only
+  if(!collapse_is_allowed(g, tm, is_fixed, is_feature))
+    return false;
+
+  // The ring of v, counter-clockwise from w = ring[0], and the halfedge of each hole side
+  // ring[i] -> ring[i+1] inside the star of v (its opposite lies outside the hole).
+  std::vector<vertex_descriptor> ring;
+  std::vector<halfedge_descriptor> side;
+  halfedge_descriptor h = g;
+  do {
+    ring.push_back(target(h, tm));
+    side.push_back(next(h, tm));
+    h = opposite(prev(h, tm), tm);
+  } while(h != g && ring.size() <= 64);
+  if(h != g)
+    return false; // degree too high for a local re-triangulation
+  const int k = int(ring.size());
+  if(k < 4)
+    return false; // nothing to flip: type I or nothing
+
+  const auto P = [&](int i) -> decltype(get(vpm, v)) { return get(vpm, ring[i]); };
+  const auto collinear = traits.collinear_3_object();
+  const auto agree = traits.normal_agreement_3_object();
+  const auto along = traits.orientation_along_normal_3_object();
+  const auto cot_sum = traits.cotangent_sum_sign_3_object();
+
+  // The fan from w after the collapse must itself be proper and unfolded.
+  std::vector<Tri> tris;
+  for(int i = 1; i + 1 < k; ++i) {
+    if(collinear(P(0), P(i), P(i + 1)) || agree(get(vpm, v), P(0), P(i), P(i + 1)) != CGAL::POSITIVE)
+      return false;
+    tris.push_back(Tri{{0, i, i + 1}});
+  }
+  const std::vector<Tri> fan = tris;
+
+  // The triangle of `tris` with the directed side (a, b), and its third corner.
+  const auto find = [&tris](int a, int b, int& third) -> int {
+    for(std::size_t t = 0; t < tris.size(); ++t)
+      for(int c = 0; c < 3; ++c)
+        if(tris[t][c] == a && tris[t][(c + 1) % 3] == b) {
+          third = tris[t][(c + 2) % 3];
+          return int(t);
+        }
+    return -1;
+  };
+  const auto is_side = [k](int a, int b) { return (a + 1) % k == b || (b + 1) % k == a; };
+
+  const int max_flips = 4 * k * k + 16;
+  for(int n_flips = 0;; ++n_flips) {
+    bool flipped = false;
+    for(std::size_t t = 0; t < tris.size() && !flipped; ++t) {
+      for(int c = 0; c < 3 && !flipped; ++c) {
+        const int i = tris[t][c], j = tris[t][(c + 1) % 3], r = tris[t][(c + 2) % 3];
+        if(is_side(i, j))
+          continue;
+        int s_ = -1;
+        const int u = find(j, i, s_);
+        if(u < 0 || cot_sum(P(i), P(j), P(r), P(s_)) != CGAL::NEGATIVE)
+          continue;
+        // Flip (i, j) to (r, s): triangles (i, s, r) and (s, j, r) replace (i, j, r) and (j, i, s).
+        int dummy;
+        if(find(r, s_, dummy) >= 0 || find(s_, r, dummy) >= 0 || halfedge(ring[r], ring[s_], tm).second)
+          continue;
+        if(collinear(P(i), P(s_), P(r)) || collinear(P(s_), P(j), P(r)) ||
+           along(P(i), P(s_), P(r), P(s_), P(j), P(r)) != CGAL::POSITIVE ||
+           along(P(i), P(s_), P(r), P(i), P(j), P(r)) != CGAL::POSITIVE ||
+           along(P(s_), P(j), P(r), P(j), P(i), P(s_)) != CGAL::POSITIVE)
+          continue;
+        if(n_flips >= max_flips)
+          return false;
+        flips.push_back({{ring[i], ring[j]}});
+        tris[t] = Tri{{i, s_, r}};
+        tris[u] = Tri{{s_, j, r}};
+        flipped = true;
+      }
+    }
+    if(!flipped)
+      break;
+  }
+  if(flips.empty())
+    return false; // no flip needed or possible: then it is type I or not removable
+
+  // Every diagonal and every side of the hole must now be locally Delaunay.
+  const auto cot = traits.cotangent_sign_3_object();
+  for(const Tri& t : tris) {
+    for(int c = 0; c < 3; ++c) {
+      const int i = t[c], j = t[(c + 1) % 3], r = t[(c + 2) % 3];
+      if(is_side(i, j)) {
+        // the side ring[i] -> ring[i+1]; its outer triangle is across side[i]
+        const int lo = ((i + 1) % k == j) ? i : j;
+        const halfedge_descriptor out = opposite(side[lo], tm);
+        const CGAL::Sign sg = is_border(out, tm) ? cot(P(i), P(j), P(r))
+                                                 : cot_sum(P(i), P(j), P(r), get(vpm, target(next(out, tm), tm)));
+        if(sg == CGAL::NEGATIVE)
+          return false;
+      } else {
+        int s_ = -1;
+        if(find(j, i, s_) < 0 || cot_sum(P(i), P(j), P(r), P(s_)) == CGAL::NEGATIVE)
+          return false;
+      }
+    }
+  }
+
+  // d_H^2 (eq. 3): the centroids of the fan against the flipped triangles.
+  typedef CGAL::Simple_cartesian<double> DK;
+  const auto dp = [&](int i) {
+    const auto& p = P(i);
+    return DK::Point_3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+  };
+  squared_hausdorff = 0.;
+  for(const Tri& f : fan) {
+    const DK::Point_3 b = CGAL::centroid(dp(f[0]), dp(f[1]), dp(f[2]));
+    double best = std::numeric_limits<double>::infinity();
+    for(const Tri& t : tris)
+      best = (std::min)(best, CGAL::squared_distance(b, DK::Triangle_3(dp(t[0]), dp(t[1]), dp(t[2]))));
+    squared_hausdorff = (std::max)(squared_hausdorff, best);
   }
   return true;
 }

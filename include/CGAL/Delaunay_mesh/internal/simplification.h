@@ -10,7 +10,9 @@
 //   3  while |V| > N_v: take the top vertex, re-check its collapse (exactly), contract e_v,
 //      Q_v' += Q_v, and update v' and its 1-ring
 //
-// Type-II removals (Definition 6: collapse, then flips inside the hole) are not implemented yet.
+// A vertex is type I when some collapse alone keeps the mesh Delaunay (error v'^T (Q_v + Q_v') v');
+// otherwise type II when a collapse followed by flips inside the hole does (Definition 6; error
+// plus (lambda_v + lambda_v') d_H^2, eq. 3), lambda_v counting the faces merged into v.
 // Every collapse is verified by exact predicates just before it is made, so each intermediate mesh
 // is a Delaunay mesh.
 
@@ -32,6 +34,7 @@
 
 #include <boost/graph/graph_traits.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <limits>
@@ -56,7 +59,7 @@ struct Simplification_statistics
   std::size_t input_vertices = 0;   ///< vertices of the input (isolated ones excluded)
   std::size_t output_vertices = 0;  ///< vertices left (isolated ones excluded)
   std::size_t type_I_removals = 0;  ///< removals by a collapse alone (Definition 5)
-  std::size_t type_II_removals = 0; ///< removals by a collapse and flips (Definition 6; not implemented yet: 0)
+  std::size_t type_II_removals = 0; ///< removals by a collapse and flips inside the hole (Definition 6)
   double final_error = 0.;          ///< the quadric error of the last removal
   Simplification_stop stop = Simplification_stop::TARGET_REACHED;
   double seconds = 0.;
@@ -81,6 +84,9 @@ class Delaunay_simplification
     double eps = std::numeric_limits<double>::infinity();
     bool fixed = false;        // constrained by the user
     std::size_t name = 0;      // the input vertex this descriptor stands for (see Removal)
+    double lambda = 0.;        // lambda_v: faces merged into v
+    int type = 1;              // of the removal e_v
+    std::vector<std::array<vertex_descriptor, 2> > flips; // type II: diagonals to flip after the collapse
   };
   typedef typename boost::property_map<TriangleMesh, CGAL::dynamic_vertex_property_t<std::size_t> >::type Id_map;
 
@@ -131,8 +137,10 @@ public:
       const halfedge_descriptor h = halfedge(f, tm_);
       const vertex_descriptor a = source(h, tm_), b = target(h, tm_), c = target(next(h, tm_), tm_);
       const Quadric Q = Quadric::of_triangle(xyz(a), xyz(b), xyz(c));
-      for(const vertex_descriptor v : {a, b, c})
+      for(const vertex_descriptor v : {a, b, c}) {
         record(v).Q += Q;
+        record(v).lambda += 1.;
+      }
     }
 
     Queue queue(n, Compare_error{this}, Vertex_id{this});
@@ -169,7 +177,11 @@ public:
       queue.pop();
       // e_v was valid when it was computed; neighbours may have changed since: check it again.
       const halfedge_descriptor g = r.e;
-      if(!is_type_I_collapse(g, tm_, vpm_, traits_, is_fixed(), is_feature())) {
+      double d2 = 0.;
+      const bool still_valid = (r.type == 1)
+                                   ? is_type_I_collapse(g, tm_, vpm_, traits_, is_fixed(), is_feature())
+                                   : is_type_II_collapse(g, tm_, vpm_, traits_, is_fixed(), is_feature(), r.flips, d2);
+      if(!still_valid) {
         evaluate(v);
         if(record(v).eps < std::numeric_limits<double>::infinity())
           queue.push(v);
@@ -179,11 +191,16 @@ public:
       const auto pw = get(vpm_, w);
       const Quadric Q = r.Q + record(w).Q;
       const bool w_fixed = record(w).fixed;
+      const double lambda = r.lambda + record(w).lambda;
       Removal removal;
       removal.removed = r.name;
       removal.kept = record(w).name;
-      removal.type = 1;
+      removal.type = r.type;
       removal.error = r.eps;
+      const std::vector<std::array<vertex_descriptor, 2> > flips = r.flips;
+      std::vector<vertex_descriptor> old_ring;
+      for(const vertex_descriptor u : CGAL::vertices_around_target(v, tm_))
+        old_ring.push_back(u);
       stats.final_error = r.eps;
       if(queue.contains(w))
         queue.erase(w);
@@ -194,8 +211,19 @@ public:
       record(kept).Q = Q;
       record(kept).fixed = w_fixed;
       record(kept).name = removal.kept;
+      record(kept).lambda = lambda;
+      for(const auto& f : flips) { // type II: re-triangulate the hole (w may now be named `kept`)
+        const vertex_descriptor a = (f[0] == w) ? kept : f[0], b = (f[1] == w) ? kept : f[1];
+        const auto hb = halfedge(a, b, tm_);
+        CGAL_assertion(hb.second);
+        CGAL::Euler::flip_edge(hb.first, tm_);
+        removal.flips.push_back({{record(a).name, record(b).name}});
+      }
       --live;
-      ++stats.type_I_removals;
+      if(removal.type == 1)
+        ++stats.type_I_removals;
+      else
+        ++stats.type_II_removals;
       visitor_.on_removal(removal);
       report_levels();
 
@@ -203,6 +231,9 @@ public:
       std::vector<vertex_descriptor> ring{kept};
       for(const vertex_descriptor u : CGAL::vertices_around_target(kept, tm_))
         ring.push_back(u);
+      for(const vertex_descriptor u : old_ring)
+        if(u != w && u != kept && std::find(ring.begin(), ring.end(), u) == ring.end())
+          ring.push_back(u);
       for(const vertex_descriptor u : ring) {
         evaluate(u);
         const bool finite = record(u).eps < std::numeric_limits<double>::infinity();
@@ -240,21 +271,43 @@ private:
     return [this](edge_descriptor e) { return bool(get(ecm_, e)); };
   }
 
-  /// e_v and eps_v: the admissible collapse of v of least quadric error, or none.
+  /// e_v and eps_v: the type-I collapse of v of least quadric error; if there is none, the first
+  /// type-II collapse among the two of least quadric error (Algorithm 3, lines 2-11); or none.
   void evaluate(vertex_descriptor v)
   {
     Vertex_record& r = record(v);
     r.eps = std::numeric_limits<double>::infinity();
+    r.type = 1;
+    r.flips.clear();
     if(r.fixed)
       return;
+    std::vector<std::pair<double, halfedge_descriptor> > candidates;
     for(const halfedge_descriptor g : CGAL::halfedges_around_source(v, tm_)) {
       const vertex_descriptor w = target(g, tm_);
-      const double eps = (r.Q + record(w).Q).error(xyz(w));
-      if(eps < r.eps && is_type_I_collapse(g, tm_, vpm_, traits_, is_fixed(), is_feature())) {
-        r.eps = eps;
-        r.e = g;
+      candidates.push_back({(r.Q + record(w).Q).error(xyz(w)), g});
+    }
+    std::sort(candidates.begin(), candidates.end(),
+              [](const auto& a, const auto& b) { return a.first < b.first; });
+    for(const auto& c : candidates) {
+      if(is_type_I_collapse(c.second, tm_, vpm_, traits_, is_fixed(), is_feature())) {
+        r.eps = c.first;
+        r.e = c.second;
+        return;
       }
     }
+    // Type II is tried on the collapses of least quadric error only (the paper takes the least one;
+    // the second one too removes more vertices at little cost).
+    double d2 = 0.;
+    for(std::size_t i = 0; i < candidates.size() && i < 2; ++i) {
+      const auto& c = candidates[i];
+      if(is_type_II_collapse(c.second, tm_, vpm_, traits_, is_fixed(), is_feature(), r.flips, d2)) {
+        r.eps = c.first + (r.lambda + record(target(c.second, tm_)).lambda) * d2;
+        r.e = c.second;
+        r.type = 2;
+        return;
+      }
+    }
+    r.flips.clear();
   }
 
   TriangleMesh& tm_;
