@@ -1,0 +1,326 @@
+// Copyright (c) 2026 The Delaunay_mesh developers.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// Post-conditions of simplify_delaunay_mesh(), templated on the mesh type (and through it on the
+// kernel). Points are compared exactly (converted to Simple_cartesian<Exact_rational>), never by
+// vertex descriptor: a collapse may keep either descriptor of the edge.
+//
+//  - the output is a Delaunay mesh by the independent exact checker of test_utils.h, valid, with
+//    the input's Euler characteristic, boundary cycles and components;
+//  - every output point is exactly an input point;
+//  - the statistics agree with the mesh and with the removals reported to the visitor
+//    (type I + type II = removed vertices, whatever the type-II implementation does);
+//  - point sets and face sets (as sets of point triples) to compare two results.
+
+#ifndef DELAUNAY_MESH_TEST_SIMPLIFY_CHECKS_H
+#define DELAUNAY_MESH_TEST_SIMPLIFY_CHECKS_H
+
+#include "refine_checks.h"
+
+#include <CGAL/Delaunay_mesh/simplify_delaunay_mesh.h>
+#include <CGAL/boost/graph/copy_face_graph.h>
+
+#include <algorithm>
+#include <chrono>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace dmt {
+
+// ------------------------------------------------------------------------------------------------
+// Exact point and face sets.
+// ------------------------------------------------------------------------------------------------
+
+struct Less_exact_point
+{
+  bool operator()(const EPoint& a, const EPoint& b) const { return CGAL::compare_xyz(a, b) == CGAL::SMALLER; }
+};
+typedef std::set<EPoint, Less_exact_point> Exact_point_set;
+typedef std::array<EPoint, 3> Exact_triangle;
+
+struct Less_exact_triangle
+{
+  bool operator()(const Exact_triangle& a, const Exact_triangle& b) const
+  {
+    const Less_exact_point less;
+    for(int i = 0; i < 3; ++i) {
+      if(less(a[i], b[i]))
+        return true;
+      if(less(b[i], a[i]))
+        return false;
+    }
+    return false;
+  }
+};
+typedef std::set<Exact_triangle, Less_exact_triangle> Exact_face_set;
+
+/// The exact points of the vertices of `tm` that have an incident halfedge.
+template <class Mesh>
+Exact_point_set exact_point_set(const Mesh& tm)
+{
+  const auto vpm = default_vpm(tm);
+  Exact_point_set s;
+  for(auto v : vertices(tm))
+    if(halfedge(v, tm) != boost::graph_traits<Mesh>::null_halfedge())
+      s.insert(to_exact(get(vpm, v)));
+  return s;
+}
+
+/// Each face as its three exact points, rotated (orientation kept) to start at the smallest.
+template <class Mesh>
+Exact_face_set exact_face_set(const Mesh& tm)
+{
+  const auto vpm = default_vpm(tm);
+  const Less_exact_point less;
+  Exact_face_set s;
+  for(auto f : faces(tm)) {
+    const auto h = halfedge(f, tm);
+    Exact_triangle t{{to_exact(get(vpm, source(h, tm))), to_exact(get(vpm, target(h, tm))),
+                      to_exact(get(vpm, target(next(h, tm), tm)))}};
+    int m = 0;
+    for(int i = 1; i < 3; ++i)
+      if(less(t[i], t[m]))
+        m = i;
+    std::rotate(t.begin(), t.begin() + m, t.end());
+    s.insert(t);
+  }
+  return s;
+}
+
+/// Whether two meshes have the same points and the same oriented faces (as point triples).
+template <class MeshA, class MeshB>
+bool same_geometry(const MeshA& a, const MeshB& b, std::string* why = nullptr)
+{
+  const Exact_point_set pa = exact_point_set(a), pb = exact_point_set(b);
+  if(pa.size() != pb.size() || !std::equal(pa.begin(), pa.end(), pb.begin())) {
+    if(why)
+      *why = "point sets differ (" + std::to_string(pa.size()) + " vs " + std::to_string(pb.size()) + " points)";
+    return false;
+  }
+  const Exact_face_set fa = exact_face_set(a), fb = exact_face_set(b);
+  if(fa.size() != fb.size() || !std::equal(fa.begin(), fa.end(), fb.begin())) {
+    if(why) {
+      std::vector<Exact_triangle> only_a;
+      std::set_difference(fa.begin(), fa.end(), fb.begin(), fb.end(), std::back_inserter(only_a),
+                          Less_exact_triangle());
+      *why = "face sets differ (" + std::to_string(fa.size()) + " vs " + std::to_string(fb.size()) + " faces, " +
+             std::to_string(only_a.size()) + " only in the first)";
+    }
+    return false;
+  }
+  return true;
+}
+
+/// Surface_mesh: drop removed elements; other mesh types: nothing to do.
+template <class Mesh>
+auto collect_garbage_if_any(Mesh& tm, int) -> decltype(tm.collect_garbage(), void())
+{
+  tm.collect_garbage();
+}
+template <class Mesh>
+void collect_garbage_if_any(Mesh&, long)
+{}
+template <class Mesh>
+void collect_garbage_if_any(Mesh& tm)
+{
+  collect_garbage_if_any(tm, 0);
+}
+
+template <class Mesh>
+std::size_t live_vertices(const Mesh& tm)
+{
+  const Topology t = topology(tm);
+  return t.vertices - t.isolated;
+}
+
+// ------------------------------------------------------------------------------------------------
+// A visitor that records every removal and copies the mesh at each level; its state is behind a
+// shared pointer (visitors are copied).
+// ------------------------------------------------------------------------------------------------
+
+template <class Mesh>
+struct Level_copier : public DM::Default_simplification_visitor
+{
+  struct State
+  {
+    DM::Simplification_sequence sequence;
+    std::map<std::size_t, Mesh> levels;    // vertex count -> fresh copy of the mesh
+    std::vector<std::size_t> level_calls;  // in the order of the calls
+    std::vector<std::size_t> removals_at_level;
+  };
+  std::shared_ptr<State> state = std::make_shared<State>();
+
+  void on_removal(const DM::Removal& r) { state->sequence.removals.push_back(r); }
+  template <class TM>
+  void on_level(std::size_t n, const TM& tm)
+  {
+    Mesh copy;
+    CGAL::copy_face_graph(tm, copy);
+    state->levels[n] = std::move(copy);
+    state->level_calls.push_back(n);
+    state->removals_at_level.push_back(state->sequence.removals.size());
+  }
+};
+
+// ------------------------------------------------------------------------------------------------
+// The post-conditions.
+// ------------------------------------------------------------------------------------------------
+
+/// What is kept of the input to check a simplification.
+struct Simplification_input
+{
+  Topology topo;
+  Exact_point_set points;
+  std::size_t live = 0;
+};
+
+template <class Mesh>
+Simplification_input take_simplification_input(const Mesh& tm)
+{
+  Simplification_input in;
+  in.topo = topology(tm);
+  in.points = exact_point_set(tm);
+  in.live = in.topo.vertices - in.topo.isolated;
+  return in;
+}
+
+/// Checks a mesh that must be a Delaunay mesh on the input's surface topology, made of input points.
+template <class Mesh>
+void check_simplified_mesh(const Mesh& tm, const Simplification_input& in, const std::string& what)
+{
+  INFO(what);
+  const Topology after = topology(tm);
+  CHECK(is_valid_ignoring_isolated(tm));
+  CHECK(CGAL::is_triangle_mesh(tm));
+  const Exact_report rep = exact_delaunay_report(tm);
+  INFO("first problem: " << rep.first_problem);
+  CHECK(rep.interior_nld == 0);
+  CHECK(rep.boundary_nld == 0);
+  CHECK(rep.degenerate_faces == 0);
+  CHECK(DM::is_delaunay_mesh(tm));
+  CHECK(after.euler() == in.topo.euler());
+  CHECK(after.boundary_cycles == in.topo.boundary_cycles);
+  CHECK(after.components == in.topo.components);
+  std::size_t foreign = 0;
+  for(const EPoint& p : exact_point_set(tm))
+    if(!in.points.count(p))
+      ++foreign;
+  CHECK(foreign == 0); // every output point is exactly an input point
+}
+
+/// Checks the statistics and the recorded removals of one run against the mesh.
+template <class Mesh>
+void check_simplification(const Mesh& tm, const Simplification_input& in, const DM::Simplification_statistics& st,
+                          const DM::Simplification_sequence& seq, std::size_t target, const std::string& what)
+{
+  const std::size_t out = live_vertices(tm);
+  INFO(what << ", target " << target << ": V " << in.live << " -> " << out << ", type I " << st.type_I_removals
+            << ", type II " << st.type_II_removals << ", stop " << int(st.stop));
+  CHECK(st.input_vertices == in.live);
+  CHECK(st.output_vertices == out);
+  CHECK(st.type_I_removals + st.type_II_removals == in.live - out);
+  if(st.stop == DM::Simplification_stop::TARGET_REACHED)
+    CHECK(out == target);
+  else
+    CHECK(out > target);
+  CHECK(out >= target);
+
+  // the removals reported to the visitor
+  CHECK(seq.removals.size() == in.live - out);
+  std::size_t type1 = 0, type2 = 0, bad_type = 0, twice = 0, onto_removed = 0, self = 0;
+  std::set<std::size_t> removed;
+  for(const DM::Removal& r : seq.removals) {
+    if(r.type == 1) {
+      ++type1;
+      if(!r.flips.empty())
+        ++bad_type;
+    } else if(r.type == 2) {
+      ++type2;
+    } else {
+      ++bad_type;
+    }
+    if(r.removed == r.kept)
+      ++self;
+    if(removed.count(r.kept))
+      ++onto_removed;
+    if(!removed.insert(r.removed).second)
+      ++twice;
+  }
+  CHECK(type1 == st.type_I_removals);
+  CHECK(type2 == st.type_II_removals);
+  CHECK(bad_type == 0);
+  CHECK(self == 0);
+  CHECK(twice == 0);
+  CHECK(onto_removed == 0);
+  if(!seq.removals.empty())
+    CHECK(seq.removals.back().error == st.final_error);
+
+  check_simplified_mesh(tm, in, what);
+}
+
+/// Simplifies `tm` (a Delaunay mesh) to `target` vertices with `base_np` plus a recording visitor,
+/// checks everything, and returns the statistics (and the removals in `seq_out` if given).
+template <class Mesh, class NP>
+DM::Simplification_statistics simplify_and_check(Mesh& tm, std::size_t target, const std::string& what,
+                                                 const NP& base_np, DM::Simplification_sequence* seq_out = nullptr)
+{
+  INFO(what << ", target " << target);
+  REQUIRE(exact_delaunay_report(tm).delaunay());
+  const Simplification_input in = take_simplification_input(tm);
+  DM::Simplification_sequence seq;
+  DM::Simplification_statistics st;
+  const auto t0 = std::chrono::steady_clock::now();
+  REQUIRE_NOTHROW(st = DM::simplify_delaunay_mesh(
+                      tm, DMP::target_number_of_vertices(target, base_np).visitor(DM::Simplification_recorder(seq))));
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  collect_garbage_if_any(tm);
+  std::cout << "  " << what << ": V " << in.live << " -> " << st.output_vertices << " (target " << target
+            << "), type I " << st.type_I_removals << ", type II " << st.type_II_removals << ", stop "
+            << int(st.stop) << ", final error " << st.final_error << ", " << secs << " s" << std::endl;
+  check_simplification(tm, in, st, seq, target, what);
+  if(seq_out)
+    *seq_out = seq;
+  return st;
+}
+
+template <class Mesh>
+DM::Simplification_statistics simplify_and_check(Mesh& tm, std::size_t target, const std::string& what)
+{
+  return simplify_and_check(tm, target, what, DMP::default_values());
+}
+
+/// Loads `name`, refines it to a Delaunay mesh (and drops removed elements).
+template <class Mesh>
+Mesh refined_mesh(const std::string& name)
+{
+  Mesh tm = load_mesh<Mesh>(name);
+  DM::refine_to_delaunay_mesh(tm);
+  collect_garbage_if_any(tm);
+  return tm;
+}
+
+/// Refines `name`, then simplifies copies at each fraction of its vertex count; on closed meshes
+/// the target must be reached.
+template <class Mesh>
+void refine_and_simplify_fractions(const std::string& name, const std::vector<double>& fractions,
+                                   const std::string& tag)
+{
+  const Mesh refined = refined_mesh<Mesh>(name);
+  const bool closed = count_boundary_cycles(refined) == 0;
+  for(double fraction : fractions) {
+    Mesh tm = refined;
+    const std::size_t target = std::size_t(fraction * double(live_vertices(refined)));
+    const auto st = simplify_and_check(tm, target, tag + " " + name + " at " + std::to_string(int(100 * fraction)) + " %");
+    if(closed)
+      CHECK(st.stop == DM::Simplification_stop::TARGET_REACHED);
+  }
+}
+
+} // namespace dmt
+
+#endif // DELAUNAY_MESH_TEST_SIMPLIFY_CHECKS_H

@@ -1,0 +1,41 @@
+// Copyright (c) 2026 The Delaunay_mesh developers.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// simplify_delaunay_mesh() on Surface_mesh with Epeck: refined real meshes (closed and with holes)
+// simplified to 50 % and 10 % of their vertices are Delaunay meshes by the independent exact
+// checker, valid, with the input's Euler characteristic, boundary cycles and components, made of
+// input points exactly (a collapse moves no point, so exact constructions stay exact); the target
+// is reached on closed meshes.
+
+#include "simplify_checks.h"
+
+#include <CGAL/Surface_mesh.h>
+
+typedef dmt::Epeck K;
+typedef CGAL::Surface_mesh<K::Point_3> Mesh;
+
+TEST_CASE("simplify SM/Epeck: elephant at 50 % and 10 %", "[simplify][real][sm][epeck]")
+{
+  dmt::refine_and_simplify_fractions<Mesh>("elephant.off", {0.5, 0.1}, "SM/Epeck");
+}
+
+TEST_CASE("simplify SM/Epeck: elephant-with-holes at 50 % and 10 %", "[simplify][real][sm][epeck]")
+{
+  dmt::refine_and_simplify_fractions<Mesh>("elephant-with-holes.off", {0.5, 0.1}, "SM/Epeck");
+}
+
+TEST_CASE("simplify SM/Epeck: fandisk at 50 % and 10 %", "[simplify][real][sm][epeck]")
+{
+  dmt::refine_and_simplify_fractions<Mesh>("fandisk.off", {0.5, 0.1}, "SM/Epeck");
+}
+
+TEST_CASE("simplify SM/Epeck: a torus keeps its genus down to the smallest Delaunay mesh it allows",
+          "[simplify][hand-built][sm][epeck]")
+{
+  Mesh tm = dmt::build_mesh<Mesh>(dmt::torus(24, 12, 3., 1.));
+  CGAL::Delaunay_mesh::refine_to_delaunay_mesh(tm);
+  tm.collect_garbage();
+  const auto st = dmt::simplify_and_check(tm, 4, "SM/Epeck torus 24x12");
+  CHECK(st.stop == CGAL::Delaunay_mesh::Simplification_stop::NO_REMOVABLE_VERTEX); // a torus needs >= 7 vertices
+  CHECK(dmt::topology(tm).euler() == 0);
+}
