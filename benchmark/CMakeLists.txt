@@ -34,3 +34,24 @@ if(NOT _dm_revision)
   endif()
 endif()
 target_compile_definitions(refine_benchmark PRIVATE DELAUNAY_MESH_BENCHMARK_REVISION="${_dm_revision}")
+
+# simplify_delaunay_mesh() vs CGAL's Garland-Heckbert edge collapse (one translation unit,
+# Surface_mesh<Epick>); with --png it draws the error curves with gnuplot.
+#
+#   cmake --build <build> --target simplify_benchmark
+#   <build>/bin/simplify_benchmark --out benchmark/SIMPLIFY_RESULTS.md --png benchmark/simplify_error.png
+# CGAL's Garland-Heckbert policies need Eigen; without it the target is skipped.
+find_package(Eigen3 3.3 QUIET)
+include(CGAL_Eigen3_support)
+if(NOT TARGET CGAL::Eigen3_support)
+  message(STATUS "simplify_benchmark skipped: it needs Eigen 3.3 (CGAL's Garland-Heckbert policies)")
+  return()
+endif()
+add_executable(simplify_benchmark simplify_benchmark.cpp)
+target_link_libraries(simplify_benchmark PRIVATE CGAL::Delaunay_mesh CGAL::Eigen3_support)
+target_compile_definitions(simplify_benchmark PRIVATE
+  DELAUNAY_MESH_DATA_DIR="${DELAUNAY_MESH_DATA_DIR}"
+  DELAUNAY_MESH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  DELAUNAY_MESH_BENCHMARK_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}"
+  DELAUNAY_MESH_BENCHMARK_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
+  DELAUNAY_MESH_BENCHMARK_REVISION="${_dm_revision}")

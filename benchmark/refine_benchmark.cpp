@@ -476,6 +476,8 @@ void write_report(std::ostream& out, const std::vector<Mesh_result>& results, in
                   const std::string& load_after, double wall_seconds, const std::string& data_dir)
 {
   out << "# Delaunay_mesh benchmark: `refine_to_delaunay_mesh()` on the libcgal-demo meshes\n\n";
+  out << "Simplification (`simplify_delaunay_mesh()` vs CGAL Garland–Heckbert): see "
+         "[SIMPLIFY_RESULTS.md](SIMPLIFY_RESULTS.md).\n\n";
   out << "Reproduce (from the source directory):\n\n```sh\n" << reproduce_command << "\n```\n\n";
   out << "- Date: " << date << "\n";
   out << "- Machine: `nproc` = " << available_cpus() << ", CPU: " << cpu_model() << ", memory " << memory_total()

@@ -1,0 +1,1218 @@
+// Copyright (c) 2026 The Delaunay_mesh developers.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// Benchmark of simplify_delaunay_mesh() against CGAL's Garland-Heckbert edge collapse.
+//
+//   simplify_benchmark [--data DIR] [--out FILE.md] [--png FILE.png] [--plot-data FILE.dat]
+//                      [--repeat N] [--timeout SEC] [--no-fork] [mesh names...]
+//
+// For every mesh (read once into a Surface_mesh<Epick>):
+//   - D = refine_to_delaunay_mesh(input), the Delaunay mesh every method below starts from;
+//   - at the targets 50 %, 10 %, 2 % of the INPUT's vertex count and 500 vertices:
+//     (a) ours: simplify_delaunay_mesh(copy of D, target_number_of_vertices(target));
+//     (b) CGAL Surface_mesh_simplification::edge_collapse with GarlandHeckbert_plane_policies and a
+//         Count_stop_predicate, on a copy of D, to the same vertex count (the edge threshold is
+//         derived from the vertex count with Euler's formula; the meshes are closed);
+//     (c) the naive route: the same GH collapse on the original input, then
+//         refine_to_delaunay_mesh(), which adds vertices back (the overshoot over the target);
+//   - for the error curve: one levels() pass of ours over 8 vertex counts and 8 separate GH runs
+//     on copies of D to the same counts.
+// Every time is the median of --repeat runs, each on a fresh copy, timing only the simplification
+// call (GH: building the policies and the collapse; naive: GH on the input plus the refinement).
+// Every output is measured against the ORIGINAL input: symmetric Hausdorff distance and mean
+// distance, both relative to the input's bounding-box diagonal, on the same sampling density for
+// every mesh; and its NLD edges are counted exactly.
+//
+// The work of one mesh runs in a forked child process, so a crash or a time-out is reported in
+// the tables instead of ending the benchmark. The program prints a markdown report and writes it to
+// --out; with --png it writes the curve data (--plot-data) and a gnuplot script and runs gnuplot.
+
+#include <CGAL/Delaunay_mesh/is_delaunay_mesh.h>
+#include <CGAL/Delaunay_mesh/refine_to_delaunay_mesh.h>
+#include <CGAL/Delaunay_mesh/simplification_visitor.h>
+#include <CGAL/Delaunay_mesh/simplify_delaunay_mesh.h>
+
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/bbox.h>
+#include <CGAL/Polygon_mesh_processing/distance.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/Count_stop_predicate.h>
+#include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/GarlandHeckbert_plane_policies.h>
+#include <CGAL/Surface_mesh_simplification/edge_collapse.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/boost/graph/copy_face_graph.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/spatial_sort.h>
+#include <CGAL/version.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <ctime>
+#include <exception>
+#include <fstream>
+#include <iostream>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <sched.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#ifndef DELAUNAY_MESH_DATA_DIR
+#define DELAUNAY_MESH_DATA_DIR "data/meshes"
+#endif
+#ifndef DELAUNAY_MESH_SOURCE_DIR
+#define DELAUNAY_MESH_SOURCE_DIR "."
+#endif
+#ifndef DELAUNAY_MESH_BENCHMARK_BINARY_DIR
+#define DELAUNAY_MESH_BENCHMARK_BINARY_DIR "."
+#endif
+#ifndef DELAUNAY_MESH_BENCHMARK_REVISION
+#define DELAUNAY_MESH_BENCHMARK_REVISION "unknown"
+#endif
+#ifndef DELAUNAY_MESH_BENCHMARK_BUILD_TYPE
+#define DELAUNAY_MESH_BENCHMARK_BUILD_TYPE ""
+#endif
+
+namespace {
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel Epick;
+typedef Epick::Point_3 Point;
+typedef CGAL::Surface_mesh<Point> Mesh;
+
+namespace DM = CGAL::Delaunay_mesh;
+namespace DMP = CGAL::Delaunay_mesh::parameters;
+namespace PMP = CGAL::Polygon_mesh_processing;
+namespace SMS = CGAL::Surface_mesh_simplification;
+
+const char* const reproduce_command =
+    "cmake -S . -B build -DCMAKE_BUILD_TYPE=Release && "
+    "cmake --build build -j2 --target simplify_benchmark && "
+    "./build/bin/simplify_benchmark --out benchmark/SIMPLIFY_RESULTS.md --png benchmark/simplify_error.png";
+
+const char* const default_meshes[] = {"armadillo", "camel", "man", "fandisk", "bunny00"};
+
+const double target_time_ratio = 1.5;      // ours' time ≤ 1.5× GH's
+const double target_hausdorff_ratio = 1.3; // ours' Hausdorff ≤ 1.3× GH's, where ours reached the count
+
+// The sampling of every distance evaluation: this many points per area of the input (on the faces,
+// uniformly at random with a fixed seed, plus the vertices), the same density for every mesh
+// compared with that input.
+const double samples_per_input_area = 20000.;
+
+enum { NUM_TARGETS = 4, NUM_LEVELS = 8 };
+const char* const target_names[NUM_TARGETS] = {"50 %", "10 %", "2 %", "500"};
+
+enum Status { NOT_RUN = 0, OK, EXCEPTION, CRASH, TIMEOUT };
+
+// Plain data, so that a child process can send it through a pipe.
+struct Method_result
+{
+  int status = NOT_RUN;
+  char message[160] = {0};
+  double median_seconds = 0., min_seconds = 0., max_seconds = 0.;
+  std::size_t vertices = 0;    // vertices of the output (after collect_garbage)
+  double hausdorff = -1.;      // symmetric, relative to the input's bbox diagonal
+  double mean_distance = -1.;  // mean of the two one-sided mean distances, relative
+  std::size_t nld = 0;         // count_non_locally_delaunay_edges(output).total()
+  bool deterministic = true;   // the same output vertex count in every run
+  // ours only
+  int stop = 0;
+  std::size_t type_I = 0, type_II = 0;
+  double final_error = 0.;
+  // naive only: the GH output before the refinement
+  std::size_t gh_vertices = 0;
+  double gh_seconds = 0.;
+
+  bool ok() const { return status == OK; }
+};
+
+struct Curve_point
+{
+  std::size_t vertices = 0;
+  double hausdorff = -1., mean_distance = -1.;
+  std::size_t nld = 0;
+};
+
+struct Mesh_result
+{
+  int status = NOT_RUN;
+  char message[240] = {0};
+  std::size_t input_vertices = 0, input_edges = 0, input_faces = 0, input_border_edges = 0;
+  double diagonal = 0.;
+  std::size_t samples_on_input = 0;
+  std::size_t D_vertices = 0, D_nld = 0;
+  double D_seconds = 0., D_hausdorff = -1.;
+  std::size_t targets[NUM_TARGETS] = {0};
+  Method_result ours[NUM_TARGETS], gh[NUM_TARGETS], naive[NUM_TARGETS];
+  // error curves
+  std::size_t level_counts[NUM_LEVELS] = {0};
+  Curve_point ours_curve[NUM_LEVELS], gh_curve[NUM_LEVELS];
+  int ours_levels_reached = 0;
+  double levels_seconds = 0.;
+  int levels_stop = 0;
+  std::size_t levels_final_vertices = 0, levels_type_I = 0, levels_type_II = 0;
+  double evaluation_seconds = 0.; // total time spent in the distance evaluations
+  int evaluations = 0;
+
+  bool ok() const { return status == OK; }
+};
+
+double now_seconds()
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+double median(std::vector<double> v)
+{
+  if(v.empty())
+    return 0.;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+template <std::size_t N>
+void set_message(char (&buffer)[N], const std::string& text)
+{
+  std::snprintf(buffer, N, "%s", text.c_str());
+}
+
+void set_times(Method_result& r, const std::vector<double>& times)
+{
+  if(times.empty())
+    return;
+  r.median_seconds = median(times);
+  r.min_seconds = *std::min_element(times.begin(), times.end());
+  r.max_seconds = *std::max_element(times.begin(), times.end());
+}
+
+// ------------------------------------------------------------------------------------------------
+// Distances to the original input
+
+typedef CGAL::AABB_face_graph_triangle_primitive<Mesh> Primitive;
+typedef CGAL::AABB_traits<Epick, Primitive> Tree_traits;
+typedef CGAL::AABB_tree<Tree_traits> Tree;
+
+std::vector<Point> sample(const Mesh& m, double density)
+{
+  std::vector<Point> points;
+  PMP::sample_triangle_mesh(m, std::back_inserter(points),
+                            CGAL::parameters::number_of_points_per_area_unit(density)
+                                .do_sample_vertices(true)
+                                .do_sample_edges(false)
+                                .do_sample_faces(true)
+                                .random_seed(1));
+  CGAL::spatial_sort(points.begin(), points.end());
+  return points;
+}
+
+// max and sum of the distances of `points` (spatially sorted) to the mesh of `tree`
+void distances(const std::vector<Point>& points, const Tree& tree, double& max_d, double& sum_d)
+{
+  max_d = 0.;
+  sum_d = 0.;
+  if(points.empty())
+    return;
+  Point hint = tree.closest_point(points.front());
+  for(const Point& p : points) {
+    hint = tree.closest_point(p, hint);
+    const double d = std::sqrt(CGAL::to_double(CGAL::squared_distance(p, hint)));
+    max_d = (std::max)(max_d, d);
+    sum_d += d;
+  }
+}
+
+// The input, sampled once, with its AABB tree.
+struct Reference
+{
+  const Mesh* input = nullptr;
+  double diagonal = 1., density = 1.;
+  std::vector<Point> samples;
+  Tree tree;
+  double* evaluation_seconds = nullptr;
+  int* evaluations = nullptr;
+
+  void init(const Mesh& m)
+  {
+    input = &m;
+    const CGAL::Bbox_3 b = PMP::bbox(m);
+    diagonal = std::sqrt(CGAL::square(b.xmax() - b.xmin()) + CGAL::square(b.ymax() - b.ymin()) +
+                         CGAL::square(b.zmax() - b.zmin()));
+    density = samples_per_input_area / CGAL::to_double(PMP::area(m));
+    samples = sample(m, density);
+    tree.insert(faces(m).first, faces(m).second, m);
+    tree.accelerate_distance_queries();
+  }
+
+  // symmetric Hausdorff distance and mean distance between `m` (no removed elements) and the input,
+  // both relative to the input's bounding-box diagonal
+  void evaluate(const Mesh& m, double& hausdorff, double& mean) const
+  {
+    const double start = now_seconds();
+    Tree mtree(faces(m).first, faces(m).second, m);
+    mtree.accelerate_distance_queries();
+    double max1 = 0., sum1 = 0., max2 = 0., sum2 = 0.;
+    distances(samples, mtree, max1, sum1);
+    const std::vector<Point> msamples = sample(m, density);
+    distances(msamples, tree, max2, sum2);
+    hausdorff = (std::max)(max1, max2) / diagonal;
+    mean = 0.5 * (sum1 / double(samples.size()) + sum2 / double((std::max)(std::size_t(1), msamples.size()))) /
+           diagonal;
+    if(evaluation_seconds)
+      *evaluation_seconds += now_seconds() - start;
+    if(evaluations)
+      ++*evaluations;
+  }
+};
+
+// ------------------------------------------------------------------------------------------------
+// The methods
+
+Mesh copy_of(const Mesh& m)
+{
+  Mesh c;
+  CGAL::copy_face_graph(m, c);
+  return c;
+}
+
+// GH edge collapse of `m` to `target` vertices (Count_stop_predicate on the edge count that a closed
+// mesh has at that vertex count: each interior collapse removes one vertex and three edges).
+void gh_collapse(Mesh& m, std::size_t target)
+{
+  typedef SMS::GarlandHeckbert_plane_policies<Mesh, Epick> GH;
+  const std::size_t v = m.number_of_vertices(), e = m.number_of_edges();
+  const std::size_t removed = v > target ? v - target : 0;
+  const std::size_t edge_target = e > 3 * removed ? e - 3 * removed : 0;
+  GH gh(m);
+  SMS::Count_stop_predicate<Mesh> stop(edge_target + 1); // stops as soon as #edges <= edge_target
+  SMS::edge_collapse(m, stop, CGAL::parameters::get_cost(gh.get_cost()).get_placement(gh.get_placement()));
+}
+
+void finish(Method_result& r, Mesh& out, const Reference& ref)
+{
+  out.collect_garbage();
+  r.vertices = out.number_of_vertices();
+  r.nld = DM::count_non_locally_delaunay_edges(out).total();
+  ref.evaluate(out, r.hausdorff, r.mean_distance);
+}
+
+Method_result run_ours(const Mesh& D, std::size_t target, int repeat, const Reference& ref)
+{
+  Method_result r;
+  std::vector<double> times;
+  try {
+    Mesh last;
+    for(int i = 0; i < repeat; ++i) {
+      Mesh m = copy_of(D);
+      const double start = now_seconds();
+      const DM::Simplification_statistics s = DM::simplify_delaunay_mesh(m, DMP::target_number_of_vertices(target));
+      times.push_back(now_seconds() - start);
+      if(i == 0) {
+        r.stop = static_cast<int>(s.stop);
+        r.type_I = s.type_I_removals;
+        r.type_II = s.type_II_removals;
+        r.final_error = s.final_error;
+        r.vertices = s.output_vertices;
+      } else if(s.output_vertices != r.vertices || s.type_I_removals != r.type_I ||
+                s.type_II_removals != r.type_II) {
+        r.deterministic = false;
+      }
+      if(i + 1 == repeat)
+        last = std::move(m);
+    }
+    finish(r, last, ref);
+    r.status = OK;
+  } catch(const std::exception& e) {
+    r.status = EXCEPTION;
+    set_message(r.message, e.what());
+  }
+  set_times(r, times);
+  return r;
+}
+
+Method_result run_gh(const Mesh& start_mesh, std::size_t target, int repeat, const Reference& ref)
+{
+  Method_result r;
+  std::vector<double> times;
+  try {
+    Mesh last;
+    for(int i = 0; i < repeat; ++i) {
+      Mesh m = copy_of(start_mesh);
+      const double start = now_seconds();
+      gh_collapse(m, target);
+      times.push_back(now_seconds() - start);
+      if(i == 0)
+        r.vertices = m.number_of_vertices();
+      else if(m.number_of_vertices() != r.vertices)
+        r.deterministic = false;
+      if(i + 1 == repeat)
+        last = std::move(m);
+    }
+    finish(r, last, ref);
+    r.status = OK;
+  } catch(const std::exception& e) {
+    r.status = EXCEPTION;
+    set_message(r.message, e.what());
+  }
+  set_times(r, times);
+  return r;
+}
+
+Method_result run_naive(const Mesh& input, std::size_t target, int repeat, const Reference& ref)
+{
+  Method_result r;
+  std::vector<double> times, gh_times;
+  try {
+    Mesh last;
+    for(int i = 0; i < repeat; ++i) {
+      Mesh m = copy_of(input);
+      const double start = now_seconds();
+      gh_collapse(m, target);
+      const double middle = now_seconds();
+      m.collect_garbage(); // part of the route: the refinement gets a compact mesh
+      DM::refine_to_delaunay_mesh(m);
+      times.push_back(now_seconds() - start);
+      gh_times.push_back(middle - start);
+      if(i == 0)
+        r.vertices = m.number_of_vertices();
+      else if(m.number_of_vertices() != r.vertices)
+        r.deterministic = false;
+      if(i + 1 == repeat)
+        last = std::move(m);
+    }
+    {
+      Mesh g = copy_of(input);
+      gh_collapse(g, target);
+      r.gh_vertices = g.number_of_vertices();
+    }
+    finish(r, last, ref);
+    r.status = OK;
+  } catch(const std::exception& e) {
+    r.status = EXCEPTION;
+    set_message(r.message, e.what());
+  }
+  set_times(r, times);
+  r.gh_seconds = median(gh_times);
+  return r;
+}
+
+// Copies every level it sees.
+struct Level_collector : public DM::Default_simplification_visitor
+{
+  std::vector<Mesh>* meshes;
+  explicit Level_collector(std::vector<Mesh>& m) : meshes(&m) {}
+  template <class TM>
+  void on_level(std::size_t, const TM& tm)
+  {
+    meshes->emplace_back();
+    CGAL::copy_face_graph(tm, meshes->back());
+  }
+};
+
+Mesh_result run_mesh(const Mesh& input, int repeat)
+{
+  Mesh_result r;
+  try {
+    Reference ref;
+    ref.evaluation_seconds = &r.evaluation_seconds;
+    ref.evaluations = &r.evaluations;
+    ref.init(input);
+    r.diagonal = ref.diagonal;
+    r.samples_on_input = ref.samples.size();
+    r.input_vertices = input.number_of_vertices();
+    r.input_edges = input.number_of_edges();
+    r.input_faces = input.number_of_faces();
+    for(const auto e : edges(input))
+      if(is_border(e, input))
+        ++r.input_border_edges;
+
+    Mesh D = copy_of(input);
+    const double start = now_seconds();
+    DM::refine_to_delaunay_mesh(D);
+    r.D_seconds = now_seconds() - start;
+    D.collect_garbage();
+    r.D_vertices = D.number_of_vertices();
+    r.D_nld = DM::count_non_locally_delaunay_edges(D).total();
+    double mean = 0.;
+    ref.evaluate(D, r.D_hausdorff, mean);
+
+    const std::size_t n = r.input_vertices;
+    r.targets[0] = (n * 50 + 50) / 100;
+    r.targets[1] = (n * 10 + 50) / 100;
+    r.targets[2] = (n * 2 + 50) / 100;
+    r.targets[3] = 500;
+    for(int t = 0; t < NUM_TARGETS; ++t) {
+      std::cerr << " [" << target_names[t] << " = " << r.targets[t] << ":" << std::flush;
+      r.ours[t] = run_ours(D, r.targets[t], repeat, ref);
+      std::cerr << " ours " << r.ours[t].vertices << " V" << std::flush;
+      r.gh[t] = run_gh(D, r.targets[t], repeat, ref);
+      std::cerr << ", GH " << r.gh[t].vertices << " V" << std::flush;
+      r.naive[t] = run_naive(input, r.targets[t], repeat, ref);
+      std::cerr << ", naive " << r.naive[t].vertices << " V]" << std::flush;
+    }
+
+    // The curves: 8 vertex counts, geometric from 50 % of the input down to 250 vertices.
+    const double hi = 0.5 * double(n), lo = (std::min)(250., 0.5 * hi);
+    for(int i = 0; i < NUM_LEVELS; ++i)
+      r.level_counts[i] =
+          static_cast<std::size_t>(std::llround(hi * std::pow(lo / hi, double(i) / double(NUM_LEVELS - 1))));
+    {
+      std::vector<Mesh> level_meshes;
+      Mesh m = copy_of(D);
+      const std::vector<std::size_t> counts(r.level_counts, r.level_counts + NUM_LEVELS);
+      const double s0 = now_seconds();
+      const DM::Simplification_statistics s =
+          DM::simplify_delaunay_mesh(m, DMP::levels(counts).visitor(Level_collector(level_meshes)));
+      r.levels_seconds = now_seconds() - s0; // includes the copies of the levels
+      r.levels_stop = static_cast<int>(s.stop);
+      r.levels_final_vertices = s.output_vertices;
+      r.levels_type_I = s.type_I_removals;
+      r.levels_type_II = s.type_II_removals;
+      r.ours_levels_reached = static_cast<int>((std::min)(level_meshes.size(), std::size_t(NUM_LEVELS)));
+      for(int i = 0; i < r.ours_levels_reached; ++i) {
+        Mesh& lm = level_meshes[i];
+        lm.collect_garbage();
+        Curve_point& c = r.ours_curve[i];
+        c.vertices = lm.number_of_vertices();
+        c.nld = DM::count_non_locally_delaunay_edges(lm).total();
+        ref.evaluate(lm, c.hausdorff, c.mean_distance);
+      }
+      // Where the levels pass stopped early, its final mesh is the last point of the curve.
+      if(r.ours_levels_reached < NUM_LEVELS) {
+        m.collect_garbage();
+        Curve_point& c = r.ours_curve[r.ours_levels_reached];
+        c.vertices = m.number_of_vertices();
+        c.nld = DM::count_non_locally_delaunay_edges(m).total();
+        ref.evaluate(m, c.hausdorff, c.mean_distance);
+      }
+    }
+    for(int i = 0; i < NUM_LEVELS; ++i) {
+      Mesh m = copy_of(D);
+      gh_collapse(m, r.level_counts[i]);
+      m.collect_garbage();
+      Curve_point& c = r.gh_curve[i];
+      c.vertices = m.number_of_vertices();
+      c.nld = DM::count_non_locally_delaunay_edges(m).total();
+      ref.evaluate(m, c.hausdorff, c.mean_distance);
+    }
+    r.status = OK;
+  } catch(const std::exception& e) {
+    r.status = EXCEPTION;
+    set_message(r.message, e.what());
+  }
+  return r;
+}
+
+// Runs `job` in a child process (unless `use_fork` is false) and returns its result; a child killed
+// by a signal gives CRASH, one killed by the --timeout alarm gives TIMEOUT.
+template <class Result, class Job>
+Result isolated(const Job& job, bool use_fork, int timeout_seconds)
+{
+  if(!use_fork)
+    return job();
+  int fds[2];
+  if(pipe(fds) != 0) {
+    Result r;
+    r.status = EXCEPTION;
+    set_message(r.message, "pipe() failed");
+    return r;
+  }
+  std::cout.flush();
+  std::cerr.flush();
+  const pid_t pid = fork();
+  if(pid < 0) {
+    close(fds[0]);
+    close(fds[1]);
+    Result r;
+    r.status = EXCEPTION;
+    set_message(r.message, "fork() failed");
+    return r;
+  }
+  if(pid == 0) {
+    close(fds[0]);
+    signal(SIGALRM, SIG_DFL);
+    if(timeout_seconds > 0)
+      alarm(static_cast<unsigned>(timeout_seconds));
+    const Result r = job();
+    const char* p = reinterpret_cast<const char*>(&r);
+    std::size_t left = sizeof(r);
+    while(left > 0) {
+      const ssize_t n = write(fds[1], p, left);
+      if(n <= 0)
+        _exit(2);
+      p += n;
+      left -= static_cast<std::size_t>(n);
+    }
+    close(fds[1]);
+    _exit(0);
+  }
+  close(fds[1]);
+  Result r;
+  char* p = reinterpret_cast<char*>(&r);
+  std::size_t got = 0;
+  while(got < sizeof(r)) {
+    const ssize_t n = read(fds[0], p + got, sizeof(r) - got);
+    if(n <= 0)
+      break;
+    got += static_cast<std::size_t>(n);
+  }
+  close(fds[0]);
+  int wstatus = 0;
+  waitpid(pid, &wstatus, 0);
+  if(got == sizeof(r) && WIFEXITED(wstatus) && WEXITSTATUS(wstatus) == 0)
+    return r;
+  Result failed;
+  if(WIFSIGNALED(wstatus) && WTERMSIG(wstatus) == SIGALRM) {
+    failed.status = TIMEOUT;
+    set_message(failed.message, "no result within " + std::to_string(timeout_seconds) + " s");
+  } else if(WIFSIGNALED(wstatus)) {
+    failed.status = CRASH;
+    set_message(failed.message, std::string("killed by signal ") + std::to_string(WTERMSIG(wstatus)) + " (" +
+                                    strsignal(WTERMSIG(wstatus)) + ")");
+  } else {
+    failed.status = CRASH;
+    set_message(failed.message, "child exited with status " + std::to_string(WEXITSTATUS(wstatus)));
+  }
+  return failed;
+}
+
+// ------------------------------------------------------------------------------------------------
+// Formatting
+
+std::string fmt(const char* format, double x)
+{
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), format, x);
+  return buf;
+}
+
+std::string count(std::size_t n) { return std::to_string(n); }
+
+std::string ms(double seconds)
+{
+  const double v = seconds * 1e3;
+  if(v >= 100.)
+    return fmt("%.0f", v);
+  if(v >= 10.)
+    return fmt("%.1f", v);
+  if(v >= 1.)
+    return fmt("%.2f", v);
+  return fmt("%.3f", v);
+}
+
+std::string ratio(double x) { return std::isfinite(x) ? fmt(x >= 100. ? "%.0f" : "%.2f", x) : "–"; }
+// a relative distance, in units of 1e-3 of the bbox diagonal
+std::string rel(double x) { return x >= 0. ? fmt(x * 1e3 >= 10. ? "%.1f" : "%.3f", x * 1e3) : "–"; }
+std::string signed_count(long long n) { return (n > 0 ? "+" : "") + std::to_string(n); }
+
+double safe_ratio(double a, double b) { return b > 0. ? a / b : std::numeric_limits<double>::quiet_NaN(); }
+
+const char* status_word(int status)
+{
+  switch(status) {
+    case NOT_RUN: return "not run";
+    case OK: return "ok";
+    case EXCEPTION: return "EXCEPTION";
+    case CRASH: return "CRASH";
+    case TIMEOUT: return "TIMEOUT";
+  }
+  return "?";
+}
+
+const char* stop_word(int stop)
+{
+  switch(static_cast<DM::Simplification_stop>(stop)) {
+    case DM::Simplification_stop::TARGET_REACHED: return "target";
+    case DM::Simplification_stop::ERROR_BOUND: return "error bound";
+    case DM::Simplification_stop::NO_REMOVABLE_VERTEX: return "no removable vertex";
+  }
+  return "?";
+}
+
+struct Table
+{
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string> > rows;
+
+  void print(std::ostream& out) const
+  {
+    out << "|";
+    for(const std::string& h : header)
+      out << " " << h << " |";
+    out << "\n|";
+    for(std::size_t i = 0; i < header.size(); ++i)
+      out << (i == 0 ? " :--- |" : " ---: |");
+    out << "\n";
+    for(const auto& row : rows) {
+      out << "|";
+      for(const std::string& c : row)
+        out << " " << c << " |";
+      out << "\n";
+    }
+    out << "\n";
+  }
+};
+
+const char* verdict(bool met) { return met ? "**MET**" : "**MISSED**"; }
+
+// ------------------------------------------------------------------------------------------------
+// Machine and build description
+
+std::string first_line_of_command(const std::string& command)
+{
+  std::string result;
+  if(FILE* f = popen(command.c_str(), "r")) {
+    char buf[512];
+    if(std::fgets(buf, sizeof(buf), f))
+      result = buf;
+    pclose(f);
+  }
+  while(!result.empty() && (result.back() == '\n' || result.back() == '\r'))
+    result.pop_back();
+  return result;
+}
+
+std::string cpu_model()
+{
+  std::ifstream in("/proc/cpuinfo");
+  std::string line;
+  while(std::getline(in, line)) {
+    if(line.compare(0, 10, "model name") == 0) {
+      const std::size_t colon = line.find(':');
+      if(colon != std::string::npos) {
+        std::string s = line.substr(colon + 1);
+        s.erase(0, s.find_first_not_of(" \t"));
+        return s;
+      }
+    }
+  }
+  return "unknown";
+}
+
+int available_cpus()
+{
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if(sched_getaffinity(0, sizeof(set), &set) == 0)
+    return CPU_COUNT(&set);
+  return static_cast<int>(sysconf(_SC_NPROCESSORS_ONLN));
+}
+
+std::string memory_total()
+{
+  std::ifstream in("/proc/meminfo");
+  std::string key;
+  double kb = 0.;
+  while(in >> key >> kb) {
+    if(key == "MemTotal:")
+      return fmt("%.1f GiB", kb / (1024. * 1024.));
+    std::string rest;
+    std::getline(in, rest);
+  }
+  return "unknown";
+}
+
+std::string load_average()
+{
+  std::ifstream in("/proc/loadavg");
+  double a = 0., b = 0., c = 0.;
+  if(in >> a >> b >> c)
+    return fmt("%.2f", a) + " " + fmt("%.2f", b) + " " + fmt("%.2f", c);
+  return "unknown";
+}
+
+std::string utc_date()
+{
+  const std::time_t t = std::time(nullptr);
+  char buf[64];
+  std::strftime(buf, sizeof(buf), "%Y-%m-%d %H:%M UTC", std::gmtime(&t));
+  return buf;
+}
+
+std::string git_description()
+{
+  const std::string dir = DELAUNAY_MESH_SOURCE_DIR;
+  const std::string head = first_line_of_command("git -C '" + dir + "' log -1 --format='%h %s' 2>/dev/null");
+  if(head.empty())
+    return "not a git checkout";
+  const std::string dirty =
+      first_line_of_command("git -C '" + dir + "' status --porcelain -- include 2>/dev/null");
+  return "`" + head.substr(0, head.find(' ')) + "` (" + head.substr(head.find(' ') + 1) + ")" +
+         (dirty.empty() ? "" : ", with uncommitted changes in include/");
+}
+
+// ------------------------------------------------------------------------------------------------
+// The report
+
+struct Named_result
+{
+  std::string name;
+  std::string load_error;
+  Mesh_result r;
+};
+
+void write_report(std::ostream& out, const std::vector<Named_result>& results, int repeat,
+                  const std::string& command_line, const std::string& date, const std::string& load_before,
+                  const std::string& load_after, double wall_seconds, const std::string& data_dir,
+                  const std::string& png_path)
+{
+  out << "# Delaunay_mesh benchmark: `simplify_delaunay_mesh()` vs CGAL Garland–Heckbert edge collapse\n\n";
+  out << "Reproduce (from the source directory):\n\n```sh\n" << reproduce_command << "\n```\n\n";
+  out << "- Date: " << date << "\n";
+  out << "- Machine: `nproc` = " << available_cpus() << ", CPU: " << cpu_model() << ", memory " << memory_total()
+      << "; load average " << load_before << " before, " << load_after << " after the run\n";
+  out << "- Build: CGAL " << CGAL_VERSION_STR << ", "
+#if defined(__clang__)
+      << "clang " << __clang_version__
+#elif defined(__GNUC__)
+      << "GCC " << __VERSION__
+#else
+      << "unknown compiler"
+#endif
+      << ", CMAKE_BUILD_TYPE="
+      << (std::strlen(DELAUNAY_MESH_BENCHMARK_BUILD_TYPE) ? DELAUNAY_MESH_BENCHMARK_BUILD_TYPE : "(empty)")
+#ifdef NDEBUG
+      << " (NDEBUG)"
+#else
+      << " (**assertions on: not a release build, times are not representative**)"
+#endif
+      << "\n";
+  out << "- Package revision: `" << DELAUNAY_MESH_BENCHMARK_REVISION << "` (at configure time; binary compiled "
+      << __DATE__ << " " << __TIME__ << "); source tree at run time: " << git_description() << "\n";
+  out << "- This run: `" << command_line << "`, data from `" << data_dir << "`, " << fmt("%.0f", wall_seconds)
+      << " s in all\n\n";
+  out << "Every method starts from D = `refine_to_delaunay_mesh(input)` except the naive route, which starts "
+         "from the input. Targets are 50 %, 10 %, 2 % of the **input's** vertex count and 500 vertices. "
+         "**ours** = `simplify_delaunay_mesh(copy of D, target_number_of_vertices(target))` (keeps the mesh "
+         "Delaunay, never moves a vertex); **GH** = CGAL `Surface_mesh_simplification::edge_collapse` with "
+         "`GarlandHeckbert_plane_policies` (optimal placement) and a `Count_stop_predicate` on a copy of D "
+         "(the edge threshold is the edge count of a closed mesh at the target vertex count; it does not keep "
+         "the mesh Delaunay); **naive** = the same GH collapse on the input, then `refine_to_delaunay_mesh()`, "
+         "whose overshoot is the vertices it ends with minus the target. "
+         "Each time is the median of " << repeat << " runs, each on a fresh copy (only the call is timed: ours "
+         "includes its exact input check; GH includes building the policies; naive is GH plus "
+         "`collect_garbage()` plus the refinement). "
+         "Distances are to the **original input**, relative to its bounding-box diagonal and written in units "
+         "of 10⁻³ (‰): the symmetric Hausdorff distance *H* and the mean distance (average of the two "
+         "one-sided means), each from samples on both meshes (the vertices plus "
+         << fmt("%.0f", samples_per_input_area) << " random points per input area, fixed seed, the same density "
+         "for every mesh), each distance exact to the other mesh through an AABB tree. "
+         "NLD = `count_non_locally_delaunay_edges(output).total()`. All numbers come from this one run "
+         "(one forked child per mesh); the machine is shared, so times can vary by up to 2× between runs.\n\n";
+
+  // --- input
+  {
+    Table t;
+    t.header = {"mesh", "input V", "E", "border edges", "D = refined V", "D NLD", "refine (ms)",
+                "H(D, input) ‰", "bbox diagonal", "input samples", "distance evaluations (s)"};
+    for(const Named_result& nr : results) {
+      const Mesh_result& r = nr.r;
+      if(!nr.load_error.empty()) {
+        t.rows.push_back({nr.name, "not loaded: " + nr.load_error, "", "", "", "", "", "", "", "", ""});
+        continue;
+      }
+      if(!r.ok()) {
+        t.rows.push_back({nr.name, std::string(status_word(r.status)) + ": " + r.message, "", "", "", "", "", "", "",
+                          "", ""});
+        continue;
+      }
+      t.rows.push_back({nr.name, count(r.input_vertices), count(r.input_edges), count(r.input_border_edges),
+                        count(r.D_vertices), count(r.D_nld), ms(r.D_seconds), rel(r.D_hausdorff),
+                        fmt("%.4g", r.diagonal), count(r.samples_on_input),
+                        fmt("%.1f", r.evaluation_seconds) + " (" + std::to_string(r.evaluations) + ")"});
+    }
+    out << "## Input meshes and their Delaunay meshes D\n\n";
+    t.print(out);
+  }
+
+  // --- per target
+  {
+    Table t;
+    t.header = {"mesh", "target", "V ours", "V GH", "time ours (ms)", "time GH (ms)", "ours / GH time",
+                "H ours ‰", "H GH ‰", "ours / GH H", "mean ours ‰", "mean GH ‰", "NLD ours", "NLD GH",
+                "ours: stop", "type I / II"};
+    for(const Named_result& nr : results) {
+      const Mesh_result& r = nr.r;
+      if(!r.ok())
+        continue;
+      for(int k = 0; k < NUM_TARGETS; ++k) {
+        const Method_result& a = r.ours[k];
+        const Method_result& b = r.gh[k];
+        const std::string target = count(r.targets[k]) + " (" + target_names[k] + ")";
+        std::vector<std::string> row = {nr.name, target};
+        row.push_back(a.ok() ? count(a.vertices) : std::string(status_word(a.status)) + ": " + a.message);
+        row.push_back(b.ok() ? count(b.vertices) : std::string(status_word(b.status)) + ": " + b.message);
+        row.push_back(a.ok() ? ms(a.median_seconds) : "–");
+        row.push_back(b.ok() ? ms(b.median_seconds) : "–");
+        row.push_back(a.ok() && b.ok() ? ratio(safe_ratio(a.median_seconds, b.median_seconds)) : "–");
+        row.push_back(a.ok() ? rel(a.hausdorff) : "–");
+        row.push_back(b.ok() ? rel(b.hausdorff) : "–");
+        row.push_back(a.ok() && b.ok() ? ratio(safe_ratio(a.hausdorff, b.hausdorff)) +
+                                             (a.vertices > r.targets[k] ? " (count not reached)" : "")
+                                       : "–");
+        row.push_back(a.ok() ? rel(a.mean_distance) : "–");
+        row.push_back(b.ok() ? rel(b.mean_distance) : "–");
+        row.push_back(a.ok() ? count(a.nld) : "–");
+        row.push_back(b.ok() ? count(b.nld) : "–");
+        row.push_back(a.ok() ? stop_word(a.stop) : "–");
+        row.push_back(a.ok() ? count(a.type_I) + " / " + count(a.type_II) : "–");
+        t.rows.push_back(row);
+      }
+    }
+    out << "## Ours vs CGAL GH on D, at each target\n\n";
+    t.print(out);
+  }
+
+  // --- naive route
+  {
+    Table t;
+    t.header = {"mesh", "target", "V after GH", "V after refine", "overshoot", "overshoot / target",
+                "time GH (ms)", "time GH + refine (ms)", "H naive ‰", "mean naive ‰", "NLD naive"};
+    for(const Named_result& nr : results) {
+      const Mesh_result& r = nr.r;
+      if(!r.ok())
+        continue;
+      for(int k = 0; k < NUM_TARGETS; ++k) {
+        const Method_result& c = r.naive[k];
+        const std::string target = count(r.targets[k]) + " (" + target_names[k] + ")";
+        if(!c.ok()) {
+          t.rows.push_back({nr.name, target, std::string(status_word(c.status)) + ": " + c.message, "", "", "", "",
+                            "", "", "", ""});
+          continue;
+        }
+        const long long over = (long long)c.vertices - (long long)r.targets[k];
+        t.rows.push_back({nr.name, target, count(c.gh_vertices), count(c.vertices), signed_count(over),
+                          fmt("%+.1f %%", 100. * double(over) / double(r.targets[k])), ms(c.gh_seconds),
+                          ms(c.median_seconds), rel(c.hausdorff), rel(c.mean_distance), count(c.nld)});
+      }
+    }
+    out << "## The naive route: GH on the input, then refine_to_delaunay_mesh()\n\n";
+    t.print(out);
+  }
+
+  // --- curves
+  {
+    Table t;
+    t.header = {"mesh", "level", "V ours", "H ours ‰", "mean ours ‰", "NLD ours", "V GH", "H GH ‰", "mean GH ‰",
+                "NLD GH"};
+    for(const Named_result& nr : results) {
+      const Mesh_result& r = nr.r;
+      if(!r.ok())
+        continue;
+      for(int i = 0; i < NUM_LEVELS; ++i) {
+        const Curve_point& a = r.ours_curve[i];
+        const Curve_point& b = r.gh_curve[i];
+        const bool has_a = a.vertices > 0;
+        const bool reached = i < r.ours_levels_reached;
+        t.rows.push_back({nr.name, count(r.level_counts[i]),
+                          has_a ? count(a.vertices) + (reached ? "" : " (stopped)") : "not reached",
+                          has_a ? rel(a.hausdorff) : "–", has_a ? rel(a.mean_distance) : "–",
+                          has_a ? count(a.nld) : "–", count(b.vertices), rel(b.hausdorff), rel(b.mean_distance),
+                          count(b.nld)});
+      }
+    }
+    out << "## Error curves (one `levels()` pass of ours; one GH run on D per count)\n\n";
+    if(!png_path.empty())
+      out << "![relative Hausdorff error vs vertex count](" <<
+          png_path.substr(png_path.find_last_of('/') == std::string::npos ? 0 : png_path.find_last_of('/') + 1)
+          << ")\n\n";
+    Table levels_table;
+    levels_table.header = {"mesh", "levels pass (ms, incl. copies of the levels)", "stop", "final V",
+                           "type I / II"};
+    for(const Named_result& nr : results) {
+      const Mesh_result& r = nr.r;
+      if(r.ok())
+        levels_table.rows.push_back({nr.name, ms(r.levels_seconds), stop_word(r.levels_stop),
+                                     count(r.levels_final_vertices),
+                                     count(r.levels_type_I) + " / " + count(r.levels_type_II)});
+    }
+    levels_table.print(out);
+    t.print(out);
+  }
+
+  // --- summary
+  out << "## Summary\n\n";
+  {
+    int n_time = 0, met_time = 0, n_h = 0, met_h = 0, not_reached = 0;
+    std::vector<double> time_ratios, h_ratios;
+    std::vector<std::string> time_missed, h_missed, reached_missed;
+    std::vector<std::string> problems;
+    for(const Named_result& nr : results) {
+      const Mesh_result& r = nr.r;
+      if(!nr.load_error.empty()) {
+        problems.push_back(nr.name + ": not loaded (" + nr.load_error + ")");
+        continue;
+      }
+      if(!r.ok()) {
+        problems.push_back(nr.name + ": " + status_word(r.status) + " (" + r.message + ")");
+        continue;
+      }
+      if(r.D_nld != 0)
+        problems.push_back(nr.name + ": D has " + count(r.D_nld) + " NLD edges");
+      for(int k = 0; k < NUM_TARGETS; ++k) {
+        const Method_result& a = r.ours[k];
+        const Method_result& b = r.gh[k];
+        const std::string where = nr.name + " " + count(r.targets[k]);
+        for(const Method_result* m : {&a, &b, &r.naive[k]})
+          if(!m->ok())
+            problems.push_back(where + ": " + status_word(m->status) + " (" + m->message + ")");
+        if(a.ok() && a.nld != 0)
+          problems.push_back(where + ": **ours' output has " + count(a.nld) + " NLD edges**");
+        if(a.ok() && !a.deterministic)
+          problems.push_back(where + ": ours' runs did not all remove the same vertices");
+        if(r.naive[k].ok() && r.naive[k].nld != 0)
+          problems.push_back(where + ": the naive route's output has " + count(r.naive[k].nld) + " NLD edges");
+        if(!a.ok() || !b.ok())
+          continue;
+        const double tr = safe_ratio(a.median_seconds, b.median_seconds);
+        ++n_time;
+        time_ratios.push_back(tr);
+        if(tr <= target_time_ratio)
+          ++met_time;
+        else
+          time_missed.push_back(where + " " + ratio(tr) + "×");
+        if(a.vertices > r.targets[k]) {
+          ++not_reached;
+          reached_missed.push_back(where + " (ours stopped at " + count(a.vertices) + ", " + stop_word(a.stop) + ")");
+          continue;
+        }
+        const double hr = safe_ratio(a.hausdorff, b.hausdorff);
+        ++n_h;
+        h_ratios.push_back(hr);
+        if(hr <= target_hausdorff_ratio)
+          ++met_h;
+        else
+          h_missed.push_back(where + " " + ratio(hr) + "×");
+      }
+      for(int i = 0; i < NUM_LEVELS; ++i)
+        if(r.ours_curve[i].vertices > 0 && r.ours_curve[i].nld != 0)
+          problems.push_back(nr.name + " level " + count(r.level_counts[i]) + ": **ours has " +
+                             count(r.ours_curve[i].nld) + " NLD edges**");
+    }
+    auto list = [](const std::vector<std::string>& v) {
+      std::string s;
+      for(std::size_t i = 0; i < v.size(); ++i)
+        s += (i ? "; " : "") + v[i];
+      return s.empty() ? std::string("none") : s;
+    };
+    out << "1. Ours' time ≤ " << ratio(target_time_ratio) << "× CGAL GH's to the same vertex count: "
+        << verdict(n_time > 0 && met_time == n_time) << " — met on " << met_time << " of " << n_time
+        << " (mesh, target) pairs; median ratio " << ratio(median(time_ratios)) << "× (above the target: "
+        << list(time_missed) << ").\n";
+    out << "2. Ours' Hausdorff ≤ " << ratio(target_hausdorff_ratio)
+        << "× CGAL GH's at equal vertex count, where ours reached the count: "
+        << verdict(n_h > 0 && met_h == n_h) << " — met on " << met_h << " of " << n_h
+        << " pairs; median ratio " << ratio(median(h_ratios)) << "× (above the target: " << list(h_missed)
+        << "). Ours did not reach the count on " << not_reached << " pairs: " << list(reached_missed) << ".\n";
+    out << "3. The naive route's overshoot (vertices after the refinement − target): ";
+    bool first = true;
+    for(const Named_result& nr : results) {
+      if(!nr.r.ok())
+        continue;
+      out << (first ? "" : "; ") << nr.name << " ";
+      first = false;
+      for(int k = 0; k < NUM_TARGETS; ++k) {
+        const Method_result& c = nr.r.naive[k];
+        out << (k ? ", " : "")
+            << (c.ok() ? signed_count((long long)c.vertices - (long long)nr.r.targets[k]) : status_word(c.status));
+      }
+    }
+    out << " (at the targets 50 %, 10 %, 2 %, 500).\n";
+    out << "\nFailures and oddities: ";
+    if(problems.empty())
+      out << "none — no crash, exception or time-out; every output of ours (each target and each level) has "
+             "0 NLD edges; the repeated runs of ours removed the same number of vertices of each type.\n";
+    else {
+      out << "\n\n";
+      for(const std::string& p : problems)
+        out << "- " << p << "\n";
+    }
+  }
+}
+
+// The curve data: one block per mesh (gnuplot index), columns method-wise.
+void write_plot(const std::vector<Named_result>& results, const std::string& data_path, const std::string& png_path)
+{
+  std::vector<std::string> names;
+  {
+    std::ofstream d(data_path);
+    d << "# simplify_benchmark: relative Hausdorff / mean distance to the input vs vertex count\n";
+    d << "# columns: V_ours H_ours mean_ours V_gh H_gh mean_gh\n";
+    for(const Named_result& nr : results) {
+      if(!nr.r.ok())
+        continue;
+      names.push_back(nr.name);
+      d << "# " << nr.name << "\n";
+      for(int i = 0; i < NUM_LEVELS; ++i) {
+        const Curve_point& a = nr.r.ours_curve[i];
+        const Curve_point& b = nr.r.gh_curve[i];
+        if(a.vertices > 0)
+          d << a.vertices << " " << a.hausdorff << " " << a.mean_distance;
+        else
+          d << "NaN NaN NaN";
+        d << " " << b.vertices << " " << b.hausdorff << " " << b.mean_distance << "\n";
+      }
+      d << "\n\n";
+    }
+  }
+  const std::string script_path = data_path + ".gp";
+  {
+    std::ofstream g(script_path);
+    g << "set terminal pngcairo size 1200,800 enhanced font 'Sans,11'\n";
+    g << "set output '" << png_path << "'\n";
+    g << "set title 'simplify\\_delaunay\\_mesh (ours, solid) vs CGAL Garland-Heckbert edge collapse (dashed), from "
+         "D = refine\\_to\\_delaunay\\_mesh(input)'\n";
+    g << "set logscale x\nset logscale y\nset grid\n";
+    g << "set xlabel 'vertices'\nset ylabel 'symmetric Hausdorff distance to the input / bbox diagonal'\n";
+    g << "set key outside right\n";
+    g << "plot ";
+    for(std::size_t i = 0; i < names.size(); ++i) {
+      g << (i ? ", \\\n     " : "") << "'" << data_path << "' index " << i << " using 1:2 with linespoints lw 2 pt 7 lc "
+        << i + 1 << " title '" << names[i] << " ours', \\\n     '" << data_path << "' index " << i
+        << " using 4:5 with linespoints lw 2 dt 2 pt 6 lc " << i + 1 << " title '" << names[i] << " GH'";
+    }
+    g << "\n";
+  }
+  const std::string command = "gnuplot '" + script_path + "'";
+  if(std::system(command.c_str()) != 0)
+    std::cerr << "gnuplot failed (" << command << "); is gnuplot installed?\n";
+  else
+    std::cerr << "plot written to " << png_path << " (data: " << data_path << ")\n";
+}
+
+void usage(const char* argv0)
+{
+  std::cerr << "usage: " << argv0
+            << " [--data DIR] [--out FILE.md] [--png FILE.png] [--plot-data FILE.dat] [--repeat N]"
+               " [--timeout SEC] [--no-fork] [mesh names...]\n"
+               "  --data DIR        directory of the libcgal-demo meshes (default " DELAUNAY_MESH_DATA_DIR ")\n"
+               "  --out FILE.md     also write the markdown report to FILE.md\n"
+               "  --png FILE.png    draw the error curves with gnuplot into FILE.png\n"
+               "  --plot-data FILE  the curve data and gnuplot script (default "
+               DELAUNAY_MESH_BENCHMARK_BINARY_DIR "/simplify_error.dat)\n"
+               "  --repeat N        runs per timing, the median is reported (default 3)\n"
+               "  --timeout SEC     give up on one mesh after SEC seconds (default 300, 0: never)\n"
+               "  --no-fork         run every mesh in this process (a crash ends the benchmark)\n"
+               "  mesh names        names of DIR/NAME.off (default: armadillo camel man fandisk bunny00)\n";
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  std::string data_dir = DELAUNAY_MESH_DATA_DIR;
+  std::string out_path, png_path;
+  std::string plot_data_path = std::string(DELAUNAY_MESH_BENCHMARK_BINARY_DIR) + "/simplify_error.dat";
+  int repeat = 3;
+  int timeout = 300;
+  bool use_fork = true;
+  std::vector<std::string> names;
+  std::string command_line = "simplify_benchmark";
+  for(int i = 1; i < argc; ++i)
+    command_line += std::string(" ") + argv[i];
+
+  for(int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> std::string {
+      if(i + 1 >= argc) {
+        usage(argv[0]);
+        std::exit(1);
+      }
+      return argv[++i];
+    };
+    if(a == "--data")
+      data_dir = value();
+    else if(a == "--out")
+      out_path = value();
+    else if(a == "--png")
+      png_path = value();
+    else if(a == "--plot-data")
+      plot_data_path = value();
+    else if(a == "--repeat")
+      repeat = std::atoi(value().c_str());
+    else if(a == "--timeout")
+      timeout = std::atoi(value().c_str());
+    else if(a == "--no-fork")
+      use_fork = false;
+    else if(a == "-h" || a == "--help") {
+      usage(argv[0]);
+      return 0;
+    } else if(!a.empty() && a[0] == '-') {
+      usage(argv[0]);
+      return 1;
+    } else
+      names.push_back(a);
+  }
+  if(repeat < 1) {
+    std::cerr << "--repeat must be at least 1\n";
+    return 1;
+  }
+  if(names.empty())
+    names.assign(std::begin(default_meshes), std::end(default_meshes));
+
+  const std::string date = utc_date();
+  const std::string load_before = load_average();
+  const double wall_start = now_seconds();
+
+  std::vector<Named_result> results;
+  for(const std::string& name : names) {
+    Named_result nr;
+    nr.name = name;
+    const std::string path = data_dir + "/" + name + ".off";
+    Mesh mesh;
+    if(!CGAL::IO::read_polygon_mesh(path, mesh))
+      nr.load_error = "cannot read " + path;
+    else if(!CGAL::is_triangle_mesh(mesh))
+      nr.load_error = "not a triangle mesh";
+    if(!nr.load_error.empty()) {
+      std::cerr << name << ": " << nr.load_error << "\n";
+      results.push_back(nr);
+      continue;
+    }
+    std::cerr << name << " (" << mesh.number_of_vertices() << " V):" << std::flush;
+    const double start = now_seconds();
+    nr.r = isolated<Mesh_result>([&]() { return run_mesh(mesh, repeat); }, use_fork, timeout);
+    std::cerr << (nr.r.ok() ? "" : std::string(" ") + status_word(nr.r.status) + " " + nr.r.message) << " "
+              << fmt("%.1f", now_seconds() - start) << " s\n";
+    results.push_back(nr);
+  }
+
+  if(!png_path.empty())
+    write_plot(results, plot_data_path, png_path);
+
+  std::ostringstream report;
+  write_report(report, results, repeat, command_line, date, load_before, load_average(), now_seconds() - wall_start,
+               data_dir, png_path);
+  std::cout << report.str();
+  if(!out_path.empty()) {
+    std::ofstream out(out_path);
+    out << report.str();
+    if(!out) {
+      std::cerr << "cannot write " << out_path << "\n";
+      return 1;
+    }
+    std::cerr << "report written to " << out_path << "\n";
+  }
+
+  // Exit status: 0 when every mesh ran and every output of ours is a Delaunay mesh.
+  for(const Named_result& nr : results) {
+    if(!nr.load_error.empty() || !nr.r.ok())
+      return 2;
+    for(int k = 0; k < NUM_TARGETS; ++k)
+      if(!nr.r.ours[k].ok() || nr.r.ours[k].nld != 0)
+        return 2;
+  }
+  return 0;
+}
