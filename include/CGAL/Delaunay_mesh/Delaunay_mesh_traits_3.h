@@ -42,7 +42,7 @@ public:
   typedef internal::Filtered_if_possible<K, internal::Orientation_along_normal_3_impl> Orientation_along_normal_3;
   /// `CGAL::Sign operator()(v, w, x, y)`: the sign of ((x - v) x (y - v)) . ((x - w) x (y - w)),
   /// POSITIVE iff moving the corner v of the triangle (v, x, y) to w keeps it oriented the same way.
-  typedef internal::Filtered_if_possible<K, internal::Normal_agreement_3_impl> Normal_agreement_3;
+  typedef internal::Normal_agreement_3<K> Normal_agreement_3;
   typedef typename K::Coplanar_3 Coplanar_3;
   typedef typename K::Coplanar_orientation_3 Coplanar_orientation_3;
   typedef typename K::Collinear_3 Collinear_3;

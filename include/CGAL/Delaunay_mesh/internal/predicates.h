@@ -134,6 +134,31 @@ struct Normal_agreement_3_impl
   }
 };
 
+/// A static filter for `Normal_agreement_3` on double coordinates (same scheme as below): the dot
+/// product of two cross products of rounded differences, certified against the same expression on
+/// absolute values.
+inline bool static_normal_agreement(const double* v, const double* w, const double* x, const double* y,
+                                    CGAL::Sign& result)
+{
+  const double ax = x[0] - v[0], ay = x[1] - v[1], az = x[2] - v[2];
+  const double bx = y[0] - v[0], by = y[1] - v[1], bz = y[2] - v[2];
+  const double cx = x[0] - w[0], cy = x[1] - w[1], cz = x[2] - w[2];
+  const double dx = y[0] - w[0], dy = y[1] - w[1], dz = y[2] - w[2];
+  const double n1x = ay * bz - az * by, n1y = az * bx - ax * bz, n1z = ax * by - ay * bx;
+  const double n2x = cy * dz - cz * dy, n2y = cz * dx - cx * dz, n2z = cx * dy - cy * dx;
+  const double m1x = std::abs(ay * bz) + std::abs(az * by), m1y = std::abs(az * bx) + std::abs(ax * bz),
+               m1z = std::abs(ax * by) + std::abs(ay * bx);
+  const double m2x = std::abs(cy * dz) + std::abs(cz * dy), m2y = std::abs(cz * dx) + std::abs(cx * dz),
+               m2z = std::abs(cx * dy) + std::abs(cy * dx);
+  const double dot = n1x * n2x + n1y * n2y + n1z * n2z;
+  const double bound = m1x * m2x + m1y * m2y + m1z * m2z;
+  if(!(bound > 1e-120 && bound < 1e120))
+    return false;
+  if(dot > 1e-12 * bound) { result = CGAL::POSITIVE; return true; }
+  if(dot < -1e-12 * bound) { result = CGAL::NEGATIVE; return true; }
+  return false;
+}
+
 /// A static floating-point filter for `Cotangent_sum_sign_3` on kernels with `double` coordinates:
 /// the expression is evaluated in double precision together with the same expression on absolute
 /// values, which bounds its rounding error (each quantity below carries a relative error of at most
@@ -225,6 +250,32 @@ struct Cotangent_sum_sign_3<K, true> : public Filtered_if_possible<K, Cotangent_
     if(static_cotangent_sum_sign(P, Q, R, S, result))
       return result;
     return Base::operator()(p, q, r, s);
+  }
+};
+
+/// `Normal_agreement_3`: a static filter first where coordinates are doubles.
+template <class K, bool double_coordinates = std::is_same<typename K::FT, double>::value>
+struct Normal_agreement_3 : public Filtered_if_possible<K, Normal_agreement_3_impl>
+{
+  typedef Filtered_if_possible<K, Normal_agreement_3_impl> Base;
+  using Base::operator();
+};
+
+template <class K>
+struct Normal_agreement_3<K, true> : public Filtered_if_possible<K, Normal_agreement_3_impl>
+{
+  typedef Filtered_if_possible<K, Normal_agreement_3_impl> Base;
+  typedef CGAL::Sign result_type;
+  typedef typename K::Point_3 Point_3;
+
+  result_type operator()(const Point_3& v, const Point_3& w, const Point_3& x, const Point_3& y) const
+  {
+    const double V[3] = {v.x(), v.y(), v.z()}, W[3] = {w.x(), w.y(), w.z()}, X[3] = {x.x(), x.y(), x.z()},
+                 Y[3] = {y.x(), y.y(), y.z()};
+    CGAL::Sign result;
+    if(static_normal_agreement(V, W, X, Y, result))
+      return result;
+    return Base::operator()(v, w, x, y);
   }
 };
 

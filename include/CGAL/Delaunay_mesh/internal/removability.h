@@ -43,8 +43,8 @@ namespace Delaunay_mesh {
 namespace internal {
 
 /// The conditions shared by both types of removal: v is not fixed; a vertex on the boundary or on
-/// feature edges lies on exactly two of them and is removed along one; the link condition holds
-/// (the collapse keeps a 2-manifold of the same topology).
+/// feature edges lies on exactly two of them and is removed along one. (The link condition, which
+/// keeps a 2-manifold of the same topology, is tested last by the callers: it is the dearest test.)
 template <class TriangleMesh, class IsFixed, class IsFeature>
 bool collapse_is_allowed(typename boost::graph_traits<TriangleMesh>::halfedge_descriptor g,
                          const TriangleMesh& tm, const IsFixed& is_fixed, const IsFeature& is_feature)
@@ -62,9 +62,7 @@ bool collapse_is_allowed(typename boost::graph_traits<TriangleMesh>::halfedge_de
         g_on_line = true;
     }
   }
-  if(n_lines != 0 && (n_lines != 2 || !g_on_line))
-    return false;
-  return CGAL::Euler::does_satisfy_link_condition(edge(g, tm), tm);
+  return n_lines == 0 || (n_lines == 2 && g_on_line);
 }
 
 /// Whether the half-edge collapse of `g` (its source v removed, its target w kept where it is) keeps
@@ -98,7 +96,9 @@ bool is_type_I_collapse(typename boost::graph_traits<TriangleMesh>::halfedge_des
     bool outer_border;
     vertex_descriptor outer;
   };
-  std::vector<Star_triangle> star;
+  static thread_local std::vector<Star_triangle> star; // reused: this test runs very often
+  star.clear();
+  const auto& pw = get(vpm, w);
   for(const vertex_descriptor center : {v, w}) {
     for(const halfedge_descriptor h : CGAL::halfedges_around_target(center, tm)) {
       if(is_border(h, tm))
@@ -115,11 +115,13 @@ bool is_type_I_collapse(typename boost::graph_traits<TriangleMesh>::halfedge_des
       t.outer_border = is_border(opposite(hnn, tm), tm);
       t.outer = t.outer_border ? vertex_descriptor() : target(next(opposite(hnn, tm), tm), tm);
       if(t.from_v) {
-        const auto& pv = get(vpm, v);
-        const auto& pw = get(vpm, w);
         const auto& py = get(vpm, y);
         const auto& px = get(vpm, x);
-        if(collinear(pw, py, px) || agree(pv, pw, py, px) != CGAL::POSITIVE)
+        if(collinear(pw, py, px) || agree(get(vpm, v), pw, py, px) != CGAL::POSITIVE)
+          return false;
+        // the link edge (y, x): new angle at w, unchanged one across
+        const CGAL::Sign sg = t.outer_border ? cot(py, px, pw) : cot_sum(py, px, pw, get(vpm, t.outer));
+        if(sg == CGAL::NEGATIVE)
           return false;
       }
       star.push_back(t);
@@ -132,17 +134,6 @@ bool is_type_I_collapse(typename boost::graph_traits<TriangleMesh>::halfedge_des
   const vertex_descriptor apex_left = is_border(g, tm) ? vertex_descriptor() : target(next(g, tm), tm);
   const vertex_descriptor apex_right = is_border(go, tm) ? vertex_descriptor() : target(next(go, tm), tm);
 
-  const auto& pw = get(vpm, w);
-  // Link edges of the triangles that change: new angle at w, unchanged one across.
-  for(const Star_triangle& t : star) {
-    if(!t.from_v)
-      continue;
-    const auto& pp = get(vpm, t.p);
-    const auto& pq = get(vpm, t.q);
-    const CGAL::Sign s = t.outer_border ? cot(pp, pq, pw) : cot_sum(pp, pq, pw, get(vpm, t.outer));
-    if(s == CGAL::NEGATIVE)
-      return false;
-  }
   // Spokes (w, x): the apices of the (one or two) new triangles around them.
   for(std::size_t i = 0; i < star.size(); ++i) {
     for(const vertex_descriptor x : {star[i].p, star[i].q}) {
@@ -166,7 +157,7 @@ bool is_type_I_collapse(typename boost::graph_traits<TriangleMesh>::halfedge_des
         return false;
     }
   }
-  return true;
+  return CGAL::Euler::does_satisfy_link_condition(edge(g, tm), tm);
 }
 
 /// Type-II removable vertices (Liu et al. 2015, Definition 6, Figures 10-11): the collapse of `g`
@@ -194,7 +185,7 @@ bool is_type_II_collapse(
   for(const halfedge_descriptor h : CGAL::halfedges_around_target(v, tm))
     if(is_border_edge(h, tm) || is_feature(edge(h, tm)))
       return false; // boundary and feature vertices: type I only
-  if(!collapse_is_allowed(g, tm, is_fixed, is_feature))
+  if(!collapse_is_allowed(g, tm, is_fixed, is_feature) || !CGAL::Euler::does_satisfy_link_condition(edge(g, tm), tm))
     return false;
 
   // The ring of v, counter-clockwise from w = ring[0], and the halfedge of each hole side

@@ -33,6 +33,7 @@
 #include <CGAL/boost/graph/properties.h>
 
 #include <boost/graph/graph_traits.hpp>
+#include <boost/property_map/function_property_map.hpp>
 
 #include <algorithm>
 #include <array>
@@ -206,7 +207,13 @@ public:
         queue.erase(w);
       // Euler::collapse_edge keeps the target of halfedge(e), which may be v: then v takes w's
       // point and w's record, so the survivor is w in all but its descriptor.
-      const vertex_descriptor kept = CGAL::Euler::collapse_edge(edge(g, tm_), tm_);
+      // The constrained overload keeps, of each pair of edges the collapse merges, the feature
+      // one (the plain one may keep the other and lose the mark of a feature edge).
+      const edge_descriptor collapsed = edge(g, tm_);
+      const vertex_descriptor kept = CGAL::Euler::collapse_edge(
+          collapsed, tm_, boost::make_function_property_map<edge_descriptor, bool>([&](edge_descriptor e) {
+            return e != collapsed && bool(get(ecm_, e));
+          }));
       put(vpm_, kept, pw);
       record(kept).Q = Q;
       record(kept).fixed = w_fixed;
