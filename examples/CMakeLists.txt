@@ -5,7 +5,9 @@ set(DELAUNAY_MESH_EXAMPLES
     refine_surface_mesh
     refine_polyhedron_epeck
     refine_with_named_parameters
-    check_delaunay)
+    check_delaunay
+    simplify_progressive
+    simplify_with_constraints)
 
 foreach(name IN LISTS DELAUNAY_MESH_EXAMPLES)
   add_executable(${name} ${name}.cpp)

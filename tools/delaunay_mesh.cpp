@@ -8,11 +8,19 @@
 
 #include <CGAL/Delaunay_mesh/is_delaunay_mesh.h>
 #include <CGAL/Delaunay_mesh/refine_to_delaunay_mesh.h>
+#include <CGAL/Delaunay_mesh/simplify_delaunay_mesh.h>
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 
 #include <algorithm>
+#include <array>
+#include <cctype>
+#include <cerrno>
+#include <cstdint>
+#include <cstring>
+#include <functional>
+#include <memory>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -24,6 +32,7 @@
 #include <sstream>
 #include <string>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -37,6 +46,8 @@ const char* const help_text =
     "\n"
     "Usage:\n"
     "  delaunay_mesh refine IN OUT [options]  refine IN into a Delaunay mesh written to OUT\n"
+    "  delaunay_mesh simplify IN OUT --vertices N [options]\n"
+    "                                         simplify IN to N vertices, keeping it a Delaunay mesh\n"
     "  delaunay_mesh check IN                 exit 0 iff IN is a Delaunay mesh; print its NLD edges\n"
     "  delaunay_mesh stats IN                 print sizes, topology, NLD edges, angles, edge lengths\n"
     "  delaunay_mesh help | --help | -h       print this help\n"
@@ -50,20 +61,34 @@ const char* const help_text =
     "  --max-splits N         stop with exit code 3 once N splits are not enough\n"
     "  --stats FILE.json      write the refinement statistics to FILE.json\n"
     "\n"
+    "simplify (Liu et al. 2015, Algorithm 3) removes vertices by edge collapses in the order of\n"
+    "least quadric error while the mesh stays a Delaunay mesh; no point is moved or created, so the\n"
+    "output's vertices are input vertices, bit for bit, in their input order (isolated vertices are\n"
+    "dropped). If IN is not a Delaunay mesh, it is refined first (default options), which is said\n"
+    "on stdout. If no vertex can be removed any more, or --max-error stops it, it writes the mesh\n"
+    "where it stopped, says why on stderr, and exits 0. Options of simplify:\n"
+    "  --vertices N           the number of vertices of OUT (required; 4 <= N <= vertices of IN)\n"
+    "  --levels N1,N2,...     also write the mesh at each of these vertex counts (each >= N), in the\n"
+    "                         same run, to <OUT stem>_<Ni>.<ext> (out.off -> out_1000.off)\n"
+    "  --max-error E          stop before a removal of quadric error above E\n"
+    "  --kernel epick|epeck   the kernel of the predicates (and of the refinement, if any)\n"
+    "  --stats FILE.json      write the simplification statistics to FILE.json\n"
+    "\n"
     "An edge is locally Delaunay when its two opposite angles sum to at most pi (at most pi/2 for\n"
     "a boundary edge); NLD edges are the others. Every test is exact on the stored coordinates.\n"
     "\n"
     "Formats (by extension): IN is .off, .ply, .obj or .stl; OUT is .off, .obj (17 significant\n"
     "digits) or .ply (binary doubles). Input vertices keep their order and their coordinates bit\n"
-    "for bit; new vertices follow them. OUT and FILE.json are written only on success.\n"
+    "for bit; refine's new vertices follow them. OUT and FILE.json are written only on success\n"
+    "(simplify writes each level file as soon as the run reaches it).\n"
     "\n"
     "Exit codes:\n"
     "  0  success (check: the mesh is a Delaunay mesh)\n"
-    "  1  usage error\n"
+    "  1  usage error (simplify: also N or a level above the vertices of IN)\n"
     "  2  input error: unreadable file, polygon faces, non-manifold or non-orientable surface,\n"
     "     non-finite coordinate, zero-area face\n"
-    "  3  processing error: the refinement failed or reached --max-splits\n"
-    "  4  output error: OUT or FILE.json could not be written\n"
+    "  3  processing error: the refinement failed or reached --max-splits, or the simplification failed\n"
+    "  4  output error: OUT, a level file or FILE.json could not be written\n"
     "  5  check: the mesh is valid but not a Delaunay mesh\n";
 
 Tool_error usage_error(const std::string& message)
@@ -152,13 +177,15 @@ std::string seconds_string(double seconds)
   return os.str();
 }
 
-template <class K>
-int refine(const Refine_options& o)
+// Refines `mesh` (read from o.input with `report`) into a Delaunay mesh with the options of `o`.
+// With an exact kernel, the points are then rounded to doubles and the mesh refined again until
+// the rounded coordinates pass the exact check, so that what gets written is a Delaunay mesh.
+template <class Mesh>
+DM::Refinement_statistics refine_mesh(Mesh& mesh, const Refine_options& o, const dm_tool::Read_report& report)
 {
-  typedef CGAL::Surface_mesh<typename K::Point_3> Mesh;
-  Mesh mesh;
-  const dm_tool::Read_report report = read_valid_mesh(o.input, mesh);
-
+  typedef typename boost::property_traits<
+      typename boost::property_map<Mesh, CGAL::vertex_point_t>::type>::value_type Point;
+  typedef typename CGAL::Kernel_traits<Point>::Kernel K;
   dm_tool::Progress_visitor visitor;
   const auto np = DMP::maximum_number_of_splits(
                       o.max_splits,
@@ -206,6 +233,16 @@ int refine(const Refine_options& o)
   if(s.nld_after != 0)
     throw Tool_error(dm_tool::EXIT_PROCESSING, o.input + ": the refinement left " + std::to_string(s.nld_after) +
                                                    " edges that are not locally Delaunay");
+  return s;
+}
+
+template <class K>
+int refine(const Refine_options& o)
+{
+  typedef CGAL::Surface_mesh<typename K::Point_3> Mesh;
+  Mesh mesh;
+  const dm_tool::Read_report report = read_valid_mesh(o.input, mesh);
+  const DM::Refinement_statistics s = refine_mesh(mesh, o, report);
 
   std::vector<dm_tool::Double_point> points;
   dm_tool::Triangles triangles;
@@ -271,6 +308,272 @@ int run_refine(int argc, char** argv)
   return refine<CGAL::Exact_predicates_inexact_constructions_kernel>(o);
 }
 
+// --- simplify -----------------------------------------------------------------------------------
+
+struct Simplify_options
+{
+  std::string input, output, stats, kernel = "epick";
+  std::size_t target = 0;
+  std::vector<std::size_t> levels; // decreasing, distinct
+  double max_error = std::numeric_limits<double>::infinity();
+};
+
+// `<OUT stem>_<n>.<ext>`: the file of level n, next to OUT.
+std::string level_path(const std::string& output, std::size_t n)
+{
+  const std::string ext = dm_tool::extension(output);
+  return output.substr(0, output.size() - ext.size() - 1) + "_" + std::to_string(n) + "." +
+         output.substr(output.size() - ext.size());
+}
+
+std::size_t parse_count(const std::string& option, const std::string& text)
+{
+  char* end = nullptr;
+  errno = 0;
+  const unsigned long long value = std::strtoull(text.c_str(), &end, 10);
+  if(text.empty() || !std::isdigit(static_cast<unsigned char>(text[0])) || *end != '\0' || errno == ERANGE)
+    throw usage_error(option + " needs a vertex count (a non-negative integer), not '" + text + "'");
+  return std::size_t(value);
+}
+
+// The vertices of the mesh when the simplification starts, by name (their position in
+// `vertices(mesh)`, which is the name `Removal` uses), and which of them are removed so far. The
+// simplification never moves a point but may move it to another descriptor (a collapse keeps
+// either end's descriptor), so a live vertex is found back by its point.
+struct Named_vertices
+{
+  typedef std::array<std::uint64_t, 3> Key; // the bit patterns of the three coordinates
+  std::vector<Key> key;
+  std::vector<dm_tool::Double_point> point;
+  std::vector<bool> removed;
+
+  static Key key_of(const dm_tool::Double_point& p)
+  {
+    Key k;
+    for(int i = 0; i < 3; ++i) {
+      const double x = p[i];
+      std::memcpy(&k[std::size_t(i)], &x, sizeof x);
+    }
+    return k;
+  }
+
+  template <class Point>
+  static dm_tool::Double_point to_double(const Point& p)
+  {
+    return dm_tool::Double_point(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+  }
+
+  template <class Mesh>
+  explicit Named_vertices(const Mesh& mesh)
+  {
+    for(const auto v : vertices(mesh)) {
+      point.push_back(to_double(mesh.point(v)));
+      key.push_back(key_of(point.back()));
+    }
+    removed.assign(point.size(), false);
+  }
+
+  // The soup of the live part of `mesh` (which may hold removed elements): the vertices not
+  // removed, in the order of their names (so input vertices keep their relative order in the
+  // file, and refinement vertices follow), with their points bit for bit.
+  template <class Mesh>
+  void soup(const Mesh& mesh, std::vector<dm_tool::Double_point>& points, dm_tool::Triangles& triangles) const
+  {
+    std::map<Key, std::vector<std::size_t> > free; // live names of each point, in decreasing order
+    points.clear();
+    std::vector<std::size_t> slot(point.size(), 0);
+    for(std::size_t n = point.size(); n-- > 0;)
+      if(!removed[n])
+        free[key[n]].push_back(n);
+    for(std::size_t n = 0; n < point.size(); ++n)
+      if(!removed[n]) {
+        slot[n] = points.size();
+        points.push_back(point[n]);
+      }
+    std::map<typename Mesh::Vertex_index, std::size_t> index;
+    for(const auto v : vertices(mesh)) {
+      auto it = free.find(key_of(to_double(mesh.point(v))));
+      if(it == free.end() || it->second.empty())
+        throw Tool_error(dm_tool::EXIT_PROCESSING, "internal error: a vertex left by the simplification is not an input vertex");
+      index.emplace(v, slot[it->second.back()]);
+      it->second.pop_back();
+    }
+    triangles.clear();
+    for(const auto f : faces(mesh)) {
+      std::array<std::size_t, 3> t;
+      int i = 0;
+      for(const auto v : vertices_around_face(halfedge(f, mesh), mesh))
+        t[std::size_t(i++)] = index.at(v);
+      triangles.push_back(t);
+    }
+  }
+};
+
+// Tracks the removals (for the progress line and `Named_vertices::removed`) and writes one file
+// per level when the simplification reaches it. Visitors are copied: the state is shared.
+struct Simplify_visitor : DM::Default_simplification_visitor
+{
+  struct State
+  {
+    Named_vertices* names;
+    const std::string* output;
+    dm_tool::Removal_progress progress;
+    std::size_t removals = 0;
+    std::vector<std::pair<std::size_t, std::string> > written;
+    State(Named_vertices* n, const std::string* o, std::size_t to_remove) : names(n), output(o), progress(to_remove) {}
+  };
+  std::shared_ptr<State> state;
+
+  void on_removal(const DM::Removal& r)
+  {
+    state->names->removed[r.removed] = true;
+    state->progress.removed(++state->removals);
+  }
+
+  template <class Mesh>
+  void on_level(std::size_t n, const Mesh& mesh)
+  {
+    std::vector<dm_tool::Double_point> points;
+    dm_tool::Triangles triangles;
+    state->names->soup(mesh, points, triangles);
+    const std::string path = level_path(*state->output, n);
+    dm_tool::write_triangle_soup(path, points, triangles);
+    state->written.emplace_back(n, path);
+  }
+};
+
+template <class K>
+int simplify(const Simplify_options& o)
+{
+  typedef CGAL::Surface_mesh<typename K::Point_3> Mesh;
+  Mesh mesh;
+  const dm_tool::Read_report report = read_valid_mesh(o.input, mesh);
+
+  // The simplification needs a Delaunay mesh: refine IN first if it is not one.
+  const bool refined_first = !DM::is_delaunay_mesh(mesh);
+  std::size_t splits = 0;
+  if(refined_first) {
+    Refine_options r;
+    r.input = o.input;
+    r.kernel = o.kernel;
+    splits = refine_mesh(mesh, r, report).splits;
+    std::cout << o.input << " is not a Delaunay mesh: refined first (" << plural(splits, "split") << ", "
+              << report.file_index.size() << " V -> " << mesh.number_of_vertices() << " V)\n";
+  }
+
+  const std::size_t V = mesh.number_of_vertices();
+  if(o.target > V)
+    throw usage_error("--vertices " + std::to_string(o.target) + " is more than the " + std::to_string(V) +
+                      " vertices of " + (refined_first ? "the refined " : "") + o.input);
+  for(const std::size_t n : o.levels)
+    if(n > V)
+      throw usage_error("level " + std::to_string(n) + " of --levels is more than the " + std::to_string(V) +
+                        " vertices of " + (refined_first ? "the refined " : "") + o.input);
+
+  Named_vertices names(mesh);
+  Simplify_visitor visitor;
+  visitor.state = std::make_shared<Simplify_visitor::State>(&names, &o.output, V - o.target);
+  DM::Simplification_statistics s;
+  try {
+    s = DM::simplify_delaunay_mesh(
+        mesh, DMP::target_number_of_vertices(o.target, DMP::maximum_error(o.max_error, DMP::levels(o.levels)))
+                  .visitor(visitor));
+  } catch(const Tool_error&) { // writing a level failed
+    visitor.state->progress.finish();
+    throw;
+  } catch(const DM::Invalid_input& e) {
+    visitor.state->progress.finish();
+    throw input_error(o.input, e, report);
+  } catch(const std::exception& e) {
+    visitor.state->progress.finish();
+    throw Tool_error(dm_tool::EXIT_PROCESSING, o.input + ": " + e.what());
+  }
+  visitor.state->progress.finish();
+
+  std::vector<dm_tool::Double_point> points;
+  dm_tool::Triangles triangles;
+  names.soup(mesh, points, triangles);
+  dm_tool::write_triangle_soup(o.output, points, triangles);
+  const auto& written = visitor.state->written;
+  if(!o.stats.empty())
+    dm_tool::write_atomically(o.stats, [&](std::ofstream& os) {
+      dm_tool::write_simplification_json(os, o.input, o.output, o.kernel, report.file_vertices, refined_first,
+                                         splits, o.target, o.max_error, written, s);
+      return bool(os);
+    });
+
+  std::ostringstream error;
+  error << std::setprecision(3) << s.final_error;
+  std::cout << "simplified " << o.input << ": " << s.input_vertices << " V -> " << s.output_vertices << " V, "
+            << plural(s.type_I_removals, "type-I removal") << ", " << plural(s.type_II_removals, "type-II removal")
+            << ", final error " << error.str() << ", " << dm_tool::describe(s.stop) << ", "
+            << seconds_string(s.seconds) << " -> " << o.output;
+  if(!written.empty())
+    std::cout << " (+ " << plural(written.size(), "level file") << ")";
+  std::cout << "\n";
+  if(s.stop != DM::Simplification_stop::TARGET_REACHED) {
+    std::cerr << "delaunay_mesh: stopped at " << s.output_vertices << " vertices: " << dm_tool::describe(s.stop)
+              << (s.stop == DM::Simplification_stop::ERROR_BOUND ? " (--max-error)" : "") << "; target was "
+              << o.target;
+    std::string missing;
+    for(const std::size_t n : o.levels)
+      if(n < s.output_vertices)
+        missing += (missing.empty() ? "" : ", ") + std::to_string(n);
+    if(!missing.empty())
+      std::cerr << "; levels not written: " << missing;
+    std::cerr << "\n";
+  }
+  return dm_tool::EXIT_OK;
+}
+
+int run_simplify(int argc, char** argv)
+{
+  const Arguments a(argc, argv, {"--vertices", "--levels", "--max-error", "--kernel", "--stats"});
+  if(a.positional.size() != 2)
+    throw usage_error("simplify needs an input and an output file");
+  Simplify_options o;
+  o.input = a.positional[0];
+  o.output = a.positional[1];
+  o.kernel = a.get("--kernel", o.kernel);
+  o.stats = a.get("--stats", "");
+  if(o.kernel != "epick" && o.kernel != "epeck")
+    throw usage_error("--kernel must be epick or epeck, not '" + o.kernel + "'");
+  if(!a.options.count("--vertices"))
+    throw usage_error("simplify needs --vertices N, the number of vertices to keep");
+  o.target = parse_count("--vertices", a.get("--vertices", ""));
+  if(o.target < 4)
+    throw usage_error("--vertices " + std::to_string(o.target) + ": a Delaunay mesh keeps at least 4 vertices");
+  if(a.options.count("--levels")) {
+    const std::string list = a.get("--levels", "");
+    std::size_t start = 0;
+    while(true) {
+      const std::size_t comma = list.find(',', start);
+      const std::size_t n = parse_count("--levels", list.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+      if(n < o.target)
+        throw usage_error("level " + std::to_string(n) + " of --levels is below --vertices " + std::to_string(o.target) +
+                          " (the simplification stops there)");
+      o.levels.push_back(n);
+      if(comma == std::string::npos)
+        break;
+      start = comma + 1;
+    }
+    std::sort(o.levels.begin(), o.levels.end(), std::greater<std::size_t>());
+    o.levels.erase(std::unique(o.levels.begin(), o.levels.end()), o.levels.end());
+  }
+  if(a.options.count("--max-error")) {
+    const std::string e = a.get("--max-error", "");
+    char* end = nullptr;
+    o.max_error = std::strtod(e.c_str(), &end);
+    if(e.empty() || *end != '\0' || !(o.max_error >= 0.))
+      throw usage_error("--max-error needs a non-negative number, not '" + e + "'");
+  }
+  if(!dm_tool::is_writable_format(dm_tool::extension(o.output)))
+    throw usage_error("cannot write '" + o.output + "': the output must end in .off, .ply or .obj");
+  if(o.kernel == "epeck")
+    return simplify<CGAL::Exact_predicates_exact_constructions_kernel>(o);
+  return simplify<CGAL::Exact_predicates_inexact_constructions_kernel>(o);
+}
+
 std::string single_input(int argc, char** argv, const char* command)
 {
   const Arguments a(argc, argv, {});
@@ -324,6 +627,8 @@ int main(int argc, char** argv)
   try {
     if(command == "refine")
       return run_refine(argc, argv);
+    if(command == "simplify")
+      return run_simplify(argc, argv);
     if(command == "check")
       return run_check(argc, argv);
     if(command == "stats")

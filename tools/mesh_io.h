@@ -53,7 +53,7 @@ enum Exit_code
 /// An error that ends the tool with `code` after printing `what()`.
 struct Tool_error : std::runtime_error
 {
-  Tool_error(int code, const std::string& message) : std::runtime_error(message), code(code) {}
+  Tool_error(int exit_code, const std::string& message) : std::runtime_error(message), code(exit_code) {}
   int code;
 };
 

@@ -7,6 +7,7 @@
 #define DELAUNAY_MESH_TOOLS_MESH_REPORT_H
 
 #include <CGAL/Delaunay_mesh/refinement_visitor.h>
+#include <CGAL/Delaunay_mesh/simplify_delaunay_mesh.h>
 
 #include <algorithm>
 #include <chrono>
@@ -17,6 +18,7 @@
 #include <memory>
 #include <ostream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <unistd.h>
@@ -168,6 +170,49 @@ struct Progress_visitor : CGAL::Delaunay_mesh::Default_refinement_visitor
   void on_progress(std::size_t splits, std::size_t pending) { line->update(splits, pending); }
 };
 
+/// "removed k of m" on stderr every 1000 removals of a simplification, only when stderr is a
+/// terminal; erased at the end.
+class Removal_progress
+{
+public:
+  explicit Removal_progress(std::size_t to_remove) : enabled_(::isatty(2) == 1), total_(to_remove) {}
+
+  void removed(std::size_t k)
+  {
+    if(!enabled_ || k % 1000 != 0)
+      return;
+    shown_ = true;
+    std::fprintf(stderr, "\r  simplifying: removed %zu of %zu vertices   ", k, total_);
+    std::fflush(stderr);
+  }
+
+  void finish()
+  {
+    if(shown_)
+      std::fprintf(stderr, "\r%70s\r", "");
+    shown_ = false;
+  }
+
+private:
+  bool enabled_;
+  bool shown_ = false;
+  std::size_t total_;
+};
+
+/// The words of a stop reason: "target reached", "error bound reached", "no removable vertex left".
+inline std::string describe(CGAL::Delaunay_mesh::Simplification_stop stop)
+{
+  switch(stop) {
+  case CGAL::Delaunay_mesh::Simplification_stop::TARGET_REACHED:
+    return "target reached";
+  case CGAL::Delaunay_mesh::Simplification_stop::ERROR_BOUND:
+    return "error bound reached";
+  case CGAL::Delaunay_mesh::Simplification_stop::NO_REMOVABLE_VERTEX:
+    return "no removable vertex left";
+  }
+  return "unknown";
+}
+
 inline std::string json_string(const std::string& s)
 {
   std::string out = "\"";
@@ -211,6 +256,42 @@ inline void write_json(std::ostream& os, const std::string& input, const std::st
      << "  \"candidate_misses\": " << s.candidate_misses << ",\n"
      << "  \"nld_after\": " << s.nld_after << ",\n"
      << "  \"output_vertices\": " << output_vertices << ",\n"
+     << "  \"seconds\": " << s.seconds << "\n"
+     << "}\n";
+}
+
+/// Writes the statistics of one `simplify` run as a JSON object: the fields of
+/// `Simplification_statistics`, plus the refinement done first (0 splits if IN was a Delaunay
+/// mesh) and the level files written.
+inline void write_simplification_json(std::ostream& os, const std::string& input, const std::string& output,
+                                      const std::string& kernel, std::size_t file_vertices, bool refined_first,
+                                      std::size_t refinement_splits, std::size_t target, double maximum_error,
+                                      const std::vector<std::pair<std::size_t, std::string> >& levels,
+                                      const CGAL::Delaunay_mesh::Simplification_statistics& s)
+{
+  os << "{\n"
+     << "  \"input\": " << json_string(input) << ",\n"
+     << "  \"output\": " << json_string(output) << ",\n"
+     << "  \"kernel\": " << json_string(kernel) << ",\n"
+     << "  \"file_vertices\": " << file_vertices << ",\n"
+     << "  \"refined_first\": " << (refined_first ? "true" : "false") << ",\n"
+     << "  \"refinement_splits\": " << refinement_splits << ",\n"
+     << "  \"target_vertices\": " << target << ",\n"
+     << "  \"maximum_error\": ";
+  if(std::isfinite(maximum_error))
+    os << maximum_error;
+  else
+    os << "null";
+  os << ",\n  \"levels\": [";
+  for(std::size_t i = 0; i < levels.size(); ++i)
+    os << (i ? ", " : "") << "{\"vertices\": " << levels[i].first << ", \"file\": " << json_string(levels[i].second) << "}";
+  os << "],\n"
+     << "  \"input_vertices\": " << s.input_vertices << ",\n"
+     << "  \"output_vertices\": " << s.output_vertices << ",\n"
+     << "  \"type_I_removals\": " << s.type_I_removals << ",\n"
+     << "  \"type_II_removals\": " << s.type_II_removals << ",\n"
+     << "  \"final_error\": " << s.final_error << ",\n"
+     << "  \"stop\": " << json_string(describe(s.stop)) << ",\n"
      << "  \"seconds\": " << s.seconds << "\n"
      << "}\n";
 }

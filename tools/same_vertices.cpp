@@ -5,6 +5,10 @@
 // Exits 0 iff the first n vertices of OUT.off are the n vertices of IN.off, in the same order and
 // with bit-identical coordinates (each parsed with strtod, compared as bit patterns, so that -0
 // differs from 0 and "0.1" equals "0.10000000000000001"). Plain OFF only; no CGAL needed.
+//
+// dm_same_vertices --subset IN.off OUT.off: exits 0 iff every vertex of OUT.off is a vertex of
+// IN.off, bit for bit, and they come in the order of IN.off (OUT's vertices are a subsequence of
+// IN's), as `delaunay_mesh simplify` writes them.
 
 #include <cstdint>
 #include <cstdio>
@@ -77,12 +81,37 @@ std::vector<std::uint64_t> read_vertices(const char* path)
   return bits;
 }
 
+// OUT's vertices are a subsequence of IN's (greedy matching is exact for subsequences).
+int subset(const char* in, const char* out)
+{
+  const std::vector<std::uint64_t> a = read_vertices(in);
+  const std::vector<std::uint64_t> b = read_vertices(out);
+  std::size_t i = 0;
+  for(std::size_t j = 0; j < b.size(); j += 3) {
+    while(i < a.size() && !(a[i] == b[j] && a[i + 1] == b[j + 1] && a[i + 2] == b[j + 2]))
+      i += 3;
+    if(i >= a.size()) {
+      double x[3];
+      std::memcpy(x, &b[j], sizeof x);
+      std::fprintf(stderr, "vertex %zu of %s (%.17g %.17g %.17g) is not a vertex of %s after the previous ones\n",
+                   j / 3, out, x[0], x[1], x[2], in);
+      return 1;
+    }
+    i += 3;
+  }
+  std::cout << "all " << b.size() / 3 << " vertices of " << out << " are vertices of " << in << " (which has "
+            << a.size() / 3 << "), bit-identical and in its order\n";
+  return 0;
+}
+
 } // namespace
 
 int main(int argc, char** argv)
 {
+  if(argc == 4 && std::strcmp(argv[1], "--subset") == 0)
+    return subset(argv[2], argv[3]);
   if(argc != 3) {
-    std::cerr << "usage: dm_same_vertices IN.off OUT.off\n";
+    std::cerr << "usage: dm_same_vertices [--subset] IN.off OUT.off\n";
     return 1;
   }
   const std::vector<std::uint64_t> a = read_vertices(argv[1]);

@@ -2,7 +2,8 @@
 # Tests of the command-line tool (registered as the CTest test `cli`).
 #   test_cli.sh DELAUNAY_MESH DM_SAME_VERTICES DATA_DIR WORK_DIR
 # Exit codes, error messages, that OUT is never written on error, refine + check on the demo
-# meshes, and that input coordinates survive bit for bit in OFF, PLY and OBJ.
+# meshes, that input coordinates survive bit for bit in OFF, PLY and OBJ, and simplify (levels,
+# stop reasons, output vertices a bit-exact subset of the input's).
 set -euo pipefail
 
 if [[ $# -ne 4 ]]; then
@@ -45,6 +46,8 @@ contains() { grep -q -- "$2" "$1" || fail "$1 lacks '$2'"; }
 for h in --help -h help; do
   expect 0 "delaunay_mesh $h" -- "$tool" "$h"
   contains out.txt "Exit codes"
+  contains out.txt "delaunay_mesh simplify IN OUT --vertices N"
+  contains out.txt "--levels N1,N2"
 done
 expect 1 "no command" -- "$tool"
 expect 1 "unknown command" -- "$tool" frobnicate x.off
@@ -171,6 +174,103 @@ expect 0 "check it" -- "$tool" check tet.off
 expect 0 "stats of it" -- "$tool" stats tet.off
 contains out.txt "faces:             4"
 contains out.txt "vertices:          4 (0 isolated)"
+
+# --- simplify -----------------------------------------------------------------------------------
+off_vertices() { sed -n 2p "$1" | awk '{print $1}'; } # the vertex count of an OFF file written by the tool
+
+# Usage and input errors: exit code, message, no output (neither OUT nor a level file).
+expect_simplify_error() {
+  local code=$1 what=$2 message=$3
+  shift 3
+  rm -f simp.off simp_*.off simp.json
+  expect "$code" "$what" -- "$tool" simplify "$@"
+  grep -qi -- "$message" err.txt || fail "$what: stderr lacks '$message': $(cat err.txt)"
+  ! ls simp.off simp_*.off simp.json simp*.partial-* >/dev/null 2>&1 || fail "$what: an output was written"
+}
+expect_simplify_error 1 "simplify --vertices 3" "at least 4 vertices" elephant.off simp.off --vertices 3
+expect_simplify_error 1 "simplify --vertices above V" "more than the 2793 vertices" elephant.off simp.off --vertices 2794 --levels 3000
+expect_simplify_error 1 "simplify --vertices 0" "at least 4 vertices" elephant.off simp.off --vertices 0
+expect_simplify_error 1 "simplify without --vertices" "needs --vertices" elephant.off simp.off
+expect_simplify_error 1 "simplify --vertices abc" "vertex count" elephant.off simp.off --vertices abc
+expect_simplify_error 1 "simplify --vertices -5" "vertex count" elephant.off simp.off --vertices -5
+expect_simplify_error 1 "simplify, a level above V" "level 5000 of --levels is more than" elephant.off simp.off --vertices 500 --levels 1000,5000
+expect_simplify_error 1 "simplify, a level below N" "below --vertices" elephant.off simp.off --vertices 500 --levels 1000,400
+expect_simplify_error 1 "simplify, a bad level" "vertex count" elephant.off simp.off --vertices 500 --levels 1000,,800
+expect_simplify_error 1 "simplify --max-error -1" "non-negative number" elephant.off simp.off --vertices 500 --max-error -1
+expect_simplify_error 1 "simplify --kernel float" "--kernel must be" elephant.off simp.off --vertices 500 --kernel float
+expect_simplify_error 1 "simplify to STL" "must end in" elephant.off simp.stl --vertices 500
+expect_simplify_error 1 "simplify without OUT" "input and an output" elephant.off --vertices 500
+expect_simplify_error 2 "simplify a quad mesh" "not a triangle mesh" quad.off simp.off --vertices 4
+expect_simplify_error 2 "simplify a non-manifold mesh" "non-manifold" nm_edge.off simp.off --vertices 4
+expect_simplify_error 2 "simplify a missing file" "cannot open" does_not_exist.off simp.off --vertices 4
+expect 4 "simplify to an unwritable OUT" -- "$tool" simplify elephant.off no_such_dir/simp.off --vertices 500
+contains err.txt "cannot write"
+
+# IN is not a Delaunay mesh: refined first (as `refine` does, so elephant.off of the refine
+# section above is that refined mesh), said on stdout.
+expect 0 "simplify $data/elephant.off (not a Delaunay mesh)" -- \
+  "$tool" simplify "$data/elephant.off" el_500.off --vertices 500 --stats el_500.json
+contains out.txt "elephant.off is not a Delaunay mesh: refined first (18 splits"
+contains out.txt "^simplified .*: 2793 V -> 500 V, .* type-I removal.*type-II removal.*target reached"
+[[ ! -s err.txt ]] || fail "simplify wrote to stderr (not a terminal): $(cat err.txt)"
+[[ $(off_vertices el_500.off) == 500 ]] || fail "el_500.off has $(off_vertices el_500.off) vertices, not 500"
+contains el_500.json '"stop": "target reached"'
+contains el_500.json '"output_vertices": 500'
+expect 0 "  the result is a Delaunay mesh" -- "$tool" check el_500.off
+expect 0 "  its vertices are vertices of the refined mesh, bit for bit, in order" -- "$same" --subset elephant.off el_500.off
+expect 1 "  (and the subset check can fail)" -- "$same" --subset el_500.off elephant.off
+
+# IN is a Delaunay mesh (the refined one): no refinement; levels written next to OUT.
+expect 0 "simplify the refined elephant with --levels" -- \
+  "$tool" simplify elephant.off el_s.off --vertices 300 --levels 2000,1000,500,300
+! grep -q "refined first" out.txt || fail "a Delaunay mesh was refined first"
+contains out.txt "2793 V -> 300 V, .* target reached, .* -> el_s.off (+ 4 level files)"
+for n in 2000 1000 500 300; do
+  [[ -f el_s_$n.off ]] || { fail "el_s_$n.off was not written"; continue; }
+  [[ $(off_vertices el_s_$n.off) == "$n" ]] || fail "el_s_$n.off has $(off_vertices el_s_$n.off) vertices, not $n"
+  expect 0 "  level $n is a Delaunay mesh" -- "$tool" check el_s_$n.off
+  expect 0 "  level $n: its vertices are input vertices, bit for bit" -- "$same" --subset elephant.off el_s_$n.off
+done
+cmp -s el_s.off el_s_300.off || fail "el_s.off differs from its last level el_s_300.off"
+cmp -s el_s_500.off el_500.off || fail "the 500-vertex level differs from a direct simplification to 500"
+expect 0 "  OUT is a Delaunay mesh" -- "$tool" check el_s.off
+
+# The target cannot be reached: the mesh where it stopped is written, the reason is on stderr, exit 0.
+expect 0 "simplify to 4 vertices (not reachable)" -- "$tool" simplify el_500.off el_min.off --vertices 4 --levels 20
+contains err.txt "stopped at [0-9]* vertices: no removable vertex left; target was 4; levels not written: 20"
+contains out.txt "no removable vertex left"
+expect 0 "  the result is a Delaunay mesh" -- "$tool" check el_min.off
+[[ ! -e el_min_20.off ]] || fail "el_min_20.off was written though the simplification stopped above 20"
+expect 0 "simplify with --max-error 0" -- "$tool" simplify el_500.off el_e0.off --vertices 100 --max-error 0 --stats el_e0.json
+contains err.txt "stopped at [0-9]* vertices: error bound reached (--max-error); target was 100"
+contains el_e0.json '"stop": "error bound reached"'
+expect 0 "  the result is a Delaunay mesh" -- "$tool" check el_e0.off
+expect 0 "simplify a tetrahedron to its 4 vertices" -- "$tool" simplify tet.stl tet_s.off --vertices 4
+contains out.txt "4 V -> 4 V, 0 type-I removals, 0 type-II removals"
+
+# The other kernel, formats, boundaries and isolated vertices.
+expect 0 "simplify --kernel epeck" -- "$tool" simplify "$data/elephant.off" el_epeck_500.off --vertices 500 --kernel epeck
+contains out.txt "refined first"
+expect 0 "  the result is a Delaunay mesh" -- "$tool" check el_epeck_500.off
+expect 0 "  its vertices are those of refine --kernel epeck, bit for bit" -- \
+  "$same" --subset el_epeck_geometry_stack.off el_epeck_500.off
+expect 0 "simplify the refined elephant with --kernel epeck" -- "$tool" simplify elephant.off el_epeck_s.off --vertices 500 --kernel epeck
+cmp -s el_epeck_s.off el_500.off || fail "epeck and epick simplifications of the same Delaunay mesh differ"
+expect 0 "simplify to PLY with levels" -- "$tool" simplify elephant.off el_s.ply --vertices 500 --levels 1000
+expect 0 "  check el_s.ply" -- "$tool" check el_s.ply
+expect 0 "  check el_s_1000.ply" -- "$tool" check el_s_1000.ply
+expect 0 "simplify elephant-with-holes.off (boundary)" -- "$tool" simplify "$data/elephant-with-holes.off" holes_s.off --vertices 600
+expect 0 "  check it" -- "$tool" check holes_s.off
+expect 0 "  its vertices are those of the refined mesh" -- "$same" --subset elephant-with-holes.off holes_s.off
+expect 0 "  stats: its boundary cycles are kept" -- "$tool" stats holes_s.off
+grep "boundary cycles" out.txt >holes_s.cycles
+"$tool" stats elephant-with-holes.off | grep "boundary cycles" | cmp -s - holes_s.cycles ||
+  fail "the boundary cycles changed: $(cat holes_s.cycles)"
+expect 0 "simplify cube-ouvert.off (an isolated vertex, dropped)" -- "$tool" simplify "$data/cube-ouvert.off" cube_s.off --vertices 6
+expect 0 "  stats" -- "$tool" stats cube_s.off
+contains out.txt "(0 isolated)"
+expect 0 "  check it" -- "$tool" check cube_s.off
+expect 0 "  its vertices are input vertices" -- "$same" --subset cube-ouvert.off cube_s.off
 
 if [[ $failures -ne 0 ]]; then
   echo "$failures check(s) failed"
