@@ -87,6 +87,7 @@ class Delaunay_simplification
     std::size_t name = 0;      // the input vertex this descriptor stands for (see Removal)
     double lambda = 0.;        // lambda_v: faces merged into v
     int type = 1;              // of the removal e_v
+    bool exact = false;        // eps is the error of e_v (true) or only a lower bound of it (false)
     std::vector<std::array<vertex_descriptor, 2> > flips; // type II: diagonals to flip after the collapse
   };
   typedef typename boost::property_map<TriangleMesh, CGAL::dynamic_vertex_property_t<std::size_t> >::type Id_map;
@@ -144,11 +145,16 @@ public:
       }
     }
 
+    // Lazy evaluation: a vertex enters the queue with a lower bound of its error (the least
+    // quadric error over its neighbours, without the removability test), and is evaluated exactly
+    // only when it reaches the top. An exact entry at the top is then a true minimum, so the
+    // removals come in the same order as with eager evaluation (up to ties), but vertices that
+    // are never reached are never tested.
     Queue queue(n, Compare_error{this}, Vertex_id{this});
     for(const vertex_descriptor v : vertices(tm_)) {
       if(halfedge(v, tm_) == GT::null_halfedge())
         continue;
-      evaluate(v);
+      bound(v);
       if(record(v).eps < std::numeric_limits<double>::infinity())
         queue.push(v);
     }
@@ -176,6 +182,12 @@ public:
         break;
       }
       queue.pop();
+      if(!r.exact) {
+        evaluate(v);
+        if(record(v).eps < std::numeric_limits<double>::infinity())
+          queue.push(v);
+        continue;
+      }
       // e_v was valid when it was computed; neighbours may have changed since: check it again.
       const halfedge_descriptor g = r.e;
       double d2 = 0.;
@@ -242,7 +254,7 @@ public:
         if(u != w && u != kept && std::find(ring.begin(), ring.end(), u) == ring.end())
           ring.push_back(u);
       for(const vertex_descriptor u : ring) {
-        evaluate(u);
+        bound(u);
         const bool finite = record(u).eps < std::numeric_limits<double>::infinity();
         if(queue.contains(u)) {
           if(finite)
@@ -278,11 +290,24 @@ private:
     return [this](edge_descriptor e) { return bool(get(ecm_, e)); };
   }
 
+  /// A lower bound of eps_v: the least quadric error over the neighbours.
+  void bound(vertex_descriptor v)
+  {
+    Vertex_record& r = record(v);
+    r.exact = false;
+    r.eps = std::numeric_limits<double>::infinity();
+    if(r.fixed)
+      return;
+    for(const vertex_descriptor w : CGAL::vertices_around_target(v, tm_))
+      r.eps = (std::min)(r.eps, (r.Q + record(w).Q).error(xyz(w)));
+  }
+
   /// e_v and eps_v: the type-I collapse of v of least quadric error; if there is none, the first
   /// type-II collapse among the two of least quadric error (Algorithm 3, lines 2-11); or none.
   void evaluate(vertex_descriptor v)
   {
     Vertex_record& r = record(v);
+    r.exact = true;
     r.eps = std::numeric_limits<double>::infinity();
     r.type = 1;
     r.flips.clear();
