@@ -1,17 +1,19 @@
-// Copyright (c) 2026 The Delaunay_mesh developers.
-// SPDX-License-Identifier: LGPL-3.0-or-later
-//
-// The local Delaunay test of one edge and the validity of a flip, on the stored coordinates.
-//
-//             r = target(next(h))
-//            / \
-//           /   \          h runs from p to q inside face(h);
-//          /  h  \         opposite(h) runs from q to p inside the other face.
-//         p ----> q
-//          \     /
-//           \   /
-//            \ /
-//             s = target(next(opposite(h)))
+/*
+ * Copyright (c) 2026 The Delaunay_mesh developers.
+ * SPDX-License-Identifier: LGPL-3.0-or-later
+ *
+ * The local Delaunay test of one edge and the validity of a flip, on the stored coordinates.
+ *
+ *             r = target(next(h))
+ *            / \
+ *           /   \          h runs from p to q inside face(h);
+ *          /  h  \         opposite(h) runs from q to p inside the other face.
+ *         p ----> q
+ *          \     /
+ *           \   /
+ *            \ /
+ *             s = target(next(opposite(h)))
+ */
 
 #ifndef CGAL_DELAUNAY_MESH_INTERNAL_LOCAL_DELAUNAY_H
 #define CGAL_DELAUNAY_MESH_INTERNAL_LOCAL_DELAUNAY_H

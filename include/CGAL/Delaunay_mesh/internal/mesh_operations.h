@@ -1,17 +1,19 @@
-// Copyright (c) 2026 The Delaunay_mesh developers.
-// SPDX-License-Identifier: LGPL-3.0-or-later
-//
-// The two local operations of the refinement, on CGAL's Euler operations.
-//
-//   split (a, b) at s:                 flip (p, q) to (r, s):
-//
-//         c                 c                r                r
-//        / \               /|\              / \              /|\
-//       /   \             / | \            /   \            / | \
-//      a --h-> b   =>    a--s--b          p --h-> q   =>   p  |  q
-//       \   /             \ | /            \   /            \ | /
-//        \ /               \|/              \ /              \|/
-//         d                 d                s                s
+/*
+ * Copyright (c) 2026 The Delaunay_mesh developers.
+ * SPDX-License-Identifier: LGPL-3.0-or-later
+ *
+ * The two local operations of the refinement, on CGAL's Euler operations.
+ *
+ *   split (a, b) at s:                 flip (p, q) to (r, s):
+ *
+ *         c                 c                r                r
+ *        / \               /|\              / \              /|\
+ *       /   \             / | \            /   \            / | \
+ *      a --h-> b   =>    a--s--b          p --h-> q   =>   p  |  q
+ *       \   /             \ | /            \   /            \ | /
+ *        \ /               \|/              \ /              \|/
+ *         d                 d                s                s
+ */
 
 #ifndef CGAL_DELAUNAY_MESH_INTERNAL_MESH_OPERATIONS_H
 #define CGAL_DELAUNAY_MESH_INTERNAL_MESH_OPERATIONS_H

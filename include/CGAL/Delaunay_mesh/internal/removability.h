@@ -1,24 +1,26 @@
-// Copyright (c) 2026 The Delaunay_mesh developers.
-// SPDX-License-Identifier: LGPL-3.0-or-later
-//
-// Type-I removable vertices (Liu et al. 2015, Definition 5, Figure 9): v is removable through the
-// half-edge collapse v -> w if, after the collapse, every edge is still locally Delaunay. Only the
-// triangles of the new star of w change, so it suffices to test
-//   - its spokes (w, x): the two angles facing them in the new star (gamma_j1 + gamma_j2 <= pi),
-//   - the link edges (x, y) of the triangles that come from the star of v: the new angle at w and
-//     the unchanged angle across (alpha_i + beta_i <= pi),
-// with the boundary variants (one angle, <= pi/2). The collapse must also keep the surface a
-// 2-manifold of the same topology (link condition, boundary vertices only along the boundary) and
-// leave no triangle degenerate or folded over. Every test is an exact predicate on existing points:
-// a collapse moves no point, so exact kernels work unchanged.
-//
-//          x ----- y                 x ----- y
-//         / \     / \               / \     / \
-//        /   \   /   \      =>     /   \   /   \
-//       a --- v ---> w            a --------- w
-//        \   / \     /             \         /
-//         \ /   \   /               \       /
-//          b ----- .                 b ----- .
+/*
+ * Copyright (c) 2026 The Delaunay_mesh developers.
+ * SPDX-License-Identifier: LGPL-3.0-or-later
+ *
+ * Type-I removable vertices (Liu et al. 2015, Definition 5, Figure 9): v is removable through the
+ * half-edge collapse v -> w if, after the collapse, every edge is still locally Delaunay. Only the
+ * triangles of the new star of w change, so it suffices to test
+ *   - its spokes (w, x): the two angles facing them in the new star (gamma_j1 + gamma_j2 <= pi),
+ *   - the link edges (x, y) of the triangles that come from the star of v: the new angle at w and
+ *     the unchanged angle across (alpha_i + beta_i <= pi),
+ * with the boundary variants (one angle, <= pi/2). The collapse must also keep the surface a
+ * 2-manifold of the same topology (link condition, boundary vertices only along the boundary) and
+ * leave no triangle degenerate or folded over. Every test is an exact predicate on existing points:
+ * a collapse moves no point, so exact kernels work unchanged.
+ *
+ *          x ----- y                 x ----- y
+ *         / \     / \               / \     / \
+ *        /   \   /   \      =>     /   \   /   \
+ *       a --- v ---> w            a --------- w
+ *        \   / \     /             \         /
+ *         \ /   \   /               \       /
+ *          b ----- .                 b ----- .
+ */
 
 #ifndef CGAL_DELAUNAY_MESH_INTERNAL_REMOVABILITY_H
 #define CGAL_DELAUNAY_MESH_INTERNAL_REMOVABILITY_H
