@@ -1,0 +1,23 @@
+// Copyright (c) 2026 The Delaunay_mesh developers.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// simplify_delaunay_mesh() on Polyhedron_3 with Epeck: the fourth kernel x mesh-type combination.
+// Refined elephant (closed) and elephant-with-holes simplified to 50 % and 10 %: Delaunay by the
+// independent exact checker, valid, topology kept, made of input points exactly.
+
+#include "simplify_checks.h"
+
+#include <CGAL/Polyhedron_3.h>
+
+typedef dmt::Epeck K;
+typedef CGAL::Polyhedron_3<K> Mesh;
+
+TEST_CASE("simplify Polyhedron/Epeck: elephant at 50 % and 10 %", "[simplify][real][poly][epeck]")
+{
+  dmt::refine_and_simplify_fractions<Mesh>("elephant.off", {0.5, 0.1}, "Polyhedron/Epeck");
+}
+
+TEST_CASE("simplify Polyhedron/Epeck: elephant-with-holes at 50 % and 10 %", "[simplify][real][poly][epeck]")
+{
+  dmt::refine_and_simplify_fractions<Mesh>("elephant-with-holes.off", {0.5, 0.1}, "Polyhedron/Epeck");
+}
