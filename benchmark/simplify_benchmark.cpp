@@ -50,6 +50,7 @@
 #include <CGAL/version.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -143,6 +144,7 @@ struct Curve_point
   std::size_t vertices = 0;
   double hausdorff = -1., mean_distance = -1.;
   std::size_t nld = 0;
+  std::size_t type_I = 0, type_II = 0; // ours: removals of each type since the previous level (Figure 12b)
 };
 
 struct Mesh_result
@@ -408,16 +410,23 @@ Method_result run_naive(const Mesh& input, std::size_t target, int repeat, const
   return r;
 }
 
-// Copies every level it sees.
+// Copies every level it sees, and counts the removals of each type between levels.
 struct Level_collector : public DM::Default_simplification_visitor
 {
   std::vector<Mesh>* meshes;
-  explicit Level_collector(std::vector<Mesh>& m) : meshes(&m) {}
+  std::vector<std::array<std::size_t, 2> >* types; // per level: type I, type II since the previous one
+  std::array<std::size_t, 2>* running;
+  Level_collector(std::vector<Mesh>& m, std::vector<std::array<std::size_t, 2> >& t, std::array<std::size_t, 2>& r)
+    : meshes(&m), types(&t), running(&r)
+  {}
+  void on_removal(const DM::Removal& removal) { ++(*running)[removal.type == 1 ? 0 : 1]; }
   template <class TM>
   void on_level(std::size_t, const TM& tm)
   {
     meshes->emplace_back();
     CGAL::copy_face_graph(tm, meshes->back());
+    types->push_back(*running);
+    *running = {{0, 0}};
   }
 };
 
@@ -470,11 +479,13 @@ Mesh_result run_mesh(const Mesh& input, int repeat)
           static_cast<std::size_t>(std::llround(hi * std::pow(lo / hi, double(i) / double(NUM_LEVELS - 1))));
     {
       std::vector<Mesh> level_meshes;
+      std::vector<std::array<std::size_t, 2> > level_types;
+      std::array<std::size_t, 2> running{{0, 0}};
       Mesh m = copy_of(D);
       const std::vector<std::size_t> counts(r.level_counts, r.level_counts + NUM_LEVELS);
       const double s0 = now_seconds();
       const DM::Simplification_statistics s =
-          DM::simplify_delaunay_mesh(m, DMP::levels(counts).visitor(Level_collector(level_meshes)));
+          DM::simplify_delaunay_mesh(m, DMP::levels(counts).visitor(Level_collector(level_meshes, level_types, running)));
       r.levels_seconds = now_seconds() - s0; // includes the copies of the levels
       r.levels_stop = static_cast<int>(s.stop);
       r.levels_final_vertices = s.output_vertices;
@@ -485,6 +496,8 @@ Mesh_result run_mesh(const Mesh& input, int repeat)
         Mesh& lm = level_meshes[i];
         lm.collect_garbage();
         Curve_point& c = r.ours_curve[i];
+        c.type_I = level_types[i][0];
+        c.type_II = level_types[i][1];
         c.vertices = lm.number_of_vertices();
         c.nld = DM::count_non_locally_delaunay_edges(lm).total();
         ref.evaluate(lm, c.hausdorff, c.mean_distance);
@@ -905,8 +918,8 @@ void write_report(std::ostream& out, const std::vector<Named_result>& results, i
   // --- curves
   {
     Table t;
-    t.header = {"mesh", "level", "V ours", "H ours ‰", "mean ours ‰", "NLD ours", "V GH", "H GH ‰", "mean GH ‰",
-                "NLD GH"};
+    t.header = {"mesh", "level", "V ours", "H ours ‰", "mean ours ‰", "NLD ours", "type I / II since the previous level",
+                "V GH", "H GH ‰", "mean GH ‰", "NLD GH"};
     for(const Named_result& nr : results) {
       const Mesh_result& r = nr.r;
       if(!r.ok())
@@ -919,11 +932,15 @@ void write_report(std::ostream& out, const std::vector<Named_result>& results, i
         t.rows.push_back({nr.name, count(r.level_counts[i]),
                           has_a ? count(a.vertices) + (reached ? "" : " (stopped)") : "not reached",
                           has_a ? rel(a.hausdorff) : "–", has_a ? rel(a.mean_distance) : "–",
-                          has_a ? count(a.nld) : "–", count(b.vertices), rel(b.hausdorff), rel(b.mean_distance),
+                          has_a ? count(a.nld) : "–",
+                          reached ? count(a.type_I) + " / " + count(a.type_II) : "–",
+                          count(b.vertices), rel(b.hausdorff), rel(b.mean_distance),
                           count(b.nld)});
       }
     }
     out << "## Error curves (one `levels()` pass of ours; one GH run on D per count)\n\n";
+    out << "The column *type I / II* gives, for each level, the removals of each type made since the previous "
+           "level (the data of the paper's Figure 12b).\n\n";
     if(!png_path.empty())
       out << "![relative Hausdorff error vs vertex count](" <<
           png_path.substr(png_path.find_last_of('/') == std::string::npos ? 0 : png_path.find_last_of('/') + 1)
