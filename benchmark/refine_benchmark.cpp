@@ -70,7 +70,11 @@
 #define DELAUNAY_MESH_BENCHMARK_BUILD_TYPE ""
 #endif
 
+#include "benchmark_support.h"
+
 namespace {
+
+using namespace dm_bench;
 
 typedef CGAL::Exact_predicates_inexact_constructions_kernel Epick;
 typedef CGAL::Exact_predicates_exact_constructions_kernel Epeck;
@@ -152,19 +156,7 @@ struct Mesh_result
   Measurement m[NUM_CONFIGS];
 };
 
-double now_seconds()
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
 
-double median(std::vector<double> v)
-{
-  if(v.empty())
-    return 0.;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 void set_message(Measurement& r, const std::string& text)
 {
@@ -304,28 +296,8 @@ Measurement isolated(const Job& job, bool use_fork, int timeout_seconds)
 // ------------------------------------------------------------------------------------------------
 // Formatting
 
-std::string fmt(const char* format, double x)
-{
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), format, x);
-  return buf;
-}
 
-std::string count(std::size_t n) { return std::to_string(n); }
 
-std::string ms(double seconds)
-{
-  const double v = seconds * 1e3;
-  if(v >= 100.)
-    return fmt("%.0f", v);
-  if(v >= 10.)
-    return fmt("%.1f", v);
-  if(v >= 1.)
-    return fmt("%.2f", v);
-  return fmt("%.3f", v);
-}
-
-std::string ratio(double x) { return std::isfinite(x) ? fmt(x >= 100. ? "%.0f" : "%.2f", x) : "–"; }
 std::string percent(double x) { return std::isfinite(x) ? fmt("%.1f %%", 100. * x) : "–"; }
 
 const char* status_word(int status)
@@ -343,31 +315,8 @@ const char* status_word(int status)
 // A table cell for a measurement that did not produce a value.
 std::string failed_cell(const Measurement& m) { return status_word(m.status); }
 
-struct Table
-{
-  std::vector<std::string> header;
-  std::vector<std::vector<std::string> > rows;
 
-  void print(std::ostream& out) const
-  {
-    out << "|";
-    for(const std::string& h : header)
-      out << " " << h << " |";
-    out << "\n|";
-    for(std::size_t i = 0; i < header.size(); ++i)
-      out << (i == 0 ? " :--- |" : " ---: |");
-    out << "\n";
-    for(const auto& row : rows) {
-      out << "|";
-      for(const std::string& c : row)
-        out << " " << c << " |";
-      out << "\n";
-    }
-    out << "\n";
-  }
-};
 
-double safe_ratio(double a, double b) { return b > 0. ? a / b : std::numeric_limits<double>::quiet_NaN(); }
 
 double splits_per_nld(const Measurement& m)
 {
@@ -385,36 +334,7 @@ bool is_target_mesh(const std::string& name)
 // ------------------------------------------------------------------------------------------------
 // Machine and build description
 
-std::string first_line_of_command(const std::string& command)
-{
-  std::string result;
-  if(FILE* f = popen(command.c_str(), "r")) {
-    char buf[512];
-    if(std::fgets(buf, sizeof(buf), f))
-      result = buf;
-    pclose(f);
-  }
-  while(!result.empty() && (result.back() == '\n' || result.back() == '\r'))
-    result.pop_back();
-  return result;
-}
 
-std::string cpu_model()
-{
-  std::ifstream in("/proc/cpuinfo");
-  std::string line;
-  while(std::getline(in, line)) {
-    if(line.compare(0, 10, "model name") == 0) {
-      const std::size_t colon = line.find(':');
-      if(colon != std::string::npos) {
-        std::string s = line.substr(colon + 1);
-        s.erase(0, s.find_first_not_of(" \t"));
-        return s;
-      }
-    }
-  }
-  return "unknown";
-}
 
 int available_cpus() // what `nproc` prints
 {
@@ -425,48 +345,9 @@ int available_cpus() // what `nproc` prints
   return static_cast<int>(sysconf(_SC_NPROCESSORS_ONLN));
 }
 
-std::string memory_total()
-{
-  std::ifstream in("/proc/meminfo");
-  std::string key;
-  double kb = 0.;
-  while(in >> key >> kb) {
-    if(key == "MemTotal:")
-      return fmt("%.1f GiB", kb / (1024. * 1024.));
-    std::string rest;
-    std::getline(in, rest);
-  }
-  return "unknown";
-}
 
-std::string load_average()
-{
-  std::ifstream in("/proc/loadavg");
-  double a = 0., b = 0., c = 0.;
-  if(in >> a >> b >> c)
-    return fmt("%.2f", a) + " " + fmt("%.2f", b) + " " + fmt("%.2f", c);
-  return "unknown";
-}
 
-std::string utc_date()
-{
-  const std::time_t t = std::time(nullptr);
-  char buf[64];
-  std::strftime(buf, sizeof(buf), "%Y-%m-%d %H:%M UTC", std::gmtime(&t));
-  return buf;
-}
 
-std::string git_description()
-{
-  const std::string dir = DELAUNAY_MESH_SOURCE_DIR;
-  const std::string head = first_line_of_command("git -C '" + dir + "' log -1 --format='%h %s' 2>/dev/null");
-  if(head.empty())
-    return "not a git checkout";
-  const std::string dirty =
-      first_line_of_command("git -C '" + dir + "' status --porcelain -- include 2>/dev/null");
-  return "`" + head.substr(0, head.find(' ')) + "` (" + head.substr(head.find(' ') + 1) + ")" +
-         (dirty.empty() ? "" : ", with uncommitted changes in include/");
-}
 
 // ------------------------------------------------------------------------------------------------
 // The report
