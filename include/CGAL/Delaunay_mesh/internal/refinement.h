@@ -302,12 +302,12 @@ private:
 
   /// The far vertex of the triangle across the wing halfedge `g` (which lies in the butterfly),
   /// laid out on the other side of the wing from `inner`.
-  void lay_out_wing(Butterfly& w, int i, halfedge_descriptor g, const Point_2d& P, const Point_2d& Q,
-                    const Point_2d& inner) const
+  void lay_out_wing(Butterfly& w, int i, halfedge_descriptor h, halfedge_descriptor g, const Point_2d& P,
+                    const Point_2d& Q, const Point_2d& inner) const
   {
     const halfedge_descriptor go = opposite(g, tm_);
-    const vertex_descriptor end = (i == 0 || i == 3) ? source(h_, tm_) : target(h_, tm_);
-    const vertex_descriptor apex = (i < 2) ? target(next(h_, tm_), tm_) : target(next(opposite(h_, tm_), tm_), tm_);
+    const vertex_descriptor end = (i == 0 || i == 3) ? source(h, tm_) : target(h, tm_);
+    const vertex_descriptor apex = (i < 2) ? target(next(h, tm_), tm_) : target(next(opposite(h, tm_), tm_), tm_);
     const std::int32_t apex_edge = get(vertex_data_, apex).input_edge;
     if(apex_edge >= 0 && (input_edges_[apex_edge].source == end || input_edges_[apex_edge].target == end)) {
       const Point_2d& A = (i < 2) ? w.c : w.d;
@@ -324,15 +324,14 @@ private:
     w.wing[i] = Wing_kind::INTERIOR;
     // g runs between the 3D points of P and Q (in either direction).
     const auto x = xyz(target(next(go, tm_), tm_));
-    const vertex_descriptor vp = (i == 0 || i == 3) ? source(h_, tm_) : target(h_, tm_);
-    const vertex_descriptor vq = (i < 2) ? target(next(h_, tm_), tm_) : target(next(opposite(h_, tm_), tm_), tm_);
+    const vertex_descriptor vp = (i == 0 || i == 3) ? source(h, tm_) : target(h, tm_);
+    const vertex_descriptor vq = (i < 2) ? target(next(h, tm_), tm_) : target(next(opposite(h, tm_), tm_), tm_);
     const double cross = (Q.x - P.x) * (inner.y - P.y) - (Q.y - P.y) * (inner.x - P.x);
     w.x[i] = lay_out_triangle(P, Q, squared_distance_3d(x, xyz(vp)), squared_distance_3d(x, xyz(vq)), cross < 0.);
   }
 
   Butterfly unfold(halfedge_descriptor h)
   {
-    h_ = h;
     const halfedge_descriptor ho = opposite(h, tm_);
     const bool has_d = !is_border(ho, tm_);
     const auto a = xyz(source(h, tm_)), b = xyz(target(h, tm_)), c = xyz(target(next(h, tm_), tm_));
@@ -342,11 +341,11 @@ private:
     Butterfly w;
     unfold_core(w, a, b, c, has_d ? &d : nullptr);
     const Point_2d A{0., 0.}, B{w.L, 0.};
-    lay_out_wing(w, 0, prev(h, tm_), A, w.c, B); // w1 = (a, c)
-    lay_out_wing(w, 1, next(h, tm_), B, w.c, A); // w2 = (c, b)
+    lay_out_wing(w, 0, h, prev(h, tm_), A, w.c, B); // w1 = (a, c)
+    lay_out_wing(w, 1, h, next(h, tm_), B, w.c, A); // w2 = (c, b)
     if(has_d) {
-      lay_out_wing(w, 2, prev(ho, tm_), B, w.d, A); // w3 = (b, d)
-      lay_out_wing(w, 3, next(ho, tm_), A, w.d, B); // w4 = (d, a)
+      lay_out_wing(w, 2, h, prev(ho, tm_), B, w.d, A); // w3 = (b, d)
+      lay_out_wing(w, 3, h, next(ho, tm_), A, w.d, B); // w4 = (d, a)
     }
     return w;
   }
@@ -446,7 +445,6 @@ private:
   Candidate_samples candidates_;
   std::deque<edge_descriptor> work_; // S
   std::vector<edge_descriptor> flips_;
-  halfedge_descriptor h_;            // the edge being unfolded
   Refinement_statistics stats_;
 };
 
