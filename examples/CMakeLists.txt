@@ -7,7 +7,8 @@ set(DELAUNAY_MESH_EXAMPLES
     refine_with_named_parameters
     check_delaunay
     simplify_progressive
-    simplify_with_constraints)
+    simplify_with_constraints
+    correspondence_map)
 
 foreach(name IN LISTS DELAUNAY_MESH_EXAMPLES)
   add_executable(${name} ${name}.cpp)
@@ -25,4 +26,25 @@ if(BUILD_TESTING)
                    ${CMAKE_CURRENT_BINARY_DIR}/elephant-with-holes_dm.off)
   add_test(NAME example_check_delaunay_with_holes
            COMMAND check_delaunay ${DELAUNAY_MESH_DATA_DIR}/elephant-with-holes.off)
+  # Attributes carried to a refined mesh with boundary, written as a coloured PLY.
+  add_test(NAME example_correspondence_map_with_holes
+           COMMAND correspondence_map ${DELAUNAY_MESH_DATA_DIR}/elephant-with-holes.off
+                   ${CMAKE_CURRENT_BINARY_DIR}/elephant-with-holes_colored_dm.ply)
+endif()
+
+# The numerical payoff of a Delaunay mesh: the heat method's geodesic distances and harmonic maps
+# (CGAL's Heat_method_3 and Surface_mesh_parameterization solve sparse systems with Eigen).
+find_package(Eigen3 3.3 QUIET)
+include(CGAL_Eigen3_support)
+if(TARGET CGAL::Eigen3_support)
+  foreach(name IN ITEMS heat_geodesics harmonic_map)
+    add_executable(${name} ${name}.cpp)
+    target_link_libraries(${name} PRIVATE CGAL::Delaunay_mesh CGAL::Eigen3_support)
+    target_compile_definitions(${name} PRIVATE DELAUNAY_MESH_DATA_DIR="${DELAUNAY_MESH_DATA_DIR}")
+    if(BUILD_TESTING)
+      add_test(NAME example_${name} COMMAND ${name})
+    endif()
+  endforeach()
+else()
+  message(STATUS "examples heat_geodesics and harmonic_map skipped: they need Eigen 3.3")
 endif()
