@@ -19,14 +19,27 @@ namespace Delaunay_mesh {
 /// `Exact_predicates_inexact_constructions_kernel` and `Exact_predicates_exact_constructions_kernel`,
 /// and evaluated with `K`'s own number type otherwise. They use no square root.
 ///
+/// It is the traits used when the named parameter `geom_traits` is not given: `K` is then the
+/// kernel of the point type of the vertex point map. Pass another model of `DelaunayMeshTraits_3`
+/// to change how the package decides "locally Delaunay", "coplanar" or where a split point lies.
+///
+/// \tparam K a CGAL kernel (a model of `Kernel`), e.g. `CGAL::Exact_predicates_inexact_constructions_kernel`
+///
 /// \cgalModels `DelaunayMeshTraits_3`
+///
+/// \sa \ref Delaunay_mesh_kernels "Choosing a kernel" in the user manual
+/// \cgalExample{examples/refine_polyhedron_epeck.cpp}
 template <class K>
 class Delaunay_mesh_traits_3
 {
 public:
+  /// The kernel.
   typedef K Kernel;
+  /// The number type of the kernel.
   typedef typename K::FT FT;
+  /// The point type of the kernel; the value type of the vertex point map.
   typedef typename K::Point_3 Point_3;
+  /// The vector type of the kernel.
   typedef typename K::Vector_3 Vector_3;
 
   /// `CGAL::Sign operator()(p, q, r)`: the sign of the cotangent of the angle at `r` in the
@@ -43,8 +56,11 @@ public:
   /// `CGAL::Sign operator()(v, w, x, y)`: the sign of ((x - v) x (y - v)) . ((x - w) x (y - w)),
   /// POSITIVE iff moving the corner v of the triangle (v, x, y) to w keeps it oriented the same way.
   typedef internal::Normal_agreement_3<K> Normal_agreement_3;
+  /// `K::Coplanar_3`: whether four points are coplanar (planar regions, flippable edges).
   typedef typename K::Coplanar_3 Coplanar_3;
+  /// `K::Coplanar_orientation_3`.
   typedef typename K::Coplanar_orientation_3 Coplanar_orientation_3;
+  /// `K::Collinear_3`: whether three points are collinear (zero-area faces).
   typedef typename K::Collinear_3 Collinear_3;
 
   /// `Point_3 operator()(a, b, t)`: the point `a + t (b - a)`. The result depends only on `a`, `b`
@@ -52,6 +68,7 @@ public:
   /// constructions: with a lazy exact kernel the expression DAG stays of constant depth).
   struct Construct_point_on_segment_3
   {
+    /// returns `a + t (b - a)`
     Point_3 operator()(const Point_3& a, const Point_3& b, double t) const
     {
       const K k;
@@ -60,18 +77,32 @@ public:
     }
   };
 
+  /// A default-constructed kernel.
   Delaunay_mesh_traits_3() = default;
+  /// Uses the kernel `k` for the kernel's functors (`Coplanar_3`, `Coplanar_orientation_3`, `Collinear_3`).
   explicit Delaunay_mesh_traits_3(const K& k) : kernel_(k) {}
 
+  /// \name Function objects
+  /// @{
+  /// returns a `Cotangent_sign_3`
   Cotangent_sign_3 cotangent_sign_3_object() const { return Cotangent_sign_3(); }
+  /// returns a `Cotangent_sum_sign_3`
   Cotangent_sum_sign_3 cotangent_sum_sign_3_object() const { return Cotangent_sum_sign_3(); }
+  /// returns an `Orientation_along_normal_3`
   Orientation_along_normal_3 orientation_along_normal_3_object() const { return Orientation_along_normal_3(); }
+  /// returns a `Normal_agreement_3`
   Normal_agreement_3 normal_agreement_3_object() const { return Normal_agreement_3(); }
+  /// returns the kernel's `Coplanar_3`
   Coplanar_3 coplanar_3_object() const { return kernel_.coplanar_3_object(); }
+  /// returns the kernel's `Coplanar_orientation_3`
   Coplanar_orientation_3 coplanar_orientation_3_object() const { return kernel_.coplanar_orientation_3_object(); }
+  /// returns the kernel's `Collinear_3`
   Collinear_3 collinear_3_object() const { return kernel_.collinear_3_object(); }
+  /// returns a `Construct_point_on_segment_3`
   Construct_point_on_segment_3 construct_point_on_segment_3_object() const { return Construct_point_on_segment_3(); }
+  /// @}
 
+  /// returns the kernel
   const K& kernel() const { return kernel_; }
 
 private:

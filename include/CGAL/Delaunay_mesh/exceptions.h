@@ -15,7 +15,9 @@ namespace CGAL {
 namespace Delaunay_mesh {
 
 /// \ingroup PkgDelaunayMeshRef
-/// What is wrong with an input mesh.
+/// What is wrong with an input mesh (`Invalid_input::problem()`).
+///
+/// \sa `validate_input_mesh()`
 enum class Input_problem
 {
   EMPTY_MESH,                 ///< the mesh has no face
@@ -28,7 +30,7 @@ enum class Input_problem
 };
 
 /// \ingroup PkgDelaunayMeshRef
-/// Returns a short English name of `p`.
+/// Returns a short English name of `p`, e.g. `"non-manifold vertex"`.
 inline const char* to_string(Input_problem p)
 {
   switch(p) {
@@ -47,18 +49,28 @@ inline const char* to_string(Input_problem p)
 /// Thrown, before the mesh is modified, when an input mesh cannot be processed.
 /// `element_index()` is the position of the offending vertex, face or edge in the order of
 /// `vertices(tm)`, `faces(tm)` or `edges(tm)` (for `Surface_mesh`, the element's index),
-/// or `no_element` when the problem concerns the whole mesh.
+/// or `no_element` when the problem concerns the whole mesh. `what()` says the same in English,
+/// e.g. `Delaunay_mesh: invalid input: zero-area face (face #12): its three points are collinear`.
+///
+/// Thrown by `validate_input_mesh()`, `refine_to_delaunay_mesh()` and `simplify_delaunay_mesh()`.
+///
+/// \cgalExample{examples/check_delaunay.cpp}
 class Invalid_input : public std::invalid_argument
 {
 public:
+  /// The `element_index()` of a problem of the whole mesh (`EMPTY_MESH`, `INVALID_HALFEDGE_GRAPH`).
   static constexpr std::size_t no_element = (std::numeric_limits<std::size_t>::max)();
 
+  /// The problem `problem` of the element at position `element_index` (or `no_element`); `detail`
+  /// is appended to the message.
   Invalid_input(Input_problem problem, std::size_t element_index, const std::string& detail = std::string())
     : std::invalid_argument(make_message(problem, element_index, detail)),
       problem_(problem), element_index_(element_index)
   {}
 
+  /// what is wrong
   Input_problem problem() const { return problem_; }
+  /// the position of the offending element (see above), or `no_element`
   std::size_t element_index() const { return element_index_; }
 
 private:
@@ -91,14 +103,18 @@ private:
 /// Thrown by `refine_to_delaunay_mesh()` when the cap set with
 /// `parameters::maximum_number_of_splits()` is reached. The mesh is then a valid mesh with the
 /// input's vertices and surface, but not yet a Delaunay mesh.
+///
+/// \cgalExample{examples/refine_with_named_parameters.cpp}
 class Split_limit_exceeded : public std::runtime_error
 {
 public:
+  /// The cap `limit` was reached.
   explicit Split_limit_exceeded(std::size_t limit)
     : std::runtime_error("Delaunay_mesh: the cap of " + std::to_string(limit) +
                          " splits was reached before every edge was locally Delaunay"),
       limit_(limit)
   {}
+  /// the cap that was reached
   std::size_t limit() const { return limit_; }
 
 private:

@@ -21,7 +21,8 @@ namespace CGAL {
 namespace Delaunay_mesh {
 
 /// \ingroup PkgDelaunayMeshRef
-/// The class of an edge with respect to the local Delaunay condition.
+/// The class of an edge with respect to the local Delaunay condition (`classify_edge()`).
+/// `refine_to_delaunay_mesh()` flips the `FLIPPABLE_NLD` edges and splits the others.
 enum class Edge_class
 {
   LOCALLY_DELAUNAY,  ///< interior edge with alpha + beta <= pi, or boundary edge with alpha <= pi/2
@@ -31,22 +32,30 @@ enum class Edge_class
 };
 
 /// \ingroup PkgDelaunayMeshRef
-/// Numbers of NLD edges of each class.
+/// Numbers of NLD edges of each class (`count_non_locally_delaunay_edges()`,
+/// `Refinement_statistics::nld_before`).
 struct NLD_edge_counts
 {
-  std::size_t flippable = 0;
-  std::size_t non_flippable = 0;
-  std::size_t boundary = 0;
+  std::size_t flippable = 0;     ///< edges of class `Edge_class::FLIPPABLE_NLD`
+  std::size_t non_flippable = 0; ///< edges of class `Edge_class::NON_FLIPPABLE_NLD`
+  std::size_t boundary = 0;      ///< edges of class `Edge_class::BOUNDARY_NLD`
+  /// the number of NLD edges
   std::size_t total() const { return flippable + non_flippable + boundary; }
 };
 
 /// \ingroup PkgDelaunayMeshRef
 /// Returns whether the edge `e` of the triangle mesh `tm` is locally Delaunay: for an interior edge,
 /// the two angles facing it sum to at most pi (cot alpha + cot beta >= 0); for a boundary edge, the
-/// angle facing it is at most pi/2. The test is exact on the stored coordinates.
+/// angle facing it is at most pi/2. The test is exact on the stored coordinates (the traits'
+/// `Cotangent_sum_sign_3`, or `Cotangent_sign_3` for a boundary edge); cocircular points (a sum
+/// of exactly pi, or a right angle) count as locally Delaunay.
 ///
 /// \tparam TriangleMesh a model of `FaceGraph`
 /// \tparam NamedParameters a sequence of named parameters
+///
+/// \param e an edge of `tm`
+/// \param tm a triangle mesh (the faces incident to `e` must be triangles)
+/// \param np optional named parameters among the ones listed below
 ///
 /// \cgalNamedParamsBegin
 ///   \cgalParamNBegin{vertex_point_map}
@@ -60,6 +69,14 @@ struct NLD_edge_counts
 ///     \cgalParamDefault{`Delaunay_mesh_traits_3<K>`, `K` the kernel of the point type}
 ///   \cgalParamNEnd
 /// \cgalNamedParamsEnd
+///
+/// \pre the faces incident to `e` are triangles (a zero-area triangle is allowed: its angle of pi,
+///      or 0, counts with the sign of the dot product)
+///
+/// <b>Complexity:</b> constant (one predicate).
+///
+/// \sa `classify_edge()`, `is_delaunay_mesh()`
+/// \cgalExample{examples/check_delaunay.cpp}
 template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
 bool is_locally_delaunay(typename boost::graph_traits<TriangleMesh>::edge_descriptor e,
                          const TriangleMesh& tm,
@@ -72,7 +89,24 @@ bool is_locally_delaunay(typename boost::graph_traits<TriangleMesh>::edge_descri
 
 /// \ingroup PkgDelaunayMeshRef
 /// Returns the class of the edge `e` of `tm` (see `Edge_class`). Coplanarity is decided exactly on
-/// the stored coordinates. Named parameters as for `is_locally_delaunay()`.
+/// the stored coordinates: an interior NLD edge is `FLIPPABLE_NLD` when its two triangles are exactly
+/// coplanar and form a strictly convex quadrilateral whose other diagonal is not an edge yet.
+///
+/// (`refine_to_delaunay_mesh()` decides flippability from the input's planar regions instead, which
+/// can differ on split points rounded by an inexact kernel.)
+///
+/// \tparam TriangleMesh a model of `FaceGraph`
+/// \tparam NamedParameters a sequence of named parameters
+///
+/// \param e an edge of `tm`
+/// \param tm a triangle mesh
+/// \param np optional named parameters, as for `is_locally_delaunay()`: `vertex_point_map`, `geom_traits`
+///
+/// \pre the faces incident to `e` are triangles
+///
+/// <b>Complexity:</b> constant (at most four predicates).
+///
+/// \cgalExample{examples/check_delaunay.cpp}
 template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
 Edge_class classify_edge(typename boost::graph_traits<TriangleMesh>::edge_descriptor e,
                          const TriangleMesh& tm,
@@ -92,7 +126,19 @@ Edge_class classify_edge(typename boost::graph_traits<TriangleMesh>::edge_descri
 }
 
 /// \ingroup PkgDelaunayMeshRef
-/// Counts the NLD edges of `tm` by class. Named parameters as for `is_locally_delaunay()`.
+/// Counts the NLD edges of `tm` by class (`classify_edge()` of every edge).
+///
+/// \tparam TriangleMesh a model of `FaceGraph`
+/// \tparam NamedParameters a sequence of named parameters
+///
+/// \param tm the triangle mesh
+/// \param np optional named parameters, as for `is_locally_delaunay()`: `vertex_point_map`, `geom_traits`
+///
+/// \pre every face of `tm` is a triangle (`validate_input_mesh()` checks this and more)
+///
+/// <b>Complexity:</b> linear in the number of edges.
+///
+/// \cgalExample{examples/check_delaunay.cpp}
 template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
 NLD_edge_counts count_non_locally_delaunay_edges(const TriangleMesh& tm,
                                                  const NamedParameters& np = parameters::default_values())
@@ -110,8 +156,20 @@ NLD_edge_counts count_non_locally_delaunay_edges(const TriangleMesh& tm,
 }
 
 /// \ingroup PkgDelaunayMeshRef
-/// Returns whether every edge of `tm` is locally Delaunay, decided exactly on the stored
-/// coordinates. Named parameters as for `is_locally_delaunay()`.
+/// Returns whether every edge of `tm` is locally Delaunay (`is_locally_delaunay()`), decided exactly
+/// on the stored coordinates: whether `tm` is a Delaunay mesh. It stops at the first NLD edge.
+///
+/// \tparam TriangleMesh a model of `FaceGraph`
+/// \tparam NamedParameters a sequence of named parameters
+///
+/// \param tm the triangle mesh
+/// \param np optional named parameters, as for `is_locally_delaunay()`: `vertex_point_map`, `geom_traits`
+///
+/// \pre every face of `tm` is a triangle (`validate_input_mesh()` checks this and more)
+///
+/// <b>Complexity:</b> linear in the number of edges.
+///
+/// \cgalExample{examples/refine_surface_mesh.cpp}
 template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
 bool is_delaunay_mesh(const TriangleMesh& tm, const NamedParameters& np = parameters::default_values())
 {

@@ -16,7 +16,11 @@ namespace CGAL {
 namespace Delaunay_mesh {
 
 /// \ingroup PkgDelaunayMeshRef
-/// The rule that chooses where a non-flippable non-locally-Delaunay (NLD) edge is split.
+/// The rule that chooses where a non-flippable non-locally-Delaunay (NLD) edge is split
+/// (named parameter `split_rule` of `refine_to_delaunay_mesh()`).
+///
+/// \sa \ref Delaunay_mesh_split_rules "Split rules" in the user manual
+/// \cgalExample{examples/refine_with_named_parameters.cpp}
 enum class Split_rule
 {
   /// Liu et al. 2015, Algorithm 2: unfold the butterfly of the edge, intersect the interval
@@ -32,7 +36,10 @@ enum class Split_rule
 };
 
 /// \ingroup PkgDelaunayMeshRef
-/// The order in which non-flippable NLD edges are taken from the work list.
+/// The order in which non-flippable NLD edges are taken from the work list (named parameter
+/// `processing_order` of `refine_to_delaunay_mesh()`).
+///
+/// \cgalExample{examples/refine_with_named_parameters.cpp}
 enum class Processing_order
 {
   STACK, ///< last in, first out (the paper's choice: fewer splits)
@@ -45,12 +52,19 @@ enum class Processing_order
 /// `source + t * (target - source)`, with `0 < t < 1`. The point stored in the mesh is the traits'
 /// `Construct_point_on_segment_3` applied to the input points of `source`, `target` and `t`, so it
 /// can be recomputed bit for bit (and lies exactly on the segment with an exact kernel).
+///
+/// It is the value type of the named parameter `vertex_origin_map` of `refine_to_delaunay_mesh()`
+/// and the argument of the visitor's `on_split()`.
+///
+/// \tparam VertexDescriptor `boost::graph_traits<TriangleMesh>::%vertex_descriptor`
+///
+/// \cgalExample{examples/refine_polyhedron_epeck.cpp}
 template <typename VertexDescriptor>
 struct Split_vertex_origin
 {
-  VertexDescriptor source{};
-  VertexDescriptor target{};
-  double t = 0.;
+  VertexDescriptor source{}; ///< the input vertex at `t = 0`
+  VertexDescriptor target{}; ///< the input vertex at `t = 1`
+  double t = 0.;             ///< the parameter of the point on the input edge, in (0, 1)
 };
 
 namespace internal_np {
@@ -72,6 +86,13 @@ enum levels_t { levels };
 /// auto np = DMP::processing_order(Processing_order::QUEUE,
 ///                                 DMP::split_rule(Split_rule::DYER)).vertex_point_map(vpm);
 /// \endcode
+/// CGAL's own functions (`CGAL::parameters::vertex_point_map()`, `default_values()`, ...) are
+/// also reachable through this namespace.
+///
+/// Each package parameter `NAME` comes in two overloads: `NAME(value)` starts a pack, and
+/// `NAME(value, np)` adds the parameter to the pack `np` (either may be extended with CGAL's members).
+///
+/// \cgalExample{examples/refine_with_named_parameters.cpp}
 namespace parameters {
 
 // CGAL's own parameters (`vertex_point_map()`, `geom_traits()`, `default_values()`, the lookup
@@ -95,30 +116,37 @@ using namespace CGAL::parameters;
   }
 
 /// \ingroup PkgDelaunayMeshRef
-/// `split_rule(Split_rule r [, np])`: the split rule (default `Split_rule::GEOMETRY_AWARE`).
+/// `split_rule(Split_rule r [, np])`: the split rule of `refine_to_delaunay_mesh()` (default
+/// `Split_rule::GEOMETRY_AWARE`).
 CGAL_DELAUNAY_MESH_NAMED_PARAMETER(split_rule)
 /// \ingroup PkgDelaunayMeshRef
-/// `processing_order(Processing_order o [, np])`: the order of the work list (default `STACK`).
+/// `processing_order(Processing_order o [, np])`: the order of the work list of
+/// `refine_to_delaunay_mesh()` (default `Processing_order::STACK`).
 CGAL_DELAUNAY_MESH_NAMED_PARAMETER(processing_order)
 /// \ingroup PkgDelaunayMeshRef
 /// `vertex_origin_map(map [, np])`: a writable vertex property map whose value type is
-/// `Split_vertex_origin<vertex_descriptor>`; it receives the origin of every inserted vertex.
+/// `Split_vertex_origin<vertex_descriptor>`; `refine_to_delaunay_mesh()` writes in it the origin of
+/// every inserted vertex (and nothing for the input vertices).
 CGAL_DELAUNAY_MESH_NAMED_PARAMETER(vertex_origin_map)
 /// \ingroup PkgDelaunayMeshRef
-/// `maximum_number_of_splits(std::size_t n [, np])`: a cap on the number of splits; exceeding it
-/// throws `Split_limit_exceeded` (default: no cap).
+/// `maximum_number_of_splits(std::size_t n [, np])`: a cap on the number of splits of
+/// `refine_to_delaunay_mesh()`; the split that would exceed it throws `Split_limit_exceeded`
+/// instead (default: no cap).
 CGAL_DELAUNAY_MESH_NAMED_PARAMETER(maximum_number_of_splits)
 
 /// \ingroup PkgDelaunayMeshRef
-/// `target_number_of_vertices(std::size_t n [, np])`: `simplify_delaunay_mesh()` stops at `n` vertices.
+/// `target_number_of_vertices(std::size_t n [, np])`: `simplify_delaunay_mesh()` stops at `n`
+/// vertices (4 <= `n` <= the vertices of the mesh; default 4, or the smallest of the `levels()`).
 CGAL_DELAUNAY_MESH_NAMED_PARAMETER(target_number_of_vertices)
 /// \ingroup PkgDelaunayMeshRef
-/// `maximum_error(double e [, np])`: `simplify_delaunay_mesh()` stops before a removal whose quadric
-/// error exceeds `e`.
+/// `maximum_error(double e [, np])`: `simplify_delaunay_mesh()` stops before a removal whose error
+/// (`Removal::error`: the quadric error, plus the Hausdorff term for a type-II removal) exceeds `e`
+/// (default: no bound).
 CGAL_DELAUNAY_MESH_NAMED_PARAMETER(maximum_error)
 /// \ingroup PkgDelaunayMeshRef
 /// `levels(std::vector<std::size_t> counts [, np])`: `simplify_delaunay_mesh()` calls the visitor's
-/// `on_level()` when the mesh reaches each of these vertex counts, in one pass.
+/// `on_level()` when the mesh reaches each of these vertex counts, in one pass (in any order; a
+/// count above the vertices of the input, or one the run does not reach, is skipped silently).
 CGAL_DELAUNAY_MESH_NAMED_PARAMETER(levels)
 
 #undef CGAL_DELAUNAY_MESH_NAMED_PARAMETER

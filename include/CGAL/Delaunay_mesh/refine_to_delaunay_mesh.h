@@ -29,11 +29,21 @@ namespace Delaunay_mesh {
 
 /// \ingroup PkgDelaunayMeshRef
 /// Checks that `tm` can be given to `refine_to_delaunay_mesh()` and throws `Invalid_input` naming
-/// the first problem found otherwise: empty mesh, invalid halfedge structure, a face that is not a
-/// triangle, a non-manifold vertex, a non-finite coordinate, a zero-area face (exactly collinear
-/// points), in this order. Isolated vertices are allowed (and left alone).
+/// the first problem found otherwise. The checks, in this order: the mesh has a face
+/// (`EMPTY_MESH`); the halfedge structure is valid (`INVALID_HALFEDGE_GRAPH`, the checks of
+/// `CGAL::is_valid_polygon_mesh()` except that isolated vertices are allowed); every face is a
+/// triangle (`NOT_TRIANGLE_MESH`); then, vertex by vertex in the order of `vertices(tm)`, its
+/// coordinates are finite (`NON_FINITE_COORDINATE`, isolated vertices included) and it is manifold
+/// (`NON_MANIFOLD_VERTEX`: its faces form one fan); last, no face has three exactly collinear points
+/// (`ZERO_AREA_FACE`, decided by the traits' `Collinear_3`). Isolated vertices are allowed (and
+/// left alone). `refine_to_delaunay_mesh()` and `simplify_delaunay_mesh()` run the same checks first.
 ///
 /// \tparam TriangleMesh a model of `FaceGraph`
+/// \tparam NamedParameters a sequence of named parameters
+///
+/// \param tm the mesh to check (not modified)
+/// \param np optional named parameters among the ones listed below
+///
 /// \cgalNamedParamsBegin
 ///   \cgalParamNBegin{vertex_point_map}
 ///     \cgalParamDescription{a property map associating points to the vertices of `tm`}
@@ -44,6 +54,12 @@ namespace Delaunay_mesh {
 ///     \cgalParamDefault{`Delaunay_mesh_traits_3<K>`, `K` the kernel of the point type}
 ///   \cgalParamNEnd
 /// \cgalNamedParamsEnd
+///
+/// \throws Invalid_input naming the problem and the offending element (`Invalid_input::element_index()`)
+///
+/// <b>Complexity:</b> linear in the size of `tm`.
+///
+/// \cgalExample{examples/check_delaunay.cpp}
 template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
 void validate_input_mesh(const TriangleMesh& tm, const NamedParameters& np = parameters::default_values())
 {
@@ -66,8 +82,9 @@ void validate_input_mesh(const TriangleMesh& tm, const NamedParameters& np = par
 /// Input vertices keep their descriptors and their points bit for bit. Every new vertex lies on an
 /// input edge and its point is constructed from that edge's two input points and a parameter
 /// (`Split_vertex_origin`); with an exact kernel it lies exactly on the edge. Flippability is read
-/// from the input: two triangles are coplanar when they lie in the same input face or in input faces
-/// that are exactly coplanar, never from a tolerance on constructed points. With an inexact kernel
+/// from the input: two triangles are coplanar when they lie in the same planar region of the input
+/// (input faces connected through edges whose two triangles are exactly coplanar), never from a
+/// tolerance on constructed points. With an inexact kernel
 /// the new points are rounded: the output is then Delaunay, exactly, on the rounded coordinates it
 /// stores, and lies within rounding of the input surface.
 ///
@@ -125,9 +142,30 @@ void validate_input_mesh(const TriangleMesh& tm, const NamedParameters& np = par
 ///   \cgalParamNEnd
 /// \cgalNamedParamsEnd
 ///
+/// \pre `tm` is a valid triangle mesh, manifold, with finite coordinates and no zero-area face:
+///      checked first, see `validate_input_mesh()`
+/// \post on return, `is_delaunay_mesh(tm, np)` holds (same vertex point map and traits), and
+///       `Refinement_statistics::nld_after` is 0
+///
 /// \returns what was done (`Refinement_statistics`)
 /// \throws Invalid_input before any modification if `validate_input_mesh()` rejects `tm`
-/// \throws Split_limit_exceeded if the cap on splits is reached
+/// \throws Split_limit_exceeded if the cap on splits is reached (before the split that would
+///         exceed it: `tm` is then a valid mesh with the input's vertices and surface, not yet Delaunay)
+/// \throws std::runtime_error with an inexact kernel only, when the rounding of constructed points
+///         reaches its limit: a split point that would create a zero-area triangle, or flips inside a
+///         planar region that do not end (more than 16 E + 1024 in one round, E the number of edges).
+///         `tm` is then a valid mesh, partly refined. Use an exact-constructions kernel to avoid both.
+///
+/// <b>Complexity:</b> with n the size of the input, S the number of splits and F the number of flips,
+/// O(n) for the set-up (validation, candidate pools, planar regions) and for the final count, plus a
+/// constant amount of work (a bounded number of exact predicates) per split and per flip:
+/// O(n + S + F) for meshes of bounded vertex degree. S is output-sensitive and not bounded a priori
+/// (measured on the libcgal-demo meshes: from 0.0003 (bunny00) to 2.2 (man) splits per input vertex,
+/// see \ref Delaunay_mesh_performance "Performance"); each flip
+/// inside a planar region lowers the lifted surface, so the flips of a round end.
+///
+/// \sa `validate_input_mesh()`, `is_delaunay_mesh()`, `simplify_delaunay_mesh()`
+/// \cgalExample{examples/refine_surface_mesh.cpp}
 template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
 Refinement_statistics refine_to_delaunay_mesh(TriangleMesh& tm,
                                               const NamedParameters& np = parameters::default_values())

@@ -15,7 +15,9 @@ namespace CGAL {
 namespace Delaunay_mesh {
 
 /// \ingroup PkgDelaunayMeshRef
-/// What `refine_to_delaunay_mesh()` did.
+/// What `refine_to_delaunay_mesh()` did (its return value).
+///
+/// \cgalExample{examples/refine_surface_mesh.cpp}
 struct Refinement_statistics
 {
   std::size_t input_vertices = 0;     ///< vertices of the input (isolated ones included)
@@ -35,6 +37,8 @@ struct Refinement_statistics
 /// or reference.
 ///
 /// \cgalModels `DelaunayRefinementVisitor`
+///
+/// \cgalExample{examples/refine_with_named_parameters.cpp}
 struct Default_refinement_visitor
 {
   /// called after the edge of `h` was flipped; `h` is the new edge

@@ -18,6 +18,8 @@ namespace Delaunay_mesh {
 /// One vertex removal of `simplify_delaunay_mesh()`. Vertices are named by their position in the
 /// order of `vertices(tm)` when the simplification started (isolated vertices included), so a
 /// record stays meaningful on any copy of that mesh.
+///
+/// \cgalExample{examples/simplify_progressive.cpp}
 struct Removal
 {
   std::size_t removed = 0;  ///< the vertex removed
@@ -26,15 +28,17 @@ struct Removal
   /// for type 2, the edges flipped after the collapse, in order, each as its two end vertices
   /// before the flip
   std::vector<std::array<std::size_t, 2> > flips;
-  double error = 0.;        ///< the priority (quadric error, plus the Hausdorff term for type 2)
+  double error = 0.;        ///< the priority (quadric error, plus the weighted squared Hausdorff term for type 2)
 };
 
 /// \ingroup PkgDelaunayMeshRef
 /// The removals of one simplification run, in order: `replay_simplification()` rebuilds from the
-/// same input any intermediate level (each a Delaunay mesh).
+/// same input any intermediate level (each a Delaunay mesh). Fill it with a `Simplification_recorder`.
+///
+/// \cgalExample{examples/simplify_progressive.cpp}
 struct Simplification_sequence
 {
-  std::vector<Removal> removals;
+  std::vector<Removal> removals; ///< the removals, in the order they were made
 };
 
 /// \ingroup PkgDelaunayMeshRef
@@ -42,6 +46,8 @@ struct Simplification_sequence
 /// and hide what you need; a visitor is copied, keep its state behind a pointer.
 ///
 /// \cgalModels `DelaunaySimplificationVisitor`
+///
+/// \cgalExample{examples/simplify_progressive.cpp}
 struct Default_simplification_visitor
 {
   /// called after each removal
@@ -54,13 +60,19 @@ struct Default_simplification_visitor
 };
 
 /// \ingroup PkgDelaunayMeshRef
-/// A visitor that appends every removal to a `Simplification_sequence`.
+/// A visitor that appends every removal to a `Simplification_sequence`, for
+/// `replay_simplification()`. Copies of it share the sequence. To record and do more, derive a
+/// visitor from it and call its `on_removal()` from yours.
 ///
 /// \cgalModels `DelaunaySimplificationVisitor`
+///
+/// \cgalExample{examples/simplify_progressive.cpp}
 struct Simplification_recorder : public Default_simplification_visitor
 {
-  Simplification_sequence* sequence;
+  Simplification_sequence* sequence; ///< where the removals are appended (not owned)
+  /// records into `s`, which must outlive the simplification
   explicit Simplification_recorder(Simplification_sequence& s) : sequence(&s) {}
+  /// appends `removal` to `sequence->removals`
   void on_removal(const Removal& removal) { sequence->removals.push_back(removal); }
 };
 

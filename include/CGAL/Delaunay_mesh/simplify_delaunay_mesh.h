@@ -47,8 +47,17 @@ namespace Delaunay_mesh {
 /// Every collapse is checked with the exact predicates of the traits, so the result, and each
 /// intermediate mesh, is a Delaunay mesh.
 ///
+/// The evaluation is lazy: a vertex enters the priority queue with a lower
+/// bound of its error and is evaluated exactly (removability test included) only when it reaches the
+/// top, so the removals come in the order of least error (up to ties). A `Surface_mesh` keeps the
+/// removed elements until `collect_garbage()`: count with `tm.number_of_vertices()`, not
+/// `num_vertices(tm)`, and copy or collect the garbage before writing it.
+///
 /// \tparam TriangleMesh a model of `MutableFaceGraph`
 /// \tparam NamedParameters a sequence of named parameters
+///
+/// \param tm a Delaunay mesh, simplified in place
+/// \param np optional named parameters among the ones listed below
 ///
 /// \cgalNamedParamsBegin
 ///   \cgalParamNBegin{target_number_of_vertices}
@@ -84,6 +93,8 @@ namespace Delaunay_mesh {
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{vertex_point_map}
 ///     \cgalParamDescription{a property map associating points to the vertices of `tm`}
+///     \cgalParamType{a class model of `ReadWritePropertyMap` with `boost::graph_traits<TriangleMesh>::%vertex_descriptor`
+///                    as key type and `%Point_3` as value type}
 ///     \cgalParamDefault{`boost::get(CGAL::vertex_point, tm)`}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{geom_traits}
@@ -92,11 +103,27 @@ namespace Delaunay_mesh {
 ///   \cgalParamNEnd
 /// \cgalNamedParamsEnd
 ///
+/// \pre `tm` is a Delaunay mesh (`is_delaunay_mesh(tm, np)`) that passes `validate_input_mesh()`:
+///      both are checked first
+/// \post `tm` is a Delaunay mesh whose vertices are input vertices with their input points, and
+///       `Simplification_statistics::output_vertices` is at least the target
+///
 /// \returns what was done, and why it stopped (`Simplification_statistics`)
 /// \throws Invalid_input before any modification if `validate_input_mesh()` rejects `tm`, or with
 ///         `Input_problem::NOT_A_DELAUNAY_MESH` naming the first NLD edge if `tm` is not a Delaunay mesh
 /// \throws std::invalid_argument before any modification if the target is below 4 or above the
 ///         number of vertices
+///
+/// <b>Complexity:</b> with n the number of vertices and d the largest vertex degree met: O(n) for the
+/// checks and the quadrics, then O(log n) per priority-queue operation; each removal updates the
+/// entries of the 1-ring of the kept vertex, and each exact evaluation tests at most d collapses with
+/// O(d) exact predicates each (a type-II test also simulates flips in the hole). For bounded degrees,
+/// O(n log n) in all. Measured: from 0.08 s (7K vertices) to 1.3 s (57K vertices), 1.1x to 1.7x the time of
+/// CGAL's Garland-Heckbert edge collapse (see \ref Delaunay_mesh_performance "Performance").
+///
+/// \sa `refine_to_delaunay_mesh()` (to get a Delaunay mesh first), `replay_simplification()`
+/// \cgalExample{examples/simplify_progressive.cpp}
+/// \cgalExample{examples/simplify_with_constraints.cpp}
 template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
 Simplification_statistics simplify_delaunay_mesh(TriangleMesh& tm,
                                                  const NamedParameters& np = parameters::default_values())
@@ -150,17 +177,37 @@ Simplification_statistics simplify_delaunay_mesh(TriangleMesh& tm,
 /// the sequence ends), without any optimisation: the result is the level of that size of the
 /// simplification that recorded `sequence` (with a `Simplification_recorder`), a Delaunay mesh.
 ///
+/// No predicate is evaluated: the collapses and flips of the record are applied as they are.
+///
 /// \pre `tm` is the mesh the sequence was recorded from (same vertices, in the same order, and same
 ///      faces), or a copy of it.
+///
 /// \tparam TriangleMesh a model of `MutableFaceGraph`
+/// \tparam NamedParameters a sequence of named parameters
+///
+/// \param tm the mesh to simplify in place
+/// \param sequence the removals, recorded by a `Simplification_recorder`
+/// \param target_vertices the number of live vertices to stop at (nothing is done if `tm` has at most as many)
+/// \param np optional named parameters among the ones listed below
+///
 /// \cgalNamedParamsBegin
 ///   \cgalParamNBegin{vertex_point_map}
 ///     \cgalParamDescription{a property map associating points to the vertices of `tm`}
+///     \cgalParamType{a class model of `ReadWritePropertyMap` with `boost::graph_traits<TriangleMesh>::%vertex_descriptor`
+///                    as key type and `%Point_3` as value type}
 ///     \cgalParamDefault{`boost::get(CGAL::vertex_point, tm)`}
 ///   \cgalParamNEnd
 /// \cgalNamedParamsEnd
+///
 /// \returns the number of removals replayed
-/// \throws std::invalid_argument if a removal does not fit `tm` (it was recorded on another mesh)
+/// \throws std::invalid_argument if a removal does not fit `tm` (it was recorded on another mesh): a
+///         vertex of the record is not in `tm`, or the edge to collapse or flip does not exist. The
+///         removals before it have been applied.
+///
+/// <b>Complexity:</b> O(n) to list the vertices, plus O(d) per replayed removal (d the degree of the
+/// vertices involved): linear in the size of `tm` for bounded degrees.
+///
+/// \cgalExample{examples/simplify_progressive.cpp}
 template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
 std::size_t replay_simplification(TriangleMesh& tm, const Simplification_sequence& sequence,
                                   std::size_t target_vertices,
