@@ -35,6 +35,22 @@ if(NOT _dm_revision)
 endif()
 target_compile_definitions(refine_benchmark PRIVATE DELAUNAY_MESH_BENCHMARK_REVISION="${_dm_revision}")
 
+# The report's other programs (benchmark/make_report.sh runs them all; none needs Eigen except
+# scale_benchmark's optional CGAL Heat_method_3 row):
+#   split_ratio_benchmark  split-vertex ratio vs NLD-edge ratio over all demo meshes (Figure 12a)
+#   anisotropy_benchmark   the same shape tessellated with growing anisotropy (Figure 18)
+#   scale_benchmark        time and peak memory of refine and simplify on 0.1 M to 2 M vertices
+foreach(_dm_bench split_ratio_benchmark anisotropy_benchmark)
+  add_executable(${_dm_bench} ${_dm_bench}.cpp)
+  target_link_libraries(${_dm_bench} PRIVATE CGAL::Delaunay_mesh)
+  target_compile_definitions(${_dm_bench} PRIVATE
+    DELAUNAY_MESH_DATA_DIR="${DELAUNAY_MESH_DATA_DIR}"
+    DELAUNAY_MESH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    DELAUNAY_MESH_BENCHMARK_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}"
+    DELAUNAY_MESH_BENCHMARK_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
+    DELAUNAY_MESH_BENCHMARK_REVISION="${_dm_revision}")
+endforeach()
+
 # simplify_delaunay_mesh() vs CGAL's Garland-Heckbert edge collapse (one translation unit,
 # Surface_mesh<Epick>); with --png it draws the error curves with gnuplot.
 #

@@ -18,6 +18,13 @@
 #include <string>
 #include <vector>
 
+#include <cstdlib>
+#include <cstring>
+#include <sched.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 namespace dm_bench {
 
 inline std::string fmt(const char* format, double x)
@@ -157,6 +164,239 @@ struct Table
   }
 };
 
+} // namespace dm_bench
+
+// ------------------------------------------------------------------------------------------------
+// Added for split_ratio_benchmark, anisotropy_benchmark and scale_benchmark (the programs above do
+// not use them): a forked child per measurement, peak memory, a least-squares line, the header of a
+// report. In nested namespaces, so that `using namespace dm_bench` does not bring their names
+// (`OK`, `run`, ...) next to the older programs' own.
+
+namespace dm_bench {
+namespace child {
+
+enum Status { NOT_RUN = 0, OK, EXCEPTION, CRASH, TIMEOUT };
+
+inline const char* status_word(int status)
+{
+  switch(status) {
+    case NOT_RUN: return "not run";
+    case OK: return "ok";
+    case EXCEPTION: return "EXCEPTION";
+    case CRASH: return "CRASH";
+    case TIMEOUT: return "TIMEOUT";
+  }
+  return "?";
+}
+
+template <std::size_t N>
+void set_message(char (&buffer)[N], const std::string& text)
+{
+  std::snprintf(buffer, N, "%s", text.c_str());
+}
+
+/// Runs `job()` (which returns a `Result`: plain data with `int status` and `char message[N]`) in
+/// a forked child process, unless `use_fork` is false, and returns its result through a pipe. A
+/// child killed by a signal gives CRASH, one killed by the `timeout_seconds` alarm TIMEOUT.
+template <class Result, class Job>
+Result run(const Job& job, bool use_fork, int timeout_seconds)
+{
+  if(!use_fork)
+    return job();
+  int fds[2];
+  if(pipe(fds) != 0) {
+    Result r;
+    r.status = EXCEPTION;
+    set_message(r.message, "pipe() failed");
+    return r;
+  }
+  std::fflush(stdout);
+  std::fflush(stderr);
+  const pid_t pid = fork();
+  if(pid < 0) {
+    close(fds[0]);
+    close(fds[1]);
+    Result r;
+    r.status = EXCEPTION;
+    set_message(r.message, "fork() failed");
+    return r;
+  }
+  if(pid == 0) {
+    close(fds[0]);
+    signal(SIGALRM, SIG_DFL);
+    if(timeout_seconds > 0)
+      alarm(static_cast<unsigned>(timeout_seconds));
+    const Result r = job();
+    const char* p = reinterpret_cast<const char*>(&r);
+    std::size_t left = sizeof(r);
+    while(left > 0) {
+      const ssize_t n = write(fds[1], p, left);
+      if(n <= 0)
+        _exit(2);
+      p += n;
+      left -= static_cast<std::size_t>(n);
+    }
+    close(fds[1]);
+    _exit(0);
+  }
+  close(fds[1]);
+  Result r;
+  char* p = reinterpret_cast<char*>(&r);
+  std::size_t got = 0;
+  while(got < sizeof(r)) {
+    const ssize_t n = read(fds[0], p + got, sizeof(r) - got);
+    if(n <= 0)
+      break;
+    got += static_cast<std::size_t>(n);
+  }
+  close(fds[0]);
+  int wstatus = 0;
+  waitpid(pid, &wstatus, 0);
+  if(got == sizeof(r) && WIFEXITED(wstatus) && WEXITSTATUS(wstatus) == 0)
+    return r;
+  Result failed;
+  if(WIFSIGNALED(wstatus) && WTERMSIG(wstatus) == SIGALRM) {
+    failed.status = TIMEOUT;
+    set_message(failed.message, "no result within " + std::to_string(timeout_seconds) + " s");
+  } else if(WIFSIGNALED(wstatus)) {
+    failed.status = CRASH;
+    set_message(failed.message, std::string("killed by signal ") + std::to_string(WTERMSIG(wstatus)) + " (" +
+                                    strsignal(WTERMSIG(wstatus)) + ")");
+  } else {
+    failed.status = CRASH;
+    set_message(failed.message, "child exited with status " + std::to_string(WEXITSTATUS(wstatus)));
+  }
+  return failed;
+}
+
+/// A field of /proc/self/status in MiB ("VmHWM:", "VmRSS:"), or -1.
+inline double proc_status_mib(const std::string& field)
+{
+  std::ifstream in("/proc/self/status");
+  std::string key;
+  while(in >> key) {
+    if(key == field) {
+      double kb = -1.;
+      in >> kb;
+      return kb / 1024.;
+    }
+    std::string rest;
+    std::getline(in, rest);
+  }
+  return -1.;
+}
+
+/// The peak resident memory of this process so far (VmHWM), in MiB.
+inline double peak_memory_mib() { return proc_status_mib("VmHWM:"); }
+
+/// The resident memory of this process now (VmRSS), in MiB.
+inline double current_memory_mib() { return proc_status_mib("VmRSS:"); }
+
+/// Resets the peak resident memory (VmHWM) to the current one (Linux >= 4.0); false if refused.
+inline bool reset_peak_memory()
+{
+  std::ofstream out("/proc/self/clear_refs");
+  out << "5";
+  out.close();
+  return bool(out);
+}
+
+} // namespace child
+
+/// y = slope * x + intercept, least squares, with the coefficient of determination r2.
+struct Linear_fit
+{
+  double slope = std::numeric_limits<double>::quiet_NaN();
+  double intercept = std::numeric_limits<double>::quiet_NaN();
+  double r2 = std::numeric_limits<double>::quiet_NaN();
+  std::size_t n = 0;
+};
+
+inline Linear_fit fit_line(const std::vector<double>& x, const std::vector<double>& y)
+{
+  Linear_fit f;
+  f.n = (std::min)(x.size(), y.size());
+  if(f.n < 2)
+    return f;
+  double mx = 0., my = 0.;
+  for(std::size_t i = 0; i < f.n; ++i) {
+    mx += x[i];
+    my += y[i];
+  }
+  mx /= double(f.n);
+  my /= double(f.n);
+  double sxx = 0., sxy = 0., syy = 0.;
+  for(std::size_t i = 0; i < f.n; ++i) {
+    sxx += (x[i] - mx) * (x[i] - mx);
+    sxy += (x[i] - mx) * (y[i] - my);
+    syy += (y[i] - my) * (y[i] - my);
+  }
+  if(sxx <= 0.)
+    return f;
+  f.slope = sxy / sxx;
+  f.intercept = my - f.slope * mx;
+  f.r2 = syy > 0. ? (sxy * sxy) / (sxx * syy) : 1.;
+  return f;
+}
+
+namespace report {
+
+inline int available_cpus()
+{
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if(sched_getaffinity(0, sizeof(set), &set) == 0)
+    return CPU_COUNT(&set);
+  return static_cast<int>(sysconf(_SC_NPROCESSORS_ONLN));
+}
+
+inline std::string compiler()
+{
+#if defined(__clang__)
+  return std::string("clang ") + __clang_version__;
+#elif defined(__GNUC__)
+  return std::string("GCC ") + __VERSION__;
+#else
+  return "unknown compiler";
+#endif
+}
+
+/// The lines every report starts with after its title: how to reproduce it, date, machine, build,
+/// revision, this run. `build_type` and `revision` are the configure-time values.
+inline void write_run_header(std::ostream& out, const std::string& reproduce, const std::string& date,
+                             const std::string& load_before, const std::string& load_after,
+                             const std::string& build_type, const std::string& revision,
+                             const std::string& cgal_version, const std::string& command_line, double wall_seconds)
+{
+  out << "Reproduce (from the source directory):\n\n```sh\n" << reproduce << "\n```\n\n";
+  out << "- Date: " << date << "\n";
+  out << "- Machine: `nproc` = " << available_cpus() << ", CPU: " << cpu_model() << ", memory " << memory_total()
+      << "; load average " << load_before << " before, " << load_after << " after the run\n";
+  out << "- Build: CGAL " << cgal_version << ", " << compiler()
+      << ", CMAKE_BUILD_TYPE=" << (build_type.empty() ? std::string("(empty)") : build_type)
+#ifdef NDEBUG
+      << " (NDEBUG)"
+#else
+      << " (**assertions on: not a release build, times are not representative**)"
+#endif
+      << "\n";
+  out << "- Package revision: `" << revision << "` (at configure time; binary compiled " << __DATE__ << " "
+      << __TIME__ << "); source tree at run time: " << git_description() << "\n";
+  out << "- This run: `" << command_line << "`, " << fmt("%.0f", wall_seconds) << " s in all\n\n";
+}
+
+/// Runs gnuplot on `script_path`; false (and a message on stderr) if that fails.
+inline bool run_gnuplot(const std::string& script_path)
+{
+  const std::string command = "gnuplot '" + script_path + "'";
+  if(std::system(command.c_str()) != 0) {
+    std::fprintf(stderr, "gnuplot failed (%s); is gnuplot installed?\n", command.c_str());
+    return false;
+  }
+  return true;
+}
+
+} // namespace report
 } // namespace dm_bench
 
 #endif // DELAUNAY_MESH_BENCHMARK_SUPPORT_H

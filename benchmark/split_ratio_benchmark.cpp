@@ -1,0 +1,527 @@
+// Copyright (c) 2026 The Delaunay_mesh developers.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// The analogue of Figure 12a of Liu et al. 2015: over every libcgal-demo mesh that is a manifold
+// triangle mesh (closed or with boundary), the ratio of split vertices (splits / input vertices)
+// against the ratio of NLD edges that must be split (non-flippable and boundary NLD edges / input
+// edges), with a least-squares line.
+//
+//   split_ratio_benchmark [--data DIR] [--out FILE.md] [--png FILE.png] [--plot-data FILE.dat]
+//                         [--timeout SEC] [--max-splits-per-vertex K] [--no-fork]
+//
+// Every file of DIR ending in .off, .ply or .stl (a .ply or .stl whose stem also has a .off is the
+// same mesh and skipped) is read as a polygon soup; it is measured if it is a triangle mesh whose
+// soup is an oriented (or orientable) manifold mesh without duplicated vertices and that passes
+// validate_input_mesh(); isolated vertices are removed first. Each refinement
+// (refine_to_delaunay_mesh(), default parameters, Surface_mesh<Epick>) runs in a forked child
+// with a time-out and a split limit (--max-splits-per-vertex times the input's vertices); every
+// output is checked with is_delaunay_mesh().
+//
+// The program prints a markdown fragment and writes it to --out; with --png it writes the
+// points (--plot-data) and a gnuplot script and runs gnuplot.
+
+#include <CGAL/Delaunay_mesh/exceptions.h>
+#include <CGAL/Delaunay_mesh/is_delaunay_mesh.h>
+#include <CGAL/Delaunay_mesh/refine_to_delaunay_mesh.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/IO/polygon_soup_io.h>
+#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/version.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <dirent.h>
+#include <exception>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#ifndef DELAUNAY_MESH_DATA_DIR
+#define DELAUNAY_MESH_DATA_DIR "data/meshes"
+#endif
+#ifndef DELAUNAY_MESH_SOURCE_DIR
+#define DELAUNAY_MESH_SOURCE_DIR "."
+#endif
+#ifndef DELAUNAY_MESH_BENCHMARK_BINARY_DIR
+#define DELAUNAY_MESH_BENCHMARK_BINARY_DIR "."
+#endif
+#ifndef DELAUNAY_MESH_BENCHMARK_REVISION
+#define DELAUNAY_MESH_BENCHMARK_REVISION "unknown"
+#endif
+#ifndef DELAUNAY_MESH_BENCHMARK_BUILD_TYPE
+#define DELAUNAY_MESH_BENCHMARK_BUILD_TYPE ""
+#endif
+
+#include "benchmark_support.h"
+
+namespace {
+
+using namespace dm_bench;
+namespace CH = dm_bench::child;
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel Epick;
+typedef Epick::Point_3 Point;
+typedef CGAL::Surface_mesh<Point> Mesh;
+
+namespace DM = CGAL::Delaunay_mesh;
+namespace DMP = CGAL::Delaunay_mesh::parameters;
+namespace PMP = CGAL::Polygon_mesh_processing;
+
+const char* const reproduce_command =
+    "cmake -S . -B build -DCMAKE_BUILD_TYPE=Release && "
+    "cmake --build build -j2 --target split_ratio_benchmark && "
+    "./build/bin/split_ratio_benchmark --out split_ratio.md --png benchmark/fig/split_ratio.png";
+
+// Plain data, so that a child process can send it through a pipe.
+struct Result
+{
+  int status = CH::NOT_RUN;
+  char message[200] = {0};
+  std::size_t vertices = 0, edges = 0, faces = 0, border_edges = 0;
+  std::size_t nld_flippable = 0, nld_non_flippable = 0, nld_boundary = 0;
+  std::size_t splits = 0, boundary_splits = 0, flips = 0, nld_after = 0;
+  bool delaunay = false;
+  double seconds = 0.;
+
+  bool ok() const { return status == CH::OK; }
+  double x() const { return safe_ratio(double(nld_non_flippable + nld_boundary), double(edges)); }
+  double x_interior() const { return safe_ratio(double(nld_non_flippable), double(edges)); }
+  double y() const { return safe_ratio(double(splits), double(vertices)); }
+};
+
+struct Entry
+{
+  std::string file;
+  std::string skip_reason; // empty: measured
+  Result r;
+};
+
+std::string stem_of(const std::string& file) { return file.substr(0, file.find_last_of('.')); }
+std::string extension_of(const std::string& file)
+{
+  const std::size_t dot = file.find_last_of('.');
+  std::string e = dot == std::string::npos ? std::string() : file.substr(dot + 1);
+  for(char& c : e)
+    c = char(std::tolower(static_cast<unsigned char>(c)));
+  return e;
+}
+
+// Reads `path` into `mesh` if it is a manifold triangle mesh; otherwise returns why not.
+std::string load(const std::string& path, Mesh& mesh)
+{
+  std::vector<Point> points;
+  std::vector<std::vector<std::size_t> > polygons;
+  if(!CGAL::IO::read_polygon_soup(path, points, polygons, CGAL::parameters::verbose(false)))
+    return "unreadable";
+  if(polygons.empty())
+    return "no face";
+  for(const auto& p : polygons)
+    if(p.size() != 3)
+      return "not a triangle mesh (polygon faces)";
+  for(const auto& p : polygons)
+    for(const std::size_t v : p)
+      if(v >= points.size())
+        return "face index out of range";
+  for(const auto& p : polygons)
+    if(p[0] == p[1] || p[1] == p[2] || p[2] == p[0])
+      return "zero-area face (repeated vertex)";
+  if(!PMP::is_polygon_soup_a_polygon_mesh(polygons)) {
+    const std::size_t n = points.size();
+    if(!PMP::orient_polygon_soup(points, polygons) || points.size() != n)
+      return "non-manifold or non-orientable";
+  }
+  mesh.clear();
+  PMP::polygon_soup_to_polygon_mesh(points, polygons, mesh);
+  std::vector<Mesh::Vertex_index> isolated;
+  for(const auto v : mesh.vertices())
+    if(mesh.is_isolated(v))
+      isolated.push_back(v);
+  for(const auto v : isolated)
+    mesh.remove_vertex(v);
+  mesh.collect_garbage();
+  try {
+    DM::validate_input_mesh(mesh);
+  } catch(const DM::Invalid_input& e) {
+    return std::string("invalid input: ") + DM::to_string(e.problem());
+  }
+  return std::string();
+}
+
+Result measure(const Mesh& input, std::size_t max_splits_per_vertex)
+{
+  Result r;
+  try {
+    Mesh tm = input;
+    r.vertices = tm.number_of_vertices();
+    r.edges = tm.number_of_edges();
+    r.faces = tm.number_of_faces();
+    for(const auto e : tm.edges())
+      if(tm.is_border(e))
+        ++r.border_edges;
+    const double start = now_seconds();
+    const DM::Refinement_statistics s =
+        DM::refine_to_delaunay_mesh(tm, DMP::maximum_number_of_splits(max_splits_per_vertex * r.vertices + 1000));
+    r.seconds = now_seconds() - start;
+    r.nld_flippable = s.nld_before.flippable;
+    r.nld_non_flippable = s.nld_before.non_flippable;
+    r.nld_boundary = s.nld_before.boundary;
+    r.splits = s.splits;
+    r.boundary_splits = s.boundary_splits;
+    r.flips = s.flips;
+    r.nld_after = s.nld_after;
+    r.delaunay = DM::is_delaunay_mesh(tm);
+    r.status = CH::OK;
+  } catch(const DM::Split_limit_exceeded& e) {
+    r.status = CH::EXCEPTION;
+    CH::set_message(r.message, std::string("split limit: ") + e.what());
+  } catch(const std::exception& e) {
+    r.status = CH::EXCEPTION;
+    CH::set_message(r.message, e.what());
+  }
+  return r;
+}
+
+// The non-flippable NLD counts need the input's classification even when the refinement fails.
+void count_input(const Mesh& mesh, Result& r)
+{
+  r.vertices = mesh.number_of_vertices();
+  r.edges = mesh.number_of_edges();
+  r.faces = mesh.number_of_faces();
+  r.border_edges = 0;
+  for(const auto e : mesh.edges())
+    if(mesh.is_border(e))
+      ++r.border_edges;
+  const DM::NLD_edge_counts c = DM::count_non_locally_delaunay_edges(mesh);
+  r.nld_flippable = c.flippable;
+  r.nld_non_flippable = c.non_flippable;
+  r.nld_boundary = c.boundary;
+}
+
+double median_y_over_x(const std::vector<Entry>& entries)
+{
+  std::vector<double> q;
+  for(const Entry& e : entries)
+    if(e.skip_reason.empty() && e.r.ok() && e.r.x() > 0.)
+      q.push_back(e.r.y() / e.r.x());
+  return median(q);
+}
+
+std::string g4(double x)
+{
+  if(!std::isfinite(x))
+    return "–";
+  return fmt(std::fabs(x) >= 100. ? "%.1f" : "%.4g", x);
+}
+
+void write_plot(const std::vector<Entry>& entries, const Linear_fit& fit, const Linear_fit& power,
+                const std::string& data_path, const std::string& png_path)
+{
+  double max_x = 0., max_y = 0.;
+  {
+    std::ofstream d(data_path);
+    d << "# split_ratio_benchmark: x = (non-flippable + boundary NLD edges) / input edges, y = splits / input "
+         "vertices, name\n";
+    for(const Entry& e : entries)
+      if(e.skip_reason.empty() && e.r.ok()) {
+        d << e.r.x() << " " << e.r.y() << " " << stem_of(e.file) << "\n";
+        max_x = (std::max)(max_x, e.r.x());
+        max_y = (std::max)(max_y, e.r.y());
+      }
+  }
+  const std::string script = data_path + ".gp";
+  {
+    std::ofstream g(script);
+    g << "set terminal pngcairo size 1400,640 enhanced font 'Sans,11'\n";
+    g << "set output '" << png_path << "'\n";
+    g << "set multiplot layout 1,2 title 'refine\\_to\\_delaunay\\_mesh on " << fit.n
+      << " libcgal-demo meshes: split-vertex ratio vs NLD-edge ratio (cf. Liu et al. 2015, Fig. 12a)'\n";
+    g << "set grid\nset key at graph 0.62, graph 0.97\n";
+    g << "set xlabel '(non-flippable + boundary NLD edges) / input edges'\n";
+    g << "set ylabel 'splits / input vertices'\n";
+    g << "f(x) = " << fit.slope << " * x + " << fit.intercept << "\n";
+    g << "set title 'linear axes'\n";
+    g << "plot '" << data_path << "' using 1:2 with points pt 7 ps 1 lc rgb '#1f77b4' title 'meshes', \\\n"
+      << "     f(x) with lines lw 2 lc rgb '#d62728' title sprintf('y = %.3g x %+.3g, R^2 = %.3f', " << fit.slope
+      << ", " << fit.intercept << ", " << fit.r2 << ")\n";
+    g << "set title 'log-log axes (meshes with x > 0 and y > 0)'\n";
+    g << "set logscale xy\nset format x '10^{%L}'\nset format y '10^{%L}'\nset key top left\n";
+    g << "p(x) = exp(" << power.intercept << ") * x**" << power.slope << "\n";
+    g << "plot '" << data_path << "' using ($1 > 0 ? $1 : NaN):($2 > 0 ? $2 : NaN) with points pt 7 ps 1 lc rgb "
+         "'#1f77b4' title 'meshes', \\\n"
+      << "     p(x) with lines lw 2 lc rgb '#2ca02c' title sprintf('log-log fit: y = %.3g x^{%.2f}, R^2 = %.3f', "
+      << std::exp(power.intercept) << ", " << power.slope << ", " << power.r2 << "), \\\n"
+      << "     '" << data_path << "' using ($1 > 0 && $2 > 5 ? $1 : NaN):2:3 with labels "
+         "offset 0,0.8 font 'Sans,8' notitle\n";
+    g << "unset multiplot\n";
+  }
+  (void)max_x;
+  (void)max_y;
+  if(report::run_gnuplot(script))
+    std::cerr << "plot written to " << png_path << " (data: " << data_path << ")\n";
+}
+
+void write_report(std::ostream& out, const std::vector<Entry>& entries, const Linear_fit& fit,
+                  const Linear_fit& fit_interior, const Linear_fit& power, const std::string& command_line, const std::string& date,
+                  const std::string& load_before, const std::string& load_after, double wall_seconds,
+                  const std::string& data_dir, const std::string& png_path, int timeout, std::size_t k)
+{
+  out << "# Split-vertex ratio against NLD-edge ratio on all libcgal-demo meshes (Figure 12a)\n\n";
+  report::write_run_header(out, reproduce_command, date, load_before, load_after, DELAUNAY_MESH_BENCHMARK_BUILD_TYPE,
+                           DELAUNAY_MESH_BENCHMARK_REVISION, CGAL_VERSION_STR, command_line, wall_seconds);
+
+  std::size_t measured = 0, failed = 0, all = entries.size();
+  std::map<std::string, std::vector<std::string> > skipped;
+  for(const Entry& e : entries) {
+    if(!e.skip_reason.empty())
+      skipped[e.skip_reason].push_back(e.file);
+    else if(e.r.ok())
+      ++measured;
+    else
+      ++failed;
+  }
+  std::size_t n_skipped = 0;
+  for(const auto& s : skipped)
+    n_skipped += s.second.size();
+
+  out << "Every file of `" << data_dir << "` (" << all << " files: .off, and .ply/.stl whose stem has no .off) "
+      << "is read as a polygon soup; the " << (measured + failed)
+      << " that are manifold triangle meshes (closed or with boundary, isolated vertices removed) are refined with "
+         "the default parameters (geometry-aware rule, stack order, Surface_mesh<Epick>), each in a forked child "
+         "(time-out "
+      << timeout << " s, split limit " << k << " × V + 1000). " << n_skipped << " files are skipped:\n\n";
+  for(const auto& s : skipped) {
+    out << "- " << s.first << " (" << s.second.size() << "): ";
+    for(std::size_t i = 0; i < s.second.size(); ++i)
+      out << (i ? ", " : "") << "`" << s.second[i] << "`";
+    out << "\n";
+  }
+  out << "\n";
+
+  out << "x = (non-flippable + boundary NLD edges of the input) / input edges (the edges that must be split; "
+         "the paper's Figure 12a plots the non-flippable ones, boundary NLD edges cannot be flipped either), "
+         "y = splits / input vertices. Least-squares line over the "
+      << fit.n << " refined meshes:\n\n";
+  out << "- **y = " << g4(fit.slope) << " x " << (fit.intercept < 0 ? "− " : "+ ") << g4(std::fabs(fit.intercept))
+      << "**, R² = " << fmt("%.3f", fit.r2) << "\n";
+  out << "- with x = non-flippable NLD edges / input edges only (boundary NLD edges left out of x): y = "
+      << g4(fit_interior.slope) << " x " << (fit_interior.intercept < 0 ? "− " : "+ ")
+      << g4(std::fabs(fit_interior.intercept)) << ", R² = " << fmt("%.3f", fit_interior.r2) << "\n";
+  out << "- a power law fitted on log-log axes (the " << power.n << " meshes with x > 0 and y > 0, least squares on "
+         "log y = p log x + log c): y = " << g4(std::exp(power.intercept)) << " x^" << fmt("%.3f", power.slope)
+      << ", R² = " << fmt("%.3f", power.r2) << " (in log space)\n\n";
+  out << "The linear fit is dominated by a few CAD meshes (`mpi_triang`, `pinion`, `pinion_small`, `anchor`, "
+         "`handle`, ...) whose long thin triangles need tens of splits per NLD edge; the paper's line is over "
+         "common models with fair triangulations. The median y / x over the meshes with x > 0 is "
+      << ratio(median_y_over_x(entries)) << ".\n\n";
+  if(!png_path.empty())
+    out << "![split ratio](" << png_path.substr(png_path.find_last_of('/') == std::string::npos ? 0 : png_path.find_last_of('/') + 1)
+        << ")\n\n";
+
+  std::vector<const Entry*> rows;
+  for(const Entry& e : entries)
+    if(e.skip_reason.empty())
+      rows.push_back(&e);
+  std::sort(rows.begin(), rows.end(), [](const Entry* a, const Entry* b) {
+    const double xa = a->r.ok() ? a->r.x() : -1., xb = b->r.ok() ? b->r.x() : -1.;
+    return xa != xb ? xa < xb : a->file < b->file;
+  });
+  Table t;
+  t.header = {"mesh", "V", "E", "border E", "NLD flippable", "NLD non-flippable", "NLD boundary", "x = NLD to split / E",
+              "splits", "y = splits / V", "y / x", "time (ms)", "DM"};
+  for(const Entry* e : rows) {
+    const Result& r = e->r;
+    if(!r.ok()) {
+      t.rows.push_back({"`" + e->file + "`", count(r.vertices), count(r.edges), count(r.border_edges),
+                        count(r.nld_flippable), count(r.nld_non_flippable), count(r.nld_boundary),
+                        fmt("%.4f", r.x()), std::string(CH::status_word(r.status)) + ": " + r.message, "", "", "", ""});
+      continue;
+    }
+    t.rows.push_back({"`" + e->file + "`", count(r.vertices), count(r.edges), count(r.border_edges),
+                      count(r.nld_flippable), count(r.nld_non_flippable), count(r.nld_boundary), fmt("%.4f", r.x()),
+                      count(r.splits), fmt("%.4f", r.y()), ratio(safe_ratio(r.y(), r.x())), ms(r.seconds),
+                      r.delaunay && r.nld_after == 0 ? "ok" : "**FAIL**"});
+  }
+  out << "Per mesh, in increasing x (\"DM\": `is_delaunay_mesh()` holds on the output; y / x = splits per NLD edge to "
+         "split × E / V):\n\n";
+  t.print(out);
+
+  std::vector<std::string> problems;
+  for(const Entry* e : rows) {
+    if(!e->r.ok())
+      problems.push_back("`" + e->file + "`: " + CH::status_word(e->r.status) + " (" + e->r.message + ")");
+    else if(!e->r.delaunay || e->r.nld_after != 0)
+      problems.push_back("`" + e->file + "`: the output is not a Delaunay mesh");
+  }
+  out << "Failures: ";
+  if(problems.empty())
+    out << "none — every refined output is a Delaunay mesh (exact check).\n\n";
+  else {
+    out << "\n\n";
+    for(const std::string& p : problems)
+      out << "- " << p << "\n";
+    out << "\n";
+  }
+}
+
+void usage(const char* argv0)
+{
+  std::cerr << "usage: " << argv0
+            << " [--data DIR] [--out FILE.md] [--png FILE.png] [--plot-data FILE.dat] [--timeout SEC]"
+               " [--max-splits-per-vertex K] [--no-fork]\n"
+               "  --data DIR        directory of the meshes (default " DELAUNAY_MESH_DATA_DIR ")\n"
+               "  --out FILE.md     also write the markdown fragment to FILE.md\n"
+               "  --png FILE.png    draw the scatter plot and the fitted line with gnuplot\n"
+               "  --plot-data FILE  the points and the gnuplot script (default "
+               DELAUNAY_MESH_BENCHMARK_BINARY_DIR "/split_ratio.dat)\n"
+               "  --timeout SEC     give up on one mesh after SEC seconds (default 300, 0: never)\n"
+               "  --max-splits-per-vertex K  split limit K x V + 1000 per mesh (default 500)\n"
+               "  --no-fork         refine in this process (a crash ends the benchmark)\n";
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  std::string data_dir = DELAUNAY_MESH_DATA_DIR;
+  std::string out_path, png_path;
+  std::string plot_data_path = std::string(DELAUNAY_MESH_BENCHMARK_BINARY_DIR) + "/split_ratio.dat";
+  int timeout = 300;
+  std::size_t k = 500;
+  bool use_fork = true;
+  std::string command_line = "split_ratio_benchmark";
+  for(int i = 1; i < argc; ++i)
+    command_line += std::string(" ") + argv[i];
+  for(int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> std::string {
+      if(i + 1 >= argc) {
+        usage(argv[0]);
+        std::exit(1);
+      }
+      return argv[++i];
+    };
+    if(a == "--data")
+      data_dir = value();
+    else if(a == "--out")
+      out_path = value();
+    else if(a == "--png")
+      png_path = value();
+    else if(a == "--plot-data")
+      plot_data_path = value();
+    else if(a == "--timeout")
+      timeout = std::atoi(value().c_str());
+    else if(a == "--max-splits-per-vertex")
+      k = std::size_t(std::atol(value().c_str()));
+    else if(a == "--no-fork")
+      use_fork = false;
+    else if(a == "-h" || a == "--help") {
+      usage(argv[0]);
+      return 0;
+    } else {
+      usage(argv[0]);
+      return 1;
+    }
+  }
+
+  // The files: .off, plus .ply/.stl whose stem has no .off.
+  std::vector<std::string> files;
+  {
+    std::vector<std::string> all;
+    if(DIR* d = opendir(data_dir.c_str())) {
+      while(dirent* e = readdir(d)) {
+        const std::string name = e->d_name;
+        const std::string ext = extension_of(name);
+        if(ext == "off" || ext == "ply" || ext == "stl")
+          all.push_back(name);
+      }
+      closedir(d);
+    }
+    std::set<std::string> off_stems;
+    for(const std::string& f : all)
+      if(extension_of(f) == "off")
+        off_stems.insert(stem_of(f));
+    for(const std::string& f : all)
+      if(extension_of(f) == "off" || !off_stems.count(stem_of(f)))
+        files.push_back(f);
+    std::sort(files.begin(), files.end());
+  }
+  if(files.empty()) {
+    std::cerr << "no mesh in " << data_dir << "\n";
+    return 2;
+  }
+
+  const std::string date = utc_date();
+  const std::string load_before = load_average();
+  const double wall_start = now_seconds();
+  std::vector<Entry> entries;
+  for(const std::string& f : files) {
+    Entry e;
+    e.file = f;
+    Mesh mesh;
+    e.skip_reason = load(data_dir + "/" + f, mesh);
+    if(!e.skip_reason.empty()) {
+      std::cerr << f << ": skipped (" << e.skip_reason << ")\n";
+      entries.push_back(e);
+      continue;
+    }
+    std::cerr << f << " (" << mesh.number_of_vertices() << " V): " << std::flush;
+    e.r = CH::run<Result>([&]() { return measure(mesh, k); }, use_fork, timeout);
+    if(!e.r.ok()) {
+      Result partial = e.r;
+      count_input(mesh, partial);
+      e.r = partial;
+      std::cerr << CH::status_word(e.r.status) << " " << e.r.message << "\n";
+    } else {
+      std::cerr << e.r.splits << " splits, " << ms(e.r.seconds) << " ms\n";
+    }
+    entries.push_back(e);
+  }
+
+  std::vector<double> xs, xis, ys;
+  for(const Entry& e : entries)
+    if(e.skip_reason.empty() && e.r.ok()) {
+      xs.push_back(e.r.x());
+      xis.push_back(e.r.x_interior());
+      ys.push_back(e.r.y());
+    }
+  const Linear_fit fit = fit_line(xs, ys);
+  const Linear_fit fit_interior = fit_line(xis, ys);
+  std::vector<double> lx, ly;
+  for(std::size_t i = 0; i < xs.size(); ++i)
+    if(xs[i] > 0. && ys[i] > 0.) {
+      lx.push_back(std::log(xs[i]));
+      ly.push_back(std::log(ys[i]));
+    }
+  const Linear_fit power = fit_line(lx, ly);
+  if(!png_path.empty())
+    write_plot(entries, fit, power, plot_data_path, png_path);
+
+  std::ostringstream report;
+  write_report(report, entries, fit, fit_interior, power, command_line, date, load_before, load_average(),
+               now_seconds() - wall_start, data_dir, png_path, timeout, k);
+  std::cout << report.str();
+  if(!out_path.empty()) {
+    std::ofstream out(out_path);
+    out << report.str();
+    if(!out) {
+      std::cerr << "cannot write " << out_path << "\n";
+      return 1;
+    }
+    std::cerr << "report written to " << out_path << "\n";
+  }
+  for(const Entry& e : entries)
+    if(e.skip_reason.empty() && (!e.r.ok() || !e.r.delaunay))
+      return 2;
+  return 0;
+}
