@@ -52,6 +52,13 @@ if(DELAUNAY_MESH_BUILD_BENCHMARKS)
   add_subdirectory(benchmark)
 endif()
 
+# --- documentation (Doxygen): `cmake --build build --target doc`, not part of `all` -------------
+find_package(Doxygen QUIET)
+option(DELAUNAY_MESH_BUILD_DOC "Add the `doc` target (the Doxygen manual, into build/doc/html)" ${DOXYGEN_FOUND})
+if(DELAUNAY_MESH_BUILD_DOC)
+  add_subdirectory(doc)
+endif()
+
 # --- installation: headers + an exported CMake package ------------------------
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)

@@ -2,18 +2,26 @@
 \ingroup PkgDelaunayMeshConcepts
 \cgalConcept
 
-The callbacks of `CGAL::Delaunay_mesh::refine_to_delaunay_mesh()`. The visitor is copied: keep any
-state behind a pointer or a reference.
+The callbacks of `CGAL::Delaunay_mesh::refine_to_delaunay_mesh()` (named parameter `visitor`). The
+visitor is copied: keep any state behind a pointer or a reference. A callback may read the mesh but
+must not modify it. Derive from `CGAL::Delaunay_mesh::Default_refinement_visitor` to implement only
+some of the callbacks.
+
+In the functions below, `vertex_descriptor` and `halfedge_descriptor` are those of
+`boost::graph_traits<TriangleMesh>`, `TriangleMesh` the mesh type of the call.
 
 \cgalHasModel `CGAL::Delaunay_mesh::Default_refinement_visitor`
+
+\cgalExample{examples/refine_with_named_parameters.cpp}
 */
 class DelaunayRefinementVisitor
 {
 public:
-  /// called after an edge flip; `h` is a halfedge of the new edge
+  /// called after an edge flip (inside a planar region); `h` is a halfedge of the new edge
   void on_flip(halfedge_descriptor h);
-  /// called after the vertex `v` was inserted on the input edge of `origin`
+  /// called after the vertex `v` was inserted on the input edge of `origin` (its point is already set)
   void on_split(vertex_descriptor v, const CGAL::Delaunay_mesh::Split_vertex_origin<vertex_descriptor>& origin);
-  /// called from time to time with the number of splits so far and the size of the work list
+  /// called every 256 splits and once at the end (with `pending` = 0), with the number of splits so
+  /// far and the number of edges in the work list
   void on_progress(std::size_t splits, std::size_t pending);
 };

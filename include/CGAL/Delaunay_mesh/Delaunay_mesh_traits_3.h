@@ -50,7 +50,7 @@ public:
   /// locally Delaunay iff it is not NEGATIVE (cocircular, ZERO, counts as Delaunay).
   typedef internal::Cotangent_sum_sign_3<K> Cotangent_sum_sign_3;
   /// `CGAL::Sign operator()(a, b, c, q0, q1, q2)`: the orientation of the triangle (a, b, c) seen
-  /// along the normal of the triangle (q0, q1, q2), i.e. the sign of
+  /// along the normal of the triangle (q0, q1, q2): the sign of
   /// det(b - a, c - a, (q1 - q0) x (q2 - q0)).
   typedef internal::Filtered_if_possible<K, internal::Orientation_along_normal_3_impl> Orientation_along_normal_3;
   /// `CGAL::Sign operator()(v, w, x, y)`: the sign of ((x - v) x (y - v)) . ((x - w) x (y - w)),
@@ -84,6 +84,7 @@ public:
 
   /// \name Function objects
   /// @{
+
   /// returns a `Cotangent_sign_3`
   Cotangent_sign_3 cotangent_sign_3_object() const { return Cotangent_sign_3(); }
   /// returns a `Cotangent_sum_sign_3`
@@ -100,6 +101,7 @@ public:
   Collinear_3 collinear_3_object() const { return kernel_.collinear_3_object(); }
   /// returns a `Construct_point_on_segment_3`
   Construct_point_on_segment_3 construct_point_on_segment_3_object() const { return Construct_point_on_segment_3(); }
+
   /// @}
 
   /// returns the kernel

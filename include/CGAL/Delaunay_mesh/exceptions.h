@@ -30,7 +30,7 @@ enum class Input_problem
 };
 
 /// \ingroup PkgDelaunayMeshRef
-/// Returns a short English name of `p`, e.g. `"non-manifold vertex"`.
+/// Returns a short English name of `p` (for instance `"non-manifold vertex"`).
 inline const char* to_string(Input_problem p)
 {
   switch(p) {

@@ -1,0 +1,39 @@
+# The package's documentation (Doxygen, CGAL's layout): `cmake --build <build> --target doc`
+# writes the HTML manual into <build>/doc/html. The target is not part of `all`, and it fails on
+# any Doxygen warning (WARN_AS_ERROR = FAIL_ON_WARNINGS: all warnings are printed, then the
+# target fails).
+
+find_package(Doxygen REQUIRED)
+if(DOXYGEN_VERSION VERSION_LESS 1.9.4)
+  message(WARNING "Doxygen ${DOXYGEN_VERSION} found; the documentation is checked with 1.9.4 (Debian 12)")
+endif()
+
+set(DELAUNAY_MESH_DOC_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+set(DELAUNAY_MESH_DOC_OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR})
+
+# Examples that other work may add or remove: the manual shows each one only if its file exists
+# (a Doxygen section `EXAMPLE_<name>` per example present), so a missing file gives no warning.
+file(GLOB _dm_examples CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/examples
+     ${PROJECT_SOURCE_DIR}/examples/*.cpp)
+set(DELAUNAY_MESH_DOC_SECTIONS "")
+foreach(_example IN LISTS _dm_examples)
+  get_filename_component(_name ${_example} NAME_WE)
+  string(APPEND DELAUNAY_MESH_DOC_SECTIONS " EXAMPLE_${_name}")
+endforeach()
+
+configure_file(Doxyfile.in ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile @ONLY)
+
+file(GLOB_RECURSE _dm_doc_inputs CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/Delaunay_mesh/*
+     ${PROJECT_SOURCE_DIR}/include/CGAL/Delaunay_mesh/*.h
+     ${PROJECT_SOURCE_DIR}/examples/*.cpp)
+
+# Always re-run (a stamp would hide the warnings of an unchanged tree from a CI re-run).
+add_custom_target(doc
+  COMMAND ${CMAKE_COMMAND} -E remove_directory ${CMAKE_CURRENT_BINARY_DIR}/html
+  COMMAND ${DOXYGEN_EXECUTABLE} ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile
+  COMMAND ${CMAKE_COMMAND} -E echo "Delaunay_mesh manual: ${CMAKE_CURRENT_BINARY_DIR}/html/index.html"
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+  DEPENDS ${_dm_doc_inputs}
+  COMMENT "Generating the Delaunay_mesh documentation with Doxygen ${DOXYGEN_VERSION}"
+  VERBATIM)
