@@ -2,8 +2,9 @@
 \ingroup PkgDelaunayMeshConcepts
 \cgalConcept
 
-The callbacks of `CGAL::Delaunay_mesh::refine_to_delaunay_mesh()` (named parameter `visitor`). The
-visitor is copied: keep any state behind a pointer or a reference. A callback may read the mesh but
+The callbacks of `CGAL::Delaunay_mesh::refine_to_delaunay_mesh()` (named parameter `visitor`).
+
+The visitor is copied: keep any state behind a pointer or a reference. A callback may read the mesh but
 must not modify it. Derive from `CGAL::Delaunay_mesh::Default_refinement_visitor` to implement only
 some of the callbacks.
 

@@ -2,8 +2,9 @@
 \ingroup PkgDelaunayMeshConcepts
 \cgalConcept
 
-The callbacks of `CGAL::Delaunay_mesh::simplify_delaunay_mesh()` (named parameter `visitor`). The
-visitor is copied: keep any state behind a pointer or a reference. A callback may read (or copy) the
+The callbacks of `CGAL::Delaunay_mesh::simplify_delaunay_mesh()` (named parameter `visitor`).
+
+The visitor is copied: keep any state behind a pointer or a reference. A callback may read (or copy) the
 mesh but must not modify it. Derive from `CGAL::Delaunay_mesh::Default_simplification_visitor` to
 implement only some of the callbacks, or from `CGAL::Delaunay_mesh::Simplification_recorder` to
 record the removals too.

@@ -31,6 +31,8 @@ enum class Input_problem
 
 /// \ingroup PkgDelaunayMeshRef
 /// Returns a short English name of `p` (for instance `"non-manifold vertex"`).
+///
+/// \sa `Invalid_input`
 inline const char* to_string(Input_problem p)
 {
   switch(p) {
