@@ -22,6 +22,11 @@ foreach(_example IN LISTS _dm_examples)
 endforeach()
 
 configure_file(Doxyfile.in ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile @ONLY)
+# The same configuration writing elsewhere, for the CTest test below (so that it can run while
+# someone builds the `doc` target).
+set(DELAUNAY_MESH_DOC_OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/ctest)
+file(MAKE_DIRECTORY ${DELAUNAY_MESH_DOC_OUTPUT_DIR})
+configure_file(Doxyfile.in ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile.ctest @ONLY)
 
 file(GLOB_RECURSE _dm_doc_inputs CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/Delaunay_mesh/*
@@ -37,3 +42,9 @@ add_custom_target(doc
   DEPENDS ${_dm_doc_inputs}
   COMMENT "Generating the Delaunay_mesh documentation with Doxygen ${DOXYGEN_VERSION}"
   VERBATIM)
+
+# `ctest -R doc_without_warnings`: the same Doxygen run, failing on any warning.
+if(BUILD_TESTING)
+  add_test(NAME doc_without_warnings COMMAND ${DOXYGEN_EXECUTABLE} ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile.ctest
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+endif()
