@@ -21,6 +21,11 @@ foreach(_example IN LISTS _dm_examples)
   string(APPEND DELAUNAY_MESH_DOC_SECTIONS " EXAMPLE_${_name}")
 endforeach()
 
+# The error plot of the simplification benchmark is shown if it is there.
+if(EXISTS ${PROJECT_SOURCE_DIR}/benchmark/simplify_error.png)
+  string(APPEND DELAUNAY_MESH_DOC_SECTIONS " HAVE_SIMPLIFY_ERROR_PNG")
+endif()
+
 configure_file(Doxyfile.in ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile @ONLY)
 # The same configuration writing elsewhere, for the CTest test below (so that it can run while
 # someone builds the `doc` target).

@@ -8,6 +8,7 @@
 //                          flippable NLD edge in blue, next to a boundary NLD edge in orange
 //   OUT_PREFIX_dm.ply      refine_to_delaunay_mesh() of it; faces around an inserted vertex in
 //                          yellow
+//   OUT_PREFIX_dm_dyer.ply the same with Split_rule::DYER
 //   OUT_PREFIX_N.ply       for each LEVEL N: simplify_delaunay_mesh() of the DM at N vertices
 //
 // Not part of the build; it only uses the package's public headers.
@@ -87,16 +88,21 @@ int main(int argc, char** argv)
   }
   write_ply(prefix + "_input.ply", mesh, colour);
 
-  // The Delaunay mesh; Surface_mesh appends the new vertices after the input's.
+  // The Delaunay meshes, with each split rule; Surface_mesh appends the new vertices after the input's.
   const std::size_t n_input = mesh.number_of_vertices();
-  const DM::Refinement_statistics s = DM::refine_to_delaunay_mesh(mesh);
-  std::cout << s.splits << " splits, " << s.flips << " flips, Delaunay: " << DM::is_delaunay_mesh(mesh) << "\n";
-  colour.clear();
-  for(auto f : mesh.faces())
-    for(auto v : vertices_around_face(mesh.halfedge(f), mesh))
-      if(std::size_t(v) >= n_input)
-        colour[f] = yellow;
-  write_ply(prefix + "_dm.ply", mesh, colour);
+  const auto refine = [&](Mesh& m, DM::Split_rule rule, const std::string& file) {
+    const DM::Refinement_statistics s = DM::refine_to_delaunay_mesh(m, DMP::split_rule(rule));
+    std::cout << s.splits << " splits, " << s.flips << " flips, Delaunay: " << DM::is_delaunay_mesh(m) << "\n";
+    std::map<Mesh::Face_index, Rgb> new_faces;
+    for(auto f : m.faces())
+      for(auto v : vertices_around_face(m.halfedge(f), m))
+        if(std::size_t(v) >= n_input)
+          new_faces[f] = yellow;
+    write_ply(file, m, new_faces);
+  };
+  Mesh dyer = mesh;
+  refine(dyer, DM::Split_rule::DYER, prefix + "_dm_dyer.ply");
+  refine(mesh, DM::Split_rule::GEOMETRY_AWARE, prefix + "_dm.ply");
 
   // Levels of the simplification, in one pass.
   std::vector<std::size_t> levels;

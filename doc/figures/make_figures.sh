@@ -25,5 +25,9 @@ render() { # IN.ply OUT.png RESOLUTION VIEW_ANGLE [f3d options]
 render "$WORK/cow_input.ply" $FIG/cow_input.png 640,480 18
 render "$WORK/cow_dm.ply" $FIG/cow_dm.png 640,480 18
 render "$WORK/cow_dm.ply" $FIG/delaunay_mesh_small.png 240,180 18
+zoom="--camera-position=0.32,0.12,1.1 --camera-focal-point=0.32,0.12,0 --camera-view-up=0,1,0"
+render "$WORK/cow_input.ply" $FIG/cow_input_zoom.png 480,400 17 $zoom
+render "$WORK/cow_dm.ply" $FIG/cow_dm_zoom.png 480,400 17 $zoom
+render "$WORK/cow_dm_dyer.ply" $FIG/cow_dm_dyer_zoom.png 480,400 17 $zoom
 render "$WORK/armadillo_5000.ply" $FIG/armadillo_5000.png 480,600 24 --camera-azimuth-angle=180
 render "$WORK/armadillo_1000.ply" $FIG/armadillo_1000.png 480,600 24 --camera-azimuth-angle=180
