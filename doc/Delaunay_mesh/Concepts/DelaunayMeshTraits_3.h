@@ -2,7 +2,7 @@
 \ingroup PkgDelaunayMeshConcepts
 \cgalConcept
 
-The geometric traits of the Delaunay_mesh package: the predicates that decide whether an edge is
+The geometric traits of the %Delaunay_mesh package: the predicates that decide whether an edge is
 locally Delaunay, whether two triangles are coplanar and a flip valid, whether a collapse keeps a
 triangle's orientation, and the construction of a split point.
 

@@ -12,7 +12,7 @@ namespace CGAL {
 namespace Delaunay_mesh {
 
 /// \ingroup PkgDelaunayMeshRef
-/// The default model of `DelaunayMeshTraits_3`, built on a CGAL kernel `K`.
+/// The default model of `DelaunayMeshTraits_3`, built on a \cgal kernel `K`.
 ///
 /// The two Delaunay predicates are exact: they are filtered (interval arithmetic, then an exact
 /// fallback) on kernels that have filtered predicates, such as
@@ -23,7 +23,7 @@ namespace Delaunay_mesh {
 /// kernel of the point type of the vertex point map. Pass another model of `DelaunayMeshTraits_3`
 /// to change how the package decides "locally Delaunay", "coplanar" or where a split point lies.
 ///
-/// \tparam K a CGAL kernel (a model of `Kernel`), e.g. `CGAL::Exact_predicates_inexact_constructions_kernel`
+/// \tparam K a \cgal kernel (a model of `Kernel`), e.g. `CGAL::Exact_predicates_inexact_constructions_kernel`
 ///
 /// \cgalModels `DelaunayMeshTraits_3`
 ///

@@ -79,18 +79,18 @@ enum levels_t { levels };
 } // namespace internal_np
 
 /// Named parameters of the package. Each function starts a chain, or extends the pack given as its
-/// second argument; CGAL's own members (`.vertex_point_map()`, `.geom_traits()`, `.visitor()`, ...)
+/// second argument; \cgal's own members (`.vertex_point_map()`, `.geom_traits()`, `.visitor()`, ...)
 /// can be appended to any pack:
 /// \code
 /// namespace DMP = CGAL::Delaunay_mesh::parameters;
 /// auto np = DMP::processing_order(Processing_order::QUEUE,
 ///                                 DMP::split_rule(Split_rule::DYER)).vertex_point_map(vpm);
 /// \endcode
-/// CGAL's own functions (`CGAL::parameters::vertex_point_map()`, `default_values()`, ...) are
+/// \cgal's own functions (`CGAL::parameters::vertex_point_map()`, `default_values()`, ...) are
 /// also reachable through this namespace.
 ///
 /// Each package parameter `NAME` comes in two overloads: `NAME(value)` starts a pack, and
-/// `NAME(value, np)` adds the parameter to the pack `np` (either may be extended with CGAL's members).
+/// `NAME(value, np)` adds the parameter to the pack `np` (either may be extended with \cgal's members).
 ///
 /// \cgalExample{examples/refine_with_named_parameters.cpp}
 namespace parameters {
