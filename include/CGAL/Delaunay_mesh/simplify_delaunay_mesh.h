@@ -35,8 +35,8 @@ namespace Delaunay_mesh {
 
 /// \ingroup PkgDelaunayMeshRef
 /// Removes vertices of the Delaunay mesh `tm` in the order of least error, each by a half-edge
-/// collapse onto a neighbour, as long as the mesh stays a Delaunay mesh: Algorithm 3 of Liu et al.
-/// 2015. A type-I vertex is removed by the collapse alone (error: the Garland-Heckbert quadric
+/// collapse onto a neighbour, as long as the mesh stays a Delaunay mesh (Algorithm 3 of Liu, Xu,
+/// Fan and He 2015). A type-I vertex is removed by the collapse alone (error: the Garland-Heckbert quadric
 /// error); a type-II vertex (interior, on no feature edge) by the collapse followed by flips of the
 /// diagonals of the hole (error: plus the weighted squared Hausdorff term of eq. 3). No point is
 /// moved or created: every vertex left is an input vertex with its input point, so exact kernels
