@@ -35,6 +35,7 @@ configure_file(Doxyfile.in ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile.ctest @ONLY)
 
 file(GLOB_RECURSE _dm_doc_inputs CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/Delaunay_mesh/*
+     ${CMAKE_CURRENT_SOURCE_DIR}/Doxyfile.in ${CMAKE_CURRENT_SOURCE_DIR}/Delaunay_mesh_doc.css
      ${PROJECT_SOURCE_DIR}/include/CGAL/Delaunay_mesh/*.h
      ${PROJECT_SOURCE_DIR}/examples/*.cpp)
 
