@@ -16,9 +16,14 @@ set(DELAUNAY_MESH_DOC_OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR})
 file(GLOB _dm_examples CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/examples
      ${PROJECT_SOURCE_DIR}/examples/*.cpp)
 set(DELAUNAY_MESH_DOC_SECTIONS "")
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/Delaunay_mesh/examples.txt _dm_examples_page)
 foreach(_example IN LISTS _dm_examples)
   get_filename_component(_name ${_example} NAME_WE)
   string(APPEND DELAUNAY_MESH_DOC_SECTIONS " EXAMPLE_${_name}")
+  string(FIND "${_dm_examples_page}" "\\example examples/${_example}" _listed)
+  if(_listed EQUAL -1)
+    message(WARNING "examples/${_example} is not listed in doc/Delaunay_mesh/examples.txt")
+  endif()
 endforeach()
 
 # The error plot of the simplification benchmark is shown if it is there.
