@@ -40,7 +40,7 @@ target_compile_definitions(refine_benchmark PRIVATE DELAUNAY_MESH_BENCHMARK_REVI
 #   split_ratio_benchmark  split-vertex ratio vs NLD-edge ratio over all demo meshes (Figure 12a)
 #   anisotropy_benchmark   the same shape tessellated with growing anisotropy (Figure 18)
 #   scale_benchmark        time and peak memory of refine and simplify on 0.1 M to 2 M vertices
-foreach(_dm_bench split_ratio_benchmark anisotropy_benchmark)
+foreach(_dm_bench split_ratio_benchmark anisotropy_benchmark scale_benchmark)
   add_executable(${_dm_bench} ${_dm_bench}.cpp)
   target_link_libraries(${_dm_bench} PRIVATE CGAL::Delaunay_mesh)
   target_compile_definitions(${_dm_bench} PRIVATE
@@ -50,6 +50,14 @@ foreach(_dm_bench split_ratio_benchmark anisotropy_benchmark)
     DELAUNAY_MESH_BENCHMARK_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
     DELAUNAY_MESH_BENCHMARK_REVISION="${_dm_revision}")
 endforeach()
+# scale_benchmark's reference row (CGAL Heat_method_3 in Intrinsic_Delaunay mode) needs Eigen;
+# without it the program runs without that row.
+find_package(Eigen3 3.3 QUIET)
+include(CGAL_Eigen3_support)
+if(TARGET CGAL::Eigen3_support)
+  target_link_libraries(scale_benchmark PRIVATE CGAL::Eigen3_support)
+  target_compile_definitions(scale_benchmark PRIVATE DELAUNAY_MESH_WITH_EIGEN)
+endif()
 
 # simplify_delaunay_mesh() vs CGAL's Garland-Heckbert edge collapse (one translation unit,
 # Surface_mesh<Epick>); with --png it draws the error curves with gnuplot.
@@ -69,5 +77,19 @@ target_compile_definitions(simplify_benchmark PRIVATE
   DELAUNAY_MESH_DATA_DIR="${DELAUNAY_MESH_DATA_DIR}"
   DELAUNAY_MESH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   DELAUNAY_MESH_BENCHMARK_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}"
+  DELAUNAY_MESH_BENCHMARK_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
+  DELAUNAY_MESH_BENCHMARK_REVISION="${_dm_revision}")
+
+# The numerical payoff (the paper's Table 2 and Figure 19): CGAL's heat method and harmonic maps
+# on the input, CGAL's intrinsic Delaunay mode and our Delaunay meshes (one translation unit,
+# Surface_mesh<Epick>; Eigen, found above). Writes a markdown fragment:
+#
+#   cmake --build <build> --target payoff_benchmark
+#   <build>/bin/payoff_benchmark --out benchmark/PAYOFF_RESULTS.md
+add_executable(payoff_benchmark payoff_benchmark.cpp)
+target_link_libraries(payoff_benchmark PRIVATE CGAL::Delaunay_mesh CGAL::Eigen3_support)
+target_compile_definitions(payoff_benchmark PRIVATE
+  DELAUNAY_MESH_DATA_DIR="${DELAUNAY_MESH_DATA_DIR}"
+  DELAUNAY_MESH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   DELAUNAY_MESH_BENCHMARK_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
   DELAUNAY_MESH_BENCHMARK_REVISION="${_dm_revision}")
