@@ -48,7 +48,8 @@ const char* const help_text =
     "  delaunay_mesh refine IN OUT [options]  refine IN into a Delaunay mesh written to OUT\n"
     "  delaunay_mesh simplify IN OUT --vertices N [options]\n"
     "                                         simplify IN to N vertices, keeping it a Delaunay mesh\n"
-    "  delaunay_mesh check IN                 exit 0 iff IN is a Delaunay mesh; print its NLD edges\n"
+    "  delaunay_mesh check IN [--colored-ply FILE.ply]\n"
+    "                                         exit 0 iff IN is a Delaunay mesh; print its NLD edges\n"
     "  delaunay_mesh stats IN                 print sizes, topology, NLD edges, angles, edge lengths\n"
     "  delaunay_mesh help | --help | -h       print this help\n"
     "\n"
@@ -60,6 +61,14 @@ const char* const help_text =
     "  --order stack|queue    order of the work list of edges to split (default: stack)\n"
     "  --max-splits N         stop with exit code 3 once N splits are not enough\n"
     "  --stats FILE.json      write the refinement statistics to FILE.json\n"
+    "  --colored-ply FILE.ply also write OUT with colours, for viewing: new vertices red; faces along\n"
+    "                         the input's NLD edges coloured by class (see check), the other faces\n"
+    "                         at a new vertex light red\n"
+    "\n"
+    "check --colored-ply FILE.ply writes IN with colours, for viewing: the faces at an NLD edge in\n"
+    "orange (non-flippable), purple (boundary) or blue (flippable), the others grey. Both PLY files\n"
+    "have float coordinates and per-vertex and per-face colours (VTK and f3d read both as \"RGB\":\n"
+    "f3d FILE.ply --scalars=RGB --comp=-2 [--cells] --edges); isolated vertices are left out.\n"
     "\n"
     "simplify (Liu et al. 2015, Algorithm 3) removes vertices by edge collapses in the order of\n"
     "least quadric error while the mesh stays a Delaunay mesh; no point is moved or created, so the\n"
@@ -135,7 +144,7 @@ struct Arguments
 
 struct Refine_options
 {
-  std::string input, output, stats, kernel = "epick", rule = "geometry", order = "stack";
+  std::string input, output, stats, colored_ply, kernel = "epick", rule = "geometry", order = "stack";
   std::size_t max_splits = (std::numeric_limits<std::size_t>::max)();
 };
 
@@ -181,12 +190,14 @@ std::string seconds_string(double seconds)
 // With an exact kernel, the points are then rounded to doubles and the mesh refined again until
 // the rounded coordinates pass the exact check, so that what gets written is a Delaunay mesh.
 template <class Mesh>
-DM::Refinement_statistics refine_mesh(Mesh& mesh, const Refine_options& o, const dm_tool::Read_report& report)
+DM::Refinement_statistics refine_mesh(Mesh& mesh, const Refine_options& o, const dm_tool::Read_report& report,
+                                      std::shared_ptr<std::vector<dm_tool::Split_record> > record = nullptr)
 {
   typedef typename boost::property_traits<
       typename boost::property_map<Mesh, CGAL::vertex_point_t>::type>::value_type Point;
   typedef typename CGAL::Kernel_traits<Point>::Kernel K;
   dm_tool::Progress_visitor visitor;
+  visitor.splits = record;
   const auto np = DMP::maximum_number_of_splits(
                       o.max_splits,
                       DMP::processing_order(o.order == "queue" ? DM::Processing_order::QUEUE
@@ -236,18 +247,149 @@ DM::Refinement_statistics refine_mesh(Mesh& mesh, const Refine_options& o, const
   return s;
 }
 
+// --- colours for --colored-ply ---------------------------------------------------------------------
+
+const dm_tool::Rgb plain_color = {{200, 200, 200}};
+const dm_tool::Rgb new_vertex_color = {{220, 20, 20}};
+const dm_tool::Rgb new_vertex_face_color = {{235, 80, 80}};
+
+// The colour of a face along an NLD edge of class c (plain_color for a locally Delaunay edge).
+dm_tool::Rgb class_color(DM::Edge_class c)
+{
+  switch(c) {
+    case DM::Edge_class::NON_FLIPPABLE_NLD: return {{245, 130, 20}};
+    case DM::Edge_class::BOUNDARY_NLD: return {{150, 60, 210}};
+    case DM::Edge_class::FLIPPABLE_NLD: return {{40, 120, 235}};
+    case DM::Edge_class::LOCALLY_DELAUNAY: break;
+  }
+  return plain_color;
+}
+
+// Which of two classes a face shows: non-flippable before boundary before flippable.
+int class_rank(DM::Edge_class c)
+{
+  switch(c) {
+    case DM::Edge_class::NON_FLIPPABLE_NLD: return 3;
+    case DM::Edge_class::BOUNDARY_NLD: return 2;
+    case DM::Edge_class::FLIPPABLE_NLD: return 1;
+    case DM::Edge_class::LOCALLY_DELAUNAY: break;
+  }
+  return 0;
+}
+
+std::pair<std::size_t, std::size_t> edge_key(std::size_t a, std::size_t b)
+{
+  return a < b ? std::make_pair(a, b) : std::make_pair(b, a);
+}
+
+// The classes of the NLD edges of `mesh`, by the indices of their vertices.
+template <class Mesh>
+std::map<std::pair<std::size_t, std::size_t>, DM::Edge_class> nld_edges(const Mesh& mesh)
+{
+  std::map<std::pair<std::size_t, std::size_t>, DM::Edge_class> result;
+  for(const auto e : edges(mesh)) {
+    const DM::Edge_class c = DM::classify_edge(e, mesh);
+    if(c != DM::Edge_class::LOCALLY_DELAUNAY)
+      result.emplace(edge_key(std::size_t(mesh.source(halfedge(e, mesh))), std::size_t(mesh.target(halfedge(e, mesh)))), c);
+  }
+  return result;
+}
+
+// Writes `mesh` (a Surface_mesh without removed elements) with the colours `vertex_color(index)`
+// and `face_color(face)`.
+template <class Mesh, class VertexColor, class FaceColor>
+void write_colored(const std::string& path, const Mesh& mesh, VertexColor vertex_color, FaceColor face_color,
+                   const std::string& comment)
+{
+  std::vector<dm_tool::Double_point> points;
+  std::vector<dm_tool::Rgb> vertex_colors, face_colors;
+  dm_tool::Triangles triangles;
+  std::vector<std::size_t> slot(num_vertices(mesh), std::size_t(-1));
+  for(const auto v : vertices(mesh)) {
+    slot[std::size_t(v)] = points.size();
+    const auto& p = mesh.point(v);
+    points.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+    vertex_colors.push_back(vertex_color(std::size_t(v)));
+  }
+  for(const auto f : faces(mesh)) {
+    std::array<std::size_t, 3> t;
+    int i = 0;
+    for(const auto v : vertices_around_face(halfedge(f, mesh), mesh))
+      t[std::size_t(i++)] = slot[std::size_t(v)];
+    triangles.push_back(t);
+    face_colors.push_back(face_color(f));
+  }
+  dm_tool::write_colored_ply(path, points, vertex_colors, triangles, face_colors, comment);
+}
+
+// The refined mesh with its new vertices in red and, in the colour of the input edge's class,
+// every face with an edge on an NLD edge of the input (an edge whose two ends are the input edge's
+// endpoints or vertices inserted on it); the other faces at a new vertex (splits of input edges
+// that were locally Delaunay, made necessary by earlier splits) in light red.
+template <class Mesh>
+void write_colored_refinement(const std::string& path, const Mesh& mesh, std::size_t input_vertices,
+                              const std::map<std::pair<std::size_t, std::size_t>, DM::Edge_class>& input_nld,
+                              const std::vector<dm_tool::Split_record>& splits)
+{
+  const std::size_t none = std::size_t(-1);
+  std::vector<std::pair<std::size_t, std::size_t> > carrier(num_vertices(mesh), std::make_pair(none, none));
+  for(const dm_tool::Split_record& r : splits)
+    if(r.vertex < carrier.size())
+      carrier[r.vertex] = edge_key(r.source, r.target);
+  // The input edge the mesh edge (a, b) lies on, or (none, none).
+  auto on_input_edge = [&](std::size_t a, std::size_t b) {
+    const bool a_new = a >= input_vertices, b_new = b >= input_vertices;
+    if(!a_new && !b_new)
+      return edge_key(a, b);
+    const auto e = a_new ? carrier[a] : carrier[b];
+    const std::size_t other = a_new ? b : a;
+    if(e.first == none)
+      return std::make_pair(none, none);
+    if(other == e.first || other == e.second || (other >= input_vertices && carrier[other] == e))
+      return e;
+    return std::make_pair(none, none);
+  };
+  auto face_color = [&](typename Mesh::Face_index f) {
+    DM::Edge_class best = DM::Edge_class::LOCALLY_DELAUNAY;
+    for(const auto h : halfedges_around_face(halfedge(f, mesh), mesh)) {
+      const auto e = on_input_edge(std::size_t(mesh.source(h)), std::size_t(mesh.target(h)));
+      const auto it = input_nld.find(e);
+      if(it != input_nld.end() && class_rank(it->second) > class_rank(best))
+        best = it->second;
+    }
+    if(best == DM::Edge_class::LOCALLY_DELAUNAY)
+      for(const auto v : vertices_around_face(halfedge(f, mesh), mesh))
+        if(std::size_t(v) >= input_vertices)
+          return new_vertex_face_color;
+    return class_color(best);
+  };
+  auto vertex_color = [&](std::size_t v) { return v >= input_vertices ? new_vertex_color : plain_color; };
+  write_colored(path, mesh, vertex_color, face_color,
+                "delaunay_mesh refine: vertex colours: new vertices red; face colours: faces along the input's NLD "
+                "edges (orange non-flippable, purple boundary, blue flippable), other faces at a new vertex light red");
+}
+
 template <class K>
 int refine(const Refine_options& o)
 {
   typedef CGAL::Surface_mesh<typename K::Point_3> Mesh;
   Mesh mesh;
   const dm_tool::Read_report report = read_valid_mesh(o.input, mesh);
-  const DM::Refinement_statistics s = refine_mesh(mesh, o, report);
+  std::map<std::pair<std::size_t, std::size_t>, DM::Edge_class> input_nld;
+  std::shared_ptr<std::vector<dm_tool::Split_record> > record;
+  const std::size_t input_vertices = num_vertices(mesh);
+  if(!o.colored_ply.empty()) {
+    input_nld = nld_edges(mesh);
+    record = std::make_shared<std::vector<dm_tool::Split_record> >();
+  }
+  const DM::Refinement_statistics s = refine_mesh(mesh, o, report, record);
 
   std::vector<dm_tool::Double_point> points;
   dm_tool::Triangles triangles;
   dm_tool::to_double_soup(mesh, report, points, triangles);
   dm_tool::write_triangle_soup(o.output, points, triangles);
+  if(!o.colored_ply.empty())
+    write_colored_refinement(o.colored_ply, mesh, input_vertices, input_nld, *record);
 
   // Inserted points constructed exactly (epeck) are rounded on output: say if that matters.
   std::size_t nld_rounded = 0;
@@ -277,7 +419,7 @@ int refine(const Refine_options& o)
 
 int run_refine(int argc, char** argv)
 {
-  const Arguments a(argc, argv, {"--kernel", "--rule", "--order", "--stats", "--max-splits"});
+  const Arguments a(argc, argv, {"--kernel", "--rule", "--order", "--stats", "--max-splits", "--colored-ply"});
   if(a.positional.size() != 2)
     throw usage_error("refine needs an input and an output file");
   Refine_options o;
@@ -287,8 +429,11 @@ int run_refine(int argc, char** argv)
   o.rule = a.get("--rule", o.rule);
   o.order = a.get("--order", o.order);
   o.stats = a.get("--stats", "");
+  o.colored_ply = a.get("--colored-ply", "");
   if(o.kernel != "epick" && o.kernel != "epeck")
     throw usage_error("--kernel must be epick or epeck, not '" + o.kernel + "'");
+  if(!o.colored_ply.empty() && dm_tool::extension(o.colored_ply) != "ply")
+    throw usage_error("--colored-ply needs a file ending in .ply, not '" + o.colored_ply + "'");
   if(o.rule != "geometry" && o.rule != "dyer")
     throw usage_error("--rule must be geometry or dyer, not '" + o.rule + "'");
   if(o.order != "stack" && o.order != "queue")
@@ -584,10 +729,31 @@ std::string single_input(int argc, char** argv, const char* command)
 
 int run_check(int argc, char** argv)
 {
-  const std::string input = single_input(argc, argv, "check");
+  const Arguments a(argc, argv, {"--colored-ply"});
+  if(a.positional.size() != 1)
+    throw usage_error("check needs exactly one input file");
+  const std::string input = a.positional[0];
+  const std::string colored = a.get("--colored-ply", "");
+  if(!colored.empty() && dm_tool::extension(colored) != "ply")
+    throw usage_error("--colored-ply needs a file ending in .ply, not '" + colored + "'");
   CGAL::Surface_mesh<dm_tool::Double_point> mesh;
   read_valid_mesh(input, mesh);
   const DM::NLD_edge_counts c = DM::count_non_locally_delaunay_edges(mesh);
+  if(!colored.empty()) {
+    typedef CGAL::Surface_mesh<dm_tool::Double_point> Mesh;
+    auto face_color = [&](Mesh::Face_index f) {
+      DM::Edge_class best = DM::Edge_class::LOCALLY_DELAUNAY;
+      for(const auto h : halfedges_around_face(halfedge(f, mesh), mesh)) {
+        const DM::Edge_class k = DM::classify_edge(edge(h, mesh), mesh);
+        if(class_rank(k) > class_rank(best))
+          best = k;
+      }
+      return class_color(best);
+    };
+    write_colored(colored, mesh, [](std::size_t) { return plain_color; }, face_color,
+                  "delaunay_mesh check: face colours: faces at NLD edges (orange non-flippable, purple boundary, "
+                  "blue flippable)");
+  }
   if(c.total() == 0) {
     std::cout << input << ": Delaunay mesh (all " << num_edges(mesh) << " edges are locally Delaunay)\n";
     return dm_tool::EXIT_OK;

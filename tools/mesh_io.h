@@ -25,6 +25,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -329,6 +330,43 @@ inline void write_triangle_soup(const std::string& path, const std::vector<Doubl
       return CGAL::IO::write_OBJ(os, points, triangles, np);
     CGAL::IO::set_binary_mode(os);
     return CGAL::IO::write_PLY(os, points, triangles, np);
+  });
+}
+
+/// An RGB colour.
+typedef std::array<unsigned char, 3> Rgb;
+
+/// Writes a binary little-endian PLY for viewing (e.g. with f3d or ParaView): float coordinates,
+/// per-vertex and per-face `red green blue` colours (VTK reads both as an array named "RGB").
+/// Written atomically, like every output of the tool.
+inline void write_colored_ply(const std::string& path, const std::vector<Double_point>& points,
+                              const std::vector<Rgb>& vertex_colors, const Triangles& triangles,
+                              const std::vector<Rgb>& face_colors, const std::string& comment)
+{
+  write_atomically(path, [&](std::ofstream& os) {
+    os << "ply\nformat binary_little_endian 1.0\ncomment " << comment << "\n"
+       << "element vertex " << points.size() << "\n"
+       << "property float x\nproperty float y\nproperty float z\n"
+       << "property uchar red\nproperty uchar green\nproperty uchar blue\n"
+       << "element face " << triangles.size() << "\n"
+       << "property list uchar int vertex_indices\n"
+       << "property uchar red\nproperty uchar green\nproperty uchar blue\n"
+       << "end_header\n";
+    auto put = [&](const void* data, std::size_t n) { os.write(static_cast<const char*>(data), std::streamsize(n)); };
+    for(std::size_t i = 0; i < points.size(); ++i) { // x86 and ARM: the host order is little-endian
+      const float xyz[3] = {float(points[i].x()), float(points[i].y()), float(points[i].z())};
+      put(xyz, sizeof xyz);
+      put(vertex_colors[i].data(), 3);
+    }
+    for(std::size_t f = 0; f < triangles.size(); ++f) {
+      const unsigned char three = 3;
+      put(&three, 1);
+      const std::int32_t ids[3] = {std::int32_t(triangles[f][0]), std::int32_t(triangles[f][1]),
+                                   std::int32_t(triangles[f][2])};
+      put(ids, sizeof ids);
+      put(face_colors[f].data(), 3);
+    }
+    return bool(os);
   });
 }
 

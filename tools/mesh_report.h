@@ -162,12 +162,27 @@ private:
   Clock::time_point start_, last_;
 };
 
+/// A vertex inserted by the refinement and the input edge it lies on, as vertex indices.
+struct Split_record
+{
+  std::size_t vertex, source, target;
+};
+
 /// The refinement visitor of the tool: forwards progress to a shared `Progress_line` (visitors are
-/// copied, so the state lives behind a pointer).
+/// copied, so the state lives behind a pointer) and, if `splits` is set, records every inserted
+/// vertex with its input edge (for `--colored-ply`; the descriptors must convert to indices, as
+/// those of `Surface_mesh` do).
 struct Progress_visitor : CGAL::Delaunay_mesh::Default_refinement_visitor
 {
   std::shared_ptr<Progress_line> line = std::make_shared<Progress_line>();
-  void on_progress(std::size_t splits, std::size_t pending) { line->update(splits, pending); }
+  std::shared_ptr<std::vector<Split_record> > splits;
+  void on_progress(std::size_t done, std::size_t pending) { line->update(done, pending); }
+  template <class VertexDescriptor>
+  void on_split(VertexDescriptor v, const CGAL::Delaunay_mesh::Split_vertex_origin<VertexDescriptor>& origin)
+  {
+    if(splits)
+      splits->push_back({std::size_t(v), std::size_t(origin.source), std::size_t(origin.target)});
+  }
 };
 
 /// "removed k of m" on stderr every 1000 removals of a simplification, only when stderr is a

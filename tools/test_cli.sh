@@ -272,6 +272,45 @@ contains out.txt "(0 isolated)"
 expect 0 "  check it" -- "$tool" check cube_s.off
 expect 0 "  its vertices are input vertices" -- "$same" --subset cube-ouvert.off cube_s.off
 
+# --- --colored-ply (pictures) -------------------------------------------------------------------
+# ply_count FILE ELEMENT: the count of ELEMENT in the PLY header of FILE.
+ply_count() { sed -n "/^element $2 /{s/^element $2 \([0-9]*\)$/\1/p;q}" "$1"; }
+# ply_check FILE V F: a binary PLY of V vertices (3 floats, 3 uchar) and F triangles (count, 3 ints,
+# 3 uchar), nothing more.
+ply_check() {
+  local file=$1 v=$2 f=$3 header
+  [[ -f $file ]] || { fail "$file was not written"; return; }
+  [[ $(ply_count "$file" vertex) == "$v" ]] || fail "$file: $(ply_count "$file" vertex) vertices, expected $v"
+  [[ $(ply_count "$file" face) == "$f" ]] || fail "$file: $(ply_count "$file" face) faces, expected $f"
+  grep -aq "^format binary_little_endian 1.0$" "$file" || fail "$file: not a binary little-endian PLY"
+  [[ $(grep -ac "^property uchar red$" "$file") == 2 ]] || fail "$file: no vertex and face colours"
+  header=$(grep -abo -m1 "end_header" "$file" | cut -d: -f1)
+  [[ $(stat -c %s "$file") == $((header + 11 + 15 * v + 16 * f)) ]] || fail "$file: wrong size for $v vertices and $f faces"
+}
+rm -f c_*.ply c_*.off
+expect 0 "refine --colored-ply" -- "$tool" refine "$data/elephant.off" c_el.off --colored-ply c_el.ply
+contains out.txt "2775 V -> 2793 V"
+ply_check c_el.ply 2793 5594
+cmp -s c_el.off elephant.off || fail "--colored-ply changed OUT"
+expect 5 "check --colored-ply on a mesh that is not a Delaunay mesh" -- "$tool" check "$data/elephant.off" --colored-ply c_in.ply
+ply_check c_in.ply 2775 5558
+expect 0 "check --colored-ply on its Delaunay mesh" -- "$tool" check c_el.off --colored-ply=c_dm.ply
+ply_check c_dm.ply 2793 5594
+expect 0 "refine --colored-ply with a boundary (elephant-with-holes)" -- \
+  "$tool" refine "$data/elephant-with-holes.off" c_holes.off --colored-ply c_holes.ply --kernel epeck
+"$tool" stats c_holes.off >stats.txt
+ply_check c_holes.ply "$(sed -n 's/^vertices: *\([0-9]*\) .*/\1/p' stats.txt)" "$(sed -n 's/^faces: *\([0-9]*\)$/\1/p' stats.txt)"
+# The colours: as many red vertices as splits (a vertex record is 12 bytes of floats, then RGB).
+header=$(grep -abo -m1 "end_header" c_el.ply | cut -d: -f1)
+red=$(od -An -v -tu1 -w15 -j $((header + 11)) -N $((15 * 2793)) c_el.ply | awk '$13 == 220 && $14 == 20 && $15 == 20' | wc -l)
+[[ $red == 18 ]] && pass "refine --colored-ply: 18 red vertices for 18 splits" || fail "refine --colored-ply: $red red vertices, expected 18"
+expect 1 "--colored-ply needs .ply" -- "$tool" refine "$data/elephant.off" c_x.off --colored-ply c_x.off
+expect 1 "check --colored-ply needs .ply" -- "$tool" check "$data/elephant.off" --colored-ply c_x.obj
+expect 1 "check: unknown option" -- "$tool" check "$data/elephant.off" --colour c_x.ply
+expect 2 "refine --colored-ply of a bad input writes nothing" -- "$tool" refine quad.off c_x.off --colored-ply c_x.ply
+expect 3 "refine --colored-ply that fails writes nothing" -- "$tool" refine "$data/elephant.off" c_x.off --colored-ply c_x.ply --max-splits 3
+[[ ! -e c_x.ply && ! -e c_x.off && ! -e c_x.obj ]] || fail "a file was written after an error"
+
 if [[ $failures -ne 0 ]]; then
   echo "$failures check(s) failed"
   exit 1
