@@ -162,6 +162,7 @@ struct Mesh_result
   double D_seconds = 0., D_hausdorff = -1.;
   std::size_t targets[NUM_TARGETS] = {0};
   Method_result ours[NUM_TARGETS], gh[NUM_TARGETS], naive[NUM_TARGETS];
+  Method_result gh_endpoint[NUM_TARGETS]; // GH onto the better end point (once: distances only)
   // error curves
   std::size_t level_counts[NUM_LEVELS] = {0};
   Curve_point ours_curve[NUM_LEVELS], gh_curve[NUM_LEVELS];
@@ -281,9 +282,32 @@ Mesh copy_of(const Mesh& m)
   return c;
 }
 
+// A placement for CGAL's edge collapse that keeps one of the two end points, the one of lesser
+// cost: GH restricted to half-edge collapses onto existing vertices, as ours is, but free of the
+// Delaunay constraint. It separates the two costs of ours against GH: no new positions, and the
+// Delaunay condition.
+template <class Cost>
+struct Endpoint_placement
+{
+  Cost cost;
+  template <class Profile>
+  boost::optional<typename Profile::Point> operator()(const Profile& profile) const
+  {
+    typedef boost::optional<typename Profile::Point> Placement;
+    const auto c0 = cost(profile, Placement(profile.p0()));
+    const auto c1 = cost(profile, Placement(profile.p1()));
+    if(!c0 && !c1)
+      return boost::none;
+    if(!c1 || (c0 && *c0 <= *c1))
+      return profile.p0();
+    return profile.p1();
+  }
+};
+
 // GH edge collapse of `m` to `target` vertices (Count_stop_predicate on the edge count that a closed
-// mesh has at that vertex count: each interior collapse removes one vertex and three edges).
-void gh_collapse(Mesh& m, std::size_t target)
+// mesh has at that vertex count: each interior collapse removes one vertex and three edges), with
+// GH's optimal placement, or (`endpoint`) onto the better end point of each edge.
+void gh_collapse(Mesh& m, std::size_t target, bool endpoint = false)
 {
   typedef SMS::GarlandHeckbert_plane_policies<Mesh, Epick> GH;
   const std::size_t v = m.number_of_vertices(), e = m.number_of_edges();
@@ -291,7 +315,11 @@ void gh_collapse(Mesh& m, std::size_t target)
   const std::size_t edge_target = e > 3 * removed ? e - 3 * removed : 0;
   GH gh(m);
   SMS::Count_stop_predicate<Mesh> stop(edge_target + 1); // stops as soon as #edges <= edge_target
-  SMS::edge_collapse(m, stop, CGAL::parameters::get_cost(gh.get_cost()).get_placement(gh.get_placement()));
+  if(endpoint)
+    SMS::edge_collapse(m, stop, CGAL::parameters::get_cost(gh.get_cost())
+                                    .get_placement(Endpoint_placement<typename GH::Get_cost>{gh.get_cost()}));
+  else
+    SMS::edge_collapse(m, stop, CGAL::parameters::get_cost(gh.get_cost()).get_placement(gh.get_placement()));
 }
 
 void finish(Method_result& r, Mesh& out, const Reference& ref)
@@ -336,7 +364,8 @@ Method_result run_ours(const Mesh& D, std::size_t target, int repeat, const Refe
   return r;
 }
 
-Method_result run_gh(const Mesh& start_mesh, std::size_t target, int repeat, const Reference& ref)
+Method_result run_gh(const Mesh& start_mesh, std::size_t target, int repeat, const Reference& ref,
+                     bool endpoint = false)
 {
   Method_result r;
   std::vector<double> times;
@@ -345,7 +374,7 @@ Method_result run_gh(const Mesh& start_mesh, std::size_t target, int repeat, con
     for(int i = 0; i < repeat; ++i) {
       Mesh m = copy_of(start_mesh);
       const double start = now_seconds();
-      gh_collapse(m, target);
+      gh_collapse(m, target, endpoint);
       times.push_back(now_seconds() - start);
       if(i == 0)
         r.vertices = m.number_of_vertices();
@@ -460,6 +489,7 @@ Mesh_result run_mesh(const Mesh& input, int repeat)
       std::cerr << " ours " << r.ours[t].vertices << " V" << std::flush;
       r.gh[t] = run_gh(D, r.targets[t], repeat, ref);
       std::cerr << ", GH " << r.gh[t].vertices << " V" << std::flush;
+      r.gh_endpoint[t] = run_gh(D, r.targets[t], 1, ref, true);
       r.naive[t] = run_naive(input, r.targets[t], repeat, ref);
       std::cerr << ", naive " << r.naive[t].vertices << " V]" << std::flush;
     }
@@ -766,6 +796,43 @@ void write_report(std::ostream& out, const std::vector<Named_result>& results, i
       }
     }
     out << "## Ours vs CGAL GH on D, at each target\n\n";
+    t.print(out);
+  }
+
+  // --- where the Hausdorff gap comes from
+  {
+    Table t;
+    t.header = {"mesh", "target", "H GH ‰", "H GH endpoint ‰", "H ours ‰", "GH endpoint / GH",
+                "ours / GH endpoint", "NLD GH endpoint"};
+    std::vector<double> placement, constraint;
+    for(const Named_result& nr : results) {
+      const Mesh_result& r = nr.r;
+      if(!r.ok())
+        continue;
+      for(int k = 0; k < NUM_TARGETS; ++k) {
+        const Method_result& a = r.ours[k];
+        const Method_result& b = r.gh[k];
+        const Method_result& c = r.gh_endpoint[k];
+        const bool all = a.ok() && b.ok() && c.ok() && a.vertices <= r.targets[k];
+        if(all) {
+          placement.push_back(safe_ratio(c.hausdorff, b.hausdorff));
+          constraint.push_back(safe_ratio(a.hausdorff, c.hausdorff));
+        }
+        t.rows.push_back({nr.name, count(r.targets[k]) + " (" + target_names[k] + ")",
+                          b.ok() ? rel(b.hausdorff) : "–", c.ok() ? rel(c.hausdorff) : "–",
+                          a.ok() ? rel(a.hausdorff) : "–",
+                          all ? ratio(safe_ratio(c.hausdorff, b.hausdorff)) : "–",
+                          all ? ratio(safe_ratio(a.hausdorff, c.hausdorff)) : "–", c.ok() ? count(c.nld) : "–"});
+      }
+    }
+    out << "## Where the Hausdorff gap comes from\n\n"
+        << "**GH endpoint** is the same CGAL GH collapse on D, but each edge collapses onto the end point of "
+           "lesser quadric cost instead of the optimal point: a half-edge collapse onto existing vertices, "
+           "as ours is, without the Delaunay condition. *GH endpoint / GH* is the price of creating no "
+           "point (median "
+        << (placement.empty() ? std::string("–") : ratio(median(placement)))
+        << "×); *ours / GH endpoint* the price of keeping every edge locally Delaunay (median "
+        << (constraint.empty() ? std::string("–") : ratio(median(constraint))) << "×).\n\n";
     t.print(out);
   }
 

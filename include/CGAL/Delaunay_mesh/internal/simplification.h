@@ -106,7 +106,7 @@ class Delaunay_simplification
     const Delaunay_simplification* s;
     friend std::size_t get(const Vertex_id& m, vertex_descriptor v) { return m.s->vertex_id(v); }
   };
-  typedef CGAL::Modifiable_priority_queue<vertex_descriptor, Compare_error, Vertex_id> Queue;
+  typedef CGAL::Modifiable_priority_queue<vertex_descriptor, Compare_error, Vertex_id, CGAL::CGAL_BOOST_PAIRING_HEAP> Queue;
 
 public:
   std::size_t vertex_id(vertex_descriptor v) const { return get(id_, v); }
