@@ -724,10 +724,10 @@ void write_report(std::ostream& out, const std::vector<Named_heat>& heat, const 
          "copy) and on **DM** = `refine_to_delaunay_mesh(input)` (`Direct`). Errors are measured at the "
          "input's vertices only (the DM keeps them with the same descriptors): **ε = mean over the input's "
          "vertices v other than the source of |d(v) − d*(v)| / d*(v)**, averaged over the sources; *max* is "
-         "the largest such ratio over all sources (always next to a source, where the heat method is only "
-         "first-order); *L1* = Σ|d − d*| / Σd*. T_p = construction of the solver object (matrices, time "
+         "the largest such ratio over all sources; *L1* = Σ|d − d*| / Σd*. T_p = construction of the solver object (matrices, time "
          "step, both factorisations; IDT: plus the flips; DM: the refinement is the separate column), "
-         "T_s = one `estimate_geodesic_distances()` for one source (mean), in seconds.\n\n";
+         "T_s = one `estimate_geodesic_distances()` for one source (mean), in seconds; the machine is shared "
+         "(2 cores), so times can vary by up to 2× between runs.\n\n";
   {
     Table t;
     t.header = {"mesh", "V", "NLD edges", "V_D", "refine (s)", "exact (s)", "ε input", "ε IDT", "ε DM",
