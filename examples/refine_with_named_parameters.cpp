@@ -75,8 +75,9 @@ int main(int argc, char** argv)
     }
   }
 
-  // 2. A cap on the number of splits. When it is reached, Split_limit_exceeded is thrown; the mesh
-  //    is then a valid mesh with the input's surface, only not yet a Delaunay mesh.
+  // 2. A cap on the number of splits. When it is reached, Split_limit_exceeded is thrown, after the
+  //    refinement has undone its splits and flips: the mesh is the input again (same vertices and
+  //    points, same triangles; a Surface_mesh keeps the removed elements until collect_garbage()).
   Mesh mesh = input;
   const std::size_t cap = 3;
   try {
@@ -85,11 +86,14 @@ int main(int argc, char** argv)
   } catch(const DM::Split_limit_exceeded& e) {
     std::cout << "\nwith at most " << e.limit() << " splits: " << e.what() << "\n"
               << "  the mesh is still valid (" << std::boolalpha << CGAL::is_valid_polygon_mesh(mesh)
-              << "), has " << num_vertices(mesh) << " vertices and "
-              << DM::count_non_locally_delaunay_edges(mesh).total() << " NLD edges left\n";
-    // Refining again (without a cap) finishes the job.
+              << "), has " << mesh.number_of_vertices() << " vertices (the input has "
+              << input.number_of_vertices() << ") and " << DM::count_non_locally_delaunay_edges(mesh).total()
+              << " NLD edges, as the input\n";
+    if(mesh.number_of_vertices() != input.number_of_vertices())
+      return 1;
+    // Refining again (without a cap) does the whole job.
     DM::refine_to_delaunay_mesh(mesh);
-    std::cout << "  refined again: " << num_vertices(mesh) << " vertices, Delaunay mesh: "
+    std::cout << "  refined again: " << mesh.number_of_vertices() << " vertices, Delaunay mesh: "
               << DM::is_delaunay_mesh(mesh) << "\n";
   }
   return DM::is_delaunay_mesh(mesh) ? 0 : 1;

@@ -13,6 +13,8 @@
 #include <CGAL/Delaunay_mesh/refine_to_delaunay_mesh.h>
 
 #include <algorithm>
+#include <memory>
+#include <stdexcept>
 #include <chrono>
 #include <iostream>
 
@@ -409,6 +411,46 @@ struct Raw_state
   }
 };
 
+/// The mesh as a surface, independent of its storage: the live vertices in order with their points,
+/// and the faces as index triples (rotated to start at their least index, so orientation counts),
+/// sorted. A mesh restored after an exception equals its input in this sense; a Surface_mesh may
+/// still hold removed elements, which Raw_state would see.
+template <class Mesh>
+struct Surface_state
+{
+  std::vector<typename Mesh_types<Mesh>::Point> points;
+  std::vector<std::array<std::size_t, 3> > triangles;
+
+  explicit Surface_state(const Mesh& tm)
+  {
+    typedef typename Mesh_types<Mesh>::VD VD;
+    const auto vpm = default_vpm(tm);
+    std::map<VD, std::size_t> index;
+    for(auto v : vertices(tm)) {
+      index[v] = points.size();
+      points.push_back(get(vpm, v));
+    }
+    for(auto f : faces(tm)) {
+      std::vector<std::size_t> c;
+      for(auto h : CGAL::halfedges_around_face(halfedge(f, tm), tm))
+        c.push_back(index.at(target(h, tm)));
+      REQUIRE(c.size() == 3);
+      const std::size_t m = std::size_t(std::min_element(c.begin(), c.end()) - c.begin());
+      triangles.push_back({{c[m], c[(m + 1) % 3], c[(m + 2) % 3]}});
+    }
+    std::sort(triangles.begin(), triangles.end());
+  }
+  bool operator==(const Surface_state& o) const
+  {
+    if(points.size() != o.points.size() || triangles != o.triangles)
+      return false;
+    for(std::size_t i = 0; i < points.size(); ++i)
+      if(!identical_points(points[i], o.points[i]))
+        return false;
+    return true;
+  }
+};
+
 /// Both validate_input_mesh() and refine_to_delaunay_mesh() must throw Invalid_input with the
 /// given problem (and element index unless `index` is `dont_care`) and leave the mesh untouched.
 constexpr std::size_t dont_care = std::size_t(-2);
@@ -452,7 +494,8 @@ void expect_invalid(Mesh& tm, DM::Input_problem problem, std::size_t index, cons
 }
 
 /// The split cap: a full run needs n splits; with a cap of n it succeeds identically, with a cap
-/// of n-1 (and of 1) it throws Split_limit_exceeded and leaves a valid mesh with the input's surface.
+/// of n-1 (and of 1) it throws Split_limit_exceeded and gives the mesh back as it came in (the
+/// refinement undoes its splits and flips): same vertices, points and triangles.
 template <class Mesh>
 void check_split_limit(const Mesh& input, const std::string& what)
 {
@@ -465,6 +508,7 @@ void check_split_limit(const Mesh& input, const std::string& what)
   for(std::size_t cap : {std::size_t(1), n - 1}) {
     Mesh tm = input;
     const Snapshot<Mesh> s = take_snapshot(tm);
+    const Surface_state<Mesh> before(tm);
     bool thrown = false;
     try {
       DM::refine_to_delaunay_mesh(tm, DMP::maximum_number_of_splits(cap));
@@ -474,7 +518,8 @@ void check_split_limit(const Mesh& input, const std::string& what)
     }
     INFO("cap " << cap << " of " << n << " needed splits");
     CHECK(thrown);
-    CHECK(topology(tm).vertices <= s.topo.vertices + cap);
+    CHECK(Surface_state<Mesh>(tm) == before);
+    CHECK(topology(tm).vertices == s.topo.vertices);
     check_surface_kept(tm, s, what + " after Split_limit_exceeded");
   }
 
@@ -486,6 +531,43 @@ void check_split_limit(const Mesh& input, const std::string& what)
   CHECK(st2.flips == st.flips);
   CHECK(num_vertices(tm) == num_vertices(full));
   CHECK(DM::is_delaunay_mesh(tm));
+}
+
+/// A visitor that cancels the run by throwing from its k-th split: the refinement must undo every
+/// split and flip made so far before the exception reaches the caller.
+struct Cancel_after
+{
+  std::size_t k;
+  std::shared_ptr<std::size_t> splits = std::make_shared<std::size_t>(0);
+  template <class H> void on_flip(H) {}
+  template <class V, class O> void on_split(V, const O&)
+  {
+    if(++*splits == k)
+      throw std::runtime_error("cancelled by the visitor");
+  }
+  void on_progress(std::size_t, std::size_t) {}
+};
+
+template <class Mesh>
+void check_cancel_restores(const Mesh& input, const std::string& what)
+{
+  INFO(what);
+  Mesh full = input;
+  const DM::Refinement_statistics st = DM::refine_to_delaunay_mesh(full);
+  REQUIRE(st.splits >= 4);
+  for(std::size_t k : {std::size_t(1), st.splits / 2, st.splits}) {
+    INFO("cancelled at split " << k << " of " << st.splits);
+    Mesh tm = input;
+    const Surface_state<Mesh> before(tm);
+    Cancel_after visitor{k};
+    CHECK_THROWS_WITH(DM::refine_to_delaunay_mesh(tm, DMP::visitor(visitor)), "cancelled by the visitor");
+    CHECK(Surface_state<Mesh>(tm) == before);
+    CHECK(CGAL::is_valid_polygon_mesh(tm));
+    // and the restored mesh refines exactly as the input does
+    const DM::Refinement_statistics again = DM::refine_to_delaunay_mesh(tm);
+    CHECK(again.splits == st.splits);
+    CHECK(DM::is_delaunay_mesh(tm));
+  }
 }
 
 // ------------------------------------------------------------------------------------------------

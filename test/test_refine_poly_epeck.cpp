@@ -35,3 +35,11 @@ TEST_CASE("Polyhedron/Epeck DYER + QUEUE on the toy model and a torus", "[refine
                           DMP::split_rule(DM::Split_rule::DYER, DMP::processing_order(DM::Processing_order::QUEUE)));
   }
 }
+
+TEST_CASE("Polyhedron/Epeck exceptions after the first change restore the input",
+          "[refine][rollback]")
+{
+  dmt::check_cancel_restores(dmt::load_mesh<Poly>("camel.off"), TAG + " camel");
+  dmt::check_cancel_restores(dmt::load_mesh<Poly>("mech-holes-shark.off"), TAG + " mech-holes-shark");
+  dmt::check_split_limit(dmt::load_mesh<Poly>("elephant.off"), TAG + " elephant");
+}

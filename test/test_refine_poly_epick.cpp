@@ -79,3 +79,11 @@ TEST_CASE("Polyhedron/Epick bad inputs", "[validation][poly][epick]")
     dmt::expect_invalid(tm, DM::Input_problem::EMPTY_MESH, DM::Invalid_input::no_element, "Polyhedron empty");
   }
 }
+
+TEST_CASE("Polyhedron/Epick exceptions after the first change restore the input",
+          "[refine][rollback]")
+{
+  dmt::check_cancel_restores(dmt::load_mesh<Poly>("camel.off"), TAG + " camel");
+  dmt::check_cancel_restores(dmt::load_mesh<Poly>("mech-holes-shark.off"), TAG + " mech-holes-shark");
+  dmt::check_split_limit(dmt::load_mesh<Poly>("elephant.off"), TAG + " elephant");
+}

@@ -274,3 +274,10 @@ TEST_CASE("SM/Epick quality: one obtuse boundary triangle needs few splits", "[q
     CHECK(st.splits <= 4);
   }
 }
+
+TEST_CASE("SM/Epick exceptions after the first change restore the input",
+          "[refine][rollback]")
+{
+  dmt::check_cancel_restores(dmt::load_mesh<Mesh>("camel.off"), TAG + " camel");
+  dmt::check_cancel_restores(dmt::load_mesh<Mesh>("mech-holes-shark.off"), TAG + " mech-holes-shark");
+}

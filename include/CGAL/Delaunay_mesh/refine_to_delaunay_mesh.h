@@ -137,8 +137,8 @@ void validate_input_mesh(const TriangleMesh& tm, const NamedParameters& np = par
 ///                           (`Delaunay_mesh::parameters::maximum_number_of_splits()`)}
 ///     \cgalParamType{`std::size_t`}
 ///     \cgalParamDefault{no cap}
-///     \cgalParamExtra{when reached, `Split_limit_exceeded` is thrown; the mesh is then valid and
-///                     has the input's surface, but is not yet Delaunay}
+///     \cgalParamExtra{when reached, `Split_limit_exceeded` is thrown, after the mesh has been given
+///                     back as it came in (see below)}
 ///   \cgalParamNEnd
 /// \cgalNamedParamsEnd
 ///
@@ -150,11 +150,21 @@ void validate_input_mesh(const TriangleMesh& tm, const NamedParameters& np = par
 /// \returns what was done (`Refinement_statistics`)
 /// \throws Invalid_input before any modification if `validate_input_mesh()` rejects `tm`
 /// \throws Split_limit_exceeded if the cap on splits is reached (before the split that would
-///         exceed it: `tm` is then a valid mesh with the input's vertices and surface, not yet Delaunay)
+///         exceed it)
 /// \throws std::runtime_error with an inexact kernel only, when the rounding of constructed points
-///         reaches its limit: a split point that would create a zero-area triangle, or flips inside a
-///         planar region that do not end (more than 16 E + 1024 in one round, E the number of edges).
-///         `tm` is then a valid mesh, partly refined. Use an exact-constructions kernel to avoid both.
+///         reaches its limit: a split point that would create a zero-area triangle, no double
+///         parameter left inside a sub-edge, or flips inside a planar region that do not end (more
+///         than 16 E + 1024 in one round, E the number of edges). Use an exact-constructions kernel
+///         to avoid these.
+/// \throws any exception thrown by the visitor (a visitor may throw to cancel the run)
+///
+/// <b>Exception safety:</b> strong. Input problems are found before anything changes; for every
+/// exception thrown later (the three above, or `std::bad_alloc`), the refinement first undoes its
+/// splits and flips, last first, so that `tm` has the input's vertices, with their points bit for bit
+/// and in their order, and the input's triangles. (Halfedge and face descriptors may be
+/// different, a `Surface_mesh` holds the removed elements until `collect_garbage()`, and the
+/// visitor has seen the undone operations: it is not called during the undo.) The undo journal
+/// costs about 32 bytes per split or flip during the run.
 ///
 /// <b>Complexity:</b> with n the size of the input, S the number of splits and F the number of flips,
 /// O(n) for the set-up (validation, candidate pools, planar regions) and for the final count, plus a

@@ -33,6 +33,8 @@
 #include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/properties.h>
+#include <CGAL/Algebraic_structure_traits.h>
+#include <CGAL/Kernel_traits.h>
 #include <CGAL/Real_timer.h>
 
 #include <boost/graph/graph_traits.hpp>
@@ -119,8 +121,28 @@ public:
       else if(work_.size() > queued)
         ++(is_border_edge(halfedge(e, tm_), tm_) ? stats_.nld_before.boundary : stats_.nld_before.non_flippable);
     }
-    flip_until_locally_delaunay();
-    // Step 3: the work list.
+    try {
+      flip_until_locally_delaunay();
+      work_through_the_list();
+    } catch(...) {
+      roll_back(); // the split cap, the rounding limits of inexact kernels, or the visitor's own
+      throw;
+    }
+    journal_.clear();
+    journal_.shrink_to_fit();
+    visitor_.on_progress(stats_.splits, 0);
+
+    for(const edge_descriptor e : edges(tm_))
+      if(delaunay_sign(face_halfedge(e, tm_), tm_, vpm_, traits_) == CGAL::NEGATIVE)
+        ++stats_.nld_after;
+    stats_.seconds = timer.time();
+    return stats_;
+  }
+
+private:
+  // Step 3: the work list.
+  void work_through_the_list()
+  {
     std::size_t iterations = 0;
     while(!work_.empty()) {
       edge_descriptor e;
@@ -144,26 +166,63 @@ public:
       if((++iterations & 255) == 0)
         visitor_.on_progress(stats_.splits, work_.size());
     }
-    visitor_.on_progress(stats_.splits, 0);
-
-    for(const edge_descriptor e : edges(tm_))
-      if(delaunay_sign(face_halfedge(e, tm_), tm_, vpm_, traits_) == CGAL::NEGATIVE)
-        ++stats_.nld_after;
-    stats_.seconds = timer.time();
-    return stats_;
   }
 
-private:
+  // --- the undo journal ----------------------------------------------------------------------
+  // Every flip and split made, so that an exception thrown after the first change leaves the
+  // caller's mesh as it came in: the same vertices with the same points, the same triangles.
+
+  struct Change
+  {
+    edge_descriptor e;                   // a flip: the flipped edge
+    vertex_descriptor s, a;              // a split: the new vertex and one end of the cut edge
+    std::array<edge_descriptor, 2> spokes; // a split: the edges to the apices, in the order made
+    int n_spokes = -1;                   // -1 for a flip
+  };
+
+  /// Undoes the journal, last change first: a flip by flipping the edge back (a quadrilateral has
+  /// two diagonals), a split by removing its spokes and then its vertex.
+  void roll_back()
+  {
+    for(auto it = journal_.rbegin(); it != journal_.rend(); ++it) {
+      if(it->n_spokes < 0) {
+        CGAL::Euler::flip_edge(halfedge(it->e, tm_), tm_);
+        continue;
+      }
+      for(int i = it->n_spokes - 1; i >= 0; --i)
+        CGAL::Euler::join_face(halfedge(it->spokes[std::size_t(i)], tm_), tm_);
+      const auto sa = halfedge(it->s, it->a, tm_);
+      CGAL_assertion(sa.second);
+      CGAL::Euler::join_vertex(sa.first, tm_); // removes s, the source
+    }
+    journal_.clear();
+  }
+
   // --- set-up ---------------------------------------------------------------------------------
 
+  /// The point of `v` in double precision, times `scale_`, for the heuristics (lengths, angles,
+  /// unfolding) that only propose split parameters. `scale_` is 1 unless the coordinates are huge
+  /// or tiny (beyond 2^+-128), then a power of two: scaling by it is exact and every such
+  /// computation is homogeneous, so the parameters are those of the unscaled mesh, but no square
+  /// of a length overflows or underflows to 0.
   std::array<double, 3> xyz(vertex_descriptor v) const
   {
     const Point_3& p = get(vpm_, v);
-    return {{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}};
+    return {{CGAL::to_double(p.x()) * scale_, CGAL::to_double(p.y()) * scale_, CGAL::to_double(p.z()) * scale_}};
   }
 
   void initialize()
   {
+    double largest = 0.;
+    for(const vertex_descriptor v : vertices(tm_))
+      if(halfedge(v, tm_) != GT::null_halfedge())
+        for(int c = 0; c < 3; ++c)
+          largest = (std::max)(largest, std::abs(CGAL::to_double(get(vpm_, v)[c])));
+    int exponent = 0;
+    std::frexp(largest, &exponent);
+    if(exponent > 128 || exponent < -128) // else 1: products of up to 4 coordinates are safe
+      scale_ = std::ldexp(1., -exponent); // largest * scale_ in [0.5, 1)
+
     // Input edges, their lengths and l_min; theta_min, the smallest angle of the input.
     double l_min = (std::numeric_limits<double>::max)();
     std::vector<double> lengths;
@@ -274,6 +333,8 @@ private:
       const edge_descriptor around[4] = {edge(next(h, tm_), tm_), edge(prev(h, tm_), tm_),
                                          edge(next(ho, tm_), tm_), edge(prev(ho, tm_), tm_)};
       CGAL::Euler::flip_edge(h, tm_);
+      journal_.push_back(Change());
+      journal_.back().e = e;
       Edge_data d = get(edge_data_, e);
       d.input_edge = -1; // the new diagonal crosses a planar region: on no input edge
       put(edge_data_, e, d);
@@ -359,6 +420,18 @@ private:
   void split(halfedge_descriptor h)
   {
     const std::int32_t e_in = get(edge_data_, edge(h, tm_)).input_edge;
+    // Such an edge lies inside a planar region, where an NLD edge is flippable unless its flip
+    // would duplicate an edge, or rounded split points made its quadrilateral non-convex.
+    if(e_in < 0 && !is_border_edge(h, tm_)) {
+      const vertex_descriptor r = target(next(h, tm_), tm_), s = target(next(opposite(h, tm_), tm_), tm_);
+      if(r == s || halfedge(r, s, tm_).second) // two sheets of the surface share r and s
+        throw std::runtime_error("Delaunay_mesh: an NLD edge inside a planar region cannot be flipped: its flip "
+                                 "would duplicate an existing edge (two coplanar sheets of the surface share "
+                                 "vertices)");
+    }
+    if(e_in < 0 && !CGAL::Algebraic_structure_traits<typename CGAL::Kernel_traits<Point_3>::Kernel::FT>::Is_exact::value)
+      throw std::runtime_error("Delaunay_mesh: an NLD edge inside a planar region cannot be flipped (the rounding "
+                               "of an inexact kernel reached its limit; use an exact kernel)");
     if(e_in < 0)
       throw std::logic_error("Delaunay_mesh: a non-flippable NLD edge does not lie on an input edge");
 
@@ -383,6 +456,10 @@ private:
     if(stats_.splits >= options_.maximum_number_of_splits)
       throw Split_limit_exceeded(options_.maximum_number_of_splits);
     const Input_edge& ie = input_edges_[e_in];
+    const double t_a = parameter_on(source(h, tm_), e_in), t_b = parameter_on(target(h, tm_), e_in);
+    if(!(t > (std::min)(t_a, t_b) && t < (std::max)(t_a, t_b)))
+      throw std::runtime_error("Delaunay_mesh: no double parameter is left strictly inside a sub-edge to split "
+                               "(the input's edge lengths span too many orders of magnitude)");
     const bool on_boundary = is_border_edge(h, tm_);
     const Point_3 p = traits_.construct_point_on_segment_3_object()(get(vpm_, ie.source), get(vpm_, ie.target), t);
     // With an inexact kernel a sub-edge can become too short for its rounded split point to give
@@ -398,15 +475,22 @@ private:
         throw std::runtime_error("Delaunay_mesh: a split point would create a zero-area triangle (the "
                                  "rounding of an inexact kernel reached its limit; use an exact kernel)");
     }
+    Change change;
+    change.n_spokes = 0;
     const halfedge_descriptor h_as = split_edge_and_triangulate(
         h, p, tm_, vpm_,
         [this](face_descriptor f_new, face_descriptor f_old) { put(region_, f_new, get(region_, f_old)); },
-        [this](edge_descriptor e_new, const edge_descriptor* e_old) {
+        [this, &change](edge_descriptor e_new, const edge_descriptor* e_old) {
           Edge_data d;
           d.input_edge = e_old ? get(edge_data_, *e_old).input_edge : -1;
           put(edge_data_, e_new, d);
+          if(!e_old)
+            change.spokes[std::size_t(change.n_spokes++)] = e_new;
         });
     const vertex_descriptor s = target(h_as, tm_);
+    change.s = s;
+    change.a = source(h_as, tm_);
+    journal_.push_back(change);
     Vertex_data vd;
     vd.input_edge = e_in;
     vd.t = t;
@@ -440,6 +524,8 @@ private:
   Edge_data_map edge_data_;
   Face_int_map region_;
 
+  double scale_ = 1.; // a power of two, see xyz()
+  std::vector<Change> journal_;
   std::vector<Input_edge> input_edges_;
   std::vector<std::array<vertex_descriptor, 3> > region_reference_; // an input face of each region
   Candidate_samples candidates_;

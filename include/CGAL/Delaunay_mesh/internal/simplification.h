@@ -44,28 +44,6 @@
 namespace CGAL {
 namespace Delaunay_mesh {
 
-/// \ingroup PkgDelaunayMeshRef
-/// Why `simplify_delaunay_mesh()` stopped.
-enum class Simplification_stop
-{
-  TARGET_REACHED,        ///< the mesh has the requested number of vertices
-  ERROR_BOUND,           ///< the next removal would exceed the error bound
-  NO_REMOVABLE_VERTEX    ///< no vertex can be removed while keeping the mesh Delaunay
-};
-
-/// \ingroup PkgDelaunayMeshRef
-/// What `simplify_delaunay_mesh()` did.
-struct Simplification_statistics
-{
-  std::size_t input_vertices = 0;   ///< vertices of the input (isolated ones excluded)
-  std::size_t output_vertices = 0;  ///< vertices left (isolated ones excluded)
-  std::size_t type_I_removals = 0;  ///< removals by a collapse alone (Definition 5)
-  std::size_t type_II_removals = 0; ///< removals by a collapse and flips inside the hole (Definition 6)
-  double final_error = 0.;          ///< the quadric error of the last removal
-  Simplification_stop stop = Simplification_stop::TARGET_REACHED;
-  double seconds = 0.;
-};
-
 namespace internal {
 
 template <class TriangleMesh, class VertexPointMap, class Traits, class VertexConstrainedMap, class EdgeConstrainedMap,
