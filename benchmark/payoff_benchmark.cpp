@@ -40,6 +40,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Heat_method_3/Surface_mesh_geodesic_distances_3.h>
 #include <CGAL/Polygon_mesh_processing/border.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_parameterization/Circular_border_parameterizer_3.h>
 #include <CGAL/Surface_mesh_parameterization/Discrete_conformal_map_parameterizer_3.h>
@@ -111,7 +112,9 @@ const char* const reproduce_command =
 
 const char* const heat_meshes[] = {"armadillo", "camel", "man", "homer", "mech-holes-shark",
                                    "ChineseDragon-10kv", "fandisk"};
-const char* const disk_meshes[] = {"three_peaks", "mannequin-devil", "lion-head", "mushroom", "nefertiti"};
+// "fandisk-half" (the paper's model, closed in libcgal-demo) is cut into a disk: see half_mesh().
+const char* const disk_meshes[] = {"three_peaks", "mannequin-devil", "lion-head", "mushroom", "nefertiti",
+                                   "fandisk-half"};
 
 enum { NUM_METHODS = 3, MAX_SOURCES = 16, NUM_TIMES = 8, SAME_T = 4 };
 enum Method { INPUT = 0, IDT = 1, DMESH = 2 };
@@ -908,7 +911,9 @@ void write_report(std::ostream& out, const std::vector<Named_heat>& heat, const 
 
   // ---------------------------------------------------------------- Figure 19
   out << "### Harmonic maps onto the unit disk (Figure 19 analogue)\n\n";
-  out << "Meshes of libcgal-demo with one boundary cycle and genus 0. CGAL "
+  out << "Meshes of libcgal-demo with one boundary cycle and genus 0, and *fandisk-half* (the paper's model; "
+         "closed in libcgal-demo): the faces of fandisk whose centroid lies below the middle x of its bounding box, "
+         "a disk. CGAL "
          "`Discrete_conformal_map_parameterizer_3` (cotangent weights: the discrete harmonic map) with "
          "`Circular_border_arc_length_parameterizer_3`, on the **input**, on **DM** = "
          "`refine_to_delaunay_mesh(input)` and on **sDM** = `simplify_delaunay_mesh(DM, "
@@ -992,6 +997,39 @@ bool load(const std::string& path, Mesh& mesh, std::string& error)
   return error.empty();
 }
 
+// The faces of `m` whose centroid has an x below the middle of the bounding box, as a new mesh (on
+// fandisk: one disk, 2862 vertices).
+Mesh half_mesh(const Mesh& m)
+{
+  double lo = std::numeric_limits<double>::max(), hi = -lo;
+  for(vertex_descriptor v : vertices(m)) {
+    lo = (std::min)(lo, m.point(v).x());
+    hi = (std::max)(hi, m.point(v).x());
+  }
+  const double cut = 0.5 * (lo + hi);
+  std::vector<std::vector<std::size_t> > polygons;
+  std::vector<Point_3> points;
+  std::vector<std::size_t> index(m.number_of_vertices(), std::size_t(-1));
+  for(face_descriptor f : faces(m)) {
+    const halfedge_descriptor h = m.halfedge(f);
+    const vertex_descriptor t[3] = {m.source(h), m.target(h), m.target(m.next(h))};
+    if((m.point(t[0]).x() + m.point(t[1]).x() + m.point(t[2]).x()) / 3. >= cut)
+      continue;
+    std::vector<std::size_t> polygon;
+    for(vertex_descriptor v : t) {
+      if(index[v] == std::size_t(-1)) {
+        index[v] = points.size();
+        points.push_back(m.point(v));
+      }
+      polygon.push_back(index[v]);
+    }
+    polygons.push_back(polygon);
+  }
+  Mesh half;
+  PMP::polygon_soup_to_polygon_mesh(points, polygons, half);
+  return half;
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -1059,7 +1097,10 @@ int main(int argc, char** argv)
     Named_disk nd;
     nd.name = name;
     Mesh mesh;
-    if(load(data_dir + "/" + name + ".off", mesh, nd.load_error)) {
+    const std::string file = std::strcmp(name, "fandisk-half") == 0 ? "fandisk" : name;
+    if(load(data_dir + "/" + file + ".off", mesh, nd.load_error)) {
+      if(file != name)
+        mesh = half_mesh(mesh);
       std::cerr << "harmonic map: " << name << " (" << mesh.number_of_vertices() << " V) ..." << std::flush;
       const double start = now_seconds();
       nd.r = isolated<Disk_mesh_result>([&]() { return run_disk_mesh(mesh); }, use_fork, timeout);
