@@ -19,6 +19,9 @@
 // exact algorithm (d*(v) > 0),
 //   mean relative error  = mean of |d(v) - d*(v)| / d*(v)
 //   max relative error   = max of the same ratio
+// Time step: CGAL sets t = h^2, h the mean edge length of the mesh it runs on. The DM's split edges
+// are often short, so it runs at a smaller t than the input, and the heat method's error depends on t
+// (benchmark/PAYOFF_RESULTS.md compares the three at the same t too). The ratio is printed.
 // Times: "pre-processing" is the construction of Surface_mesh_geodesic_distances_3 (matrices,
 // time step, factorisations; for Intrinsic_Delaunay also the flips; for the DM not the refinement,
 // printed on its own), "solve" is one estimate_geodesic_distances() call for the source.
@@ -84,6 +87,15 @@ Heat_result run_heat_method(Mesh& mesh, vertex_descriptor source, std::size_t n)
   return r;
 }
 
+// The mean edge length h of `mesh`: CGAL's heat method uses the time step t = h^2.
+double mean_edge_length(const Mesh& mesh)
+{
+  double sum = 0.;
+  for(Mesh::Edge_index e : edges(mesh))
+    sum += std::sqrt(CGAL::squared_distance(mesh.point(mesh.vertex(e, 0)), mesh.point(mesh.vertex(e, 1))));
+  return sum / double(mesh.number_of_edges());
+}
+
 // The mean and max of |d - d*| / d* over the vertices with d* > 0 (the source excluded).
 void relative_errors(const std::vector<double>& d, const std::vector<double>& exact, double& mean, double& max)
 {
@@ -146,7 +158,8 @@ int main(int argc, char** argv)
 
   std::cout << path << ": " << n << " vertices, source vertex " << source_index << "\n"
             << "  Delaunay mesh: " << dm.number_of_vertices() << " vertices (" << stats.splits << " splits, "
-            << stats.flips << " flips) in " << std::setprecision(3) << refine_seconds << " s\n"
+            << stats.flips << " flips) in " << std::setprecision(3) << refine_seconds << " s; its time step t = h^2 is "
+            << CGAL::square(mean_edge_length(dm) / mean_edge_length(input)) << " x the input's\n"
             << "  exact distances (Surface_mesh_shortest_path): " << exact_seconds << " s\n"
             << "  heat method on                mean rel. error  max rel. error  pre-processing (s)  solve (s)\n";
   struct Row { const char* name; const Heat_result* r; };
