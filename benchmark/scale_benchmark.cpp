@@ -435,7 +435,7 @@ const char* stop_word(int stop)
 }
 
 void write_plot(const std::vector<Size_result>& rs, const std::string& data_path, const std::string& png_path,
-                bool with_idt)
+                bool with_idt, const std::string& base_name)
 {
   {
     std::ofstream d(data_path);
@@ -452,8 +452,16 @@ void write_plot(const std::vector<Size_result>& rs, const std::string& data_path
     std::ofstream g(script);
     g << "set terminal pngcairo size 1400,600 enhanced font 'Sans,11'\n";
     g << "set output '" << png_path << "'\n";
-    g << "set multiplot layout 1,2 title 'scale: generated inputs (subdivided elephant), one forked child per size and "
-         "phase'\n";
+    g << "set multiplot layout 1,2 title 'scale: generated inputs (subdivided " << base_name
+      << "), one forked child per size and phase'\n";
+    double lo = 1e300, hi = 0.;
+    for(const Size_result& r : rs)
+      if(r.expected_vertices > 0) {
+        lo = (std::min)(lo, double(r.expected_vertices));
+        hi = (std::max)(hi, double(r.expected_vertices));
+      }
+    if(hi > 0.)
+      g << "set xrange [" << lo / 1.5 << ":" << hi * 1.5 << "]\n";
     g << "set logscale xy\nset grid\nset key top left\nset xlabel 'input vertices'\n";
     g << "set title 'time'\nset ylabel 'seconds'\n";
     g << "plot '" << data_path << "' using 1:2 with linespoints lw 2 pt 7 title 'refine\\_to\\_delaunay\\_mesh', '"
@@ -732,7 +740,7 @@ int main(int argc, char** argv)
   }
 
   if(!png_path.empty())
-    write_plot(rs, plot_data_path, png_path, with_idt);
+    write_plot(rs, plot_data_path, png_path, with_idt, base_name);
   std::ostringstream report;
   write_report(report, rs, base_name, bV, bE, bF, amplitude, fraction, with_simplify, with_idt, idt_limit, command_line,
                date, load_before, load_average(), now_seconds() - wall_start, png_path, timeout);
