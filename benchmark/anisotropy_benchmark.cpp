@@ -252,10 +252,10 @@ void write_plot(const Result (&results)[NUM_SHAPES][NUM_TAUS], const std::string
         << s + 1 << " title '" << shape_names[s] << ": Delaunay mesh', '" << data_path << "' index " << s
         << " using 1:2 with linespoints lw 1 dt 2 pt 6 lc " << s + 1 << " title '" << shape_names[s] << ": input'";
     g << "\n";
-    g << "set title 'splits per input vertex'\nunset logscale y\nset ylabel 'splits / input vertices'\n";
+    g << "set title 'Delaunay-mesh vertices per input vertex'\nset ylabel 'DM vertices / input vertices'\n";
     g << "plot ";
     for(int s = 0; s < NUM_SHAPES; ++s)
-      g << (s ? ", \\\n     " : "") << "'" << data_path << "' index " << s << " using 1:($4/$2) with linespoints lw 2 pt 7 lc "
+      g << (s ? ", \\\n     " : "") << "'" << data_path << "' index " << s << " using 1:($3/$2) with linespoints lw 2 pt 7 lc "
         << s + 1 << " title '" << shape_names[s] << "'";
     g << "\nunset multiplot\n";
   }
