@@ -13,6 +13,13 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 option(DELAUNAY_MESH_BUILD_EXAMPLES "Build the examples and the command-line tool" ON)
 option(DELAUNAY_MESH_BUILD_TESTS "Build the tests" ON)
 option(DELAUNAY_MESH_BUILD_BENCHMARKS "Build the benchmarks" ON)
+# AddressSanitizer + UndefinedBehaviorSanitizer on everything built here (GCC or clang); the tests
+# labelled `sanitize` are the subset meant to run in such a build (see test/CMakeLists.txt).
+option(DELAUNAY_MESH_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+if(DELAUNAY_MESH_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # CTest before CGAL: CGAL's config sets BUILD_TESTING OFF.
 if(DELAUNAY_MESH_BUILD_TESTS)
@@ -51,6 +58,7 @@ endif()
 if(DELAUNAY_MESH_BUILD_BENCHMARKS)
   add_subdirectory(benchmark)
 endif()
+add_subdirectory(fuzz) # DELAUNAY_MESH_BUILD_FUZZ, off by default (clang only)
 
 # --- documentation (Doxygen): `cmake --build build --target doc`, not part of `all` -------------
 find_package(Doxygen QUIET)

@@ -21,23 +21,30 @@ target_compile_features(delaunay_mesh_catch_main PUBLIC cxx_std_17)
 # under ctest -j), otherwise one CTest test per executable.
 include(Catch OPTIONAL RESULT_VARIABLE DELAUNAY_MESH_CATCH_CMAKE)
 
+# delaunay_mesh_add_test(name [LABEL label]): LABEL sanitize marks the subset run in a
+# -DDELAUNAY_MESH_SANITIZE=ON build (ASan + UBSan; `ctest -L sanitize`).
 function(delaunay_mesh_add_test name)
+  cmake_parse_arguments(ARG "" "LABEL" "" ${ARGN})
+  set(label_properties)
+  if(ARG_LABEL)
+    set(label_properties LABELS ${ARG_LABEL})
+  endif()
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE CGAL::Delaunay_mesh delaunay_mesh_catch_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE DELAUNAY_MESH_TEST_DATA_DIR="${DELAUNAY_MESH_DATA_DIR}")
   if(DELAUNAY_MESH_CATCH_CMAKE)
-    catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES TIMEOUT 900)
+    catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES TIMEOUT 900 ${label_properties})
   else()
     add_test(NAME ${name} COMMAND ${name})
-    set_tests_properties(${name} PROPERTIES TIMEOUT 900)
+    set_tests_properties(${name} PROPERTIES TIMEOUT 900 ${label_properties})
   endif()
 endfunction()
 
-delaunay_mesh_add_test(test_predicates)
-delaunay_mesh_add_test(test_queries_sm_epick)
-delaunay_mesh_add_test(test_validation_sm_epick)
-delaunay_mesh_add_test(test_refine_sm_epick)
+delaunay_mesh_add_test(test_predicates LABEL sanitize)
+delaunay_mesh_add_test(test_queries_sm_epick LABEL sanitize)
+delaunay_mesh_add_test(test_validation_sm_epick LABEL sanitize)
+delaunay_mesh_add_test(test_refine_sm_epick LABEL sanitize)
 delaunay_mesh_add_test(test_refine_sm_epeck)
 delaunay_mesh_add_test(test_refine_poly_epick)
 delaunay_mesh_add_test(test_refine_poly_epeck)
@@ -46,3 +53,26 @@ delaunay_mesh_add_test(test_simplify_sm_epeck)
 delaunay_mesh_add_test(test_simplify_poly_epick)
 delaunay_mesh_add_test(test_simplify_poly_epeck)
 delaunay_mesh_add_test(test_progressive_sm_epick)
+
+# Hardening: adversarial geometry on both kernels, the fuzz regressions (fuzz/), and the
+# compile-time rejection of kernels whose predicates round.
+delaunay_mesh_add_test(test_adversarial_sm_epick LABEL sanitize)
+delaunay_mesh_add_test(test_adversarial_sm_epeck)
+delaunay_mesh_add_test(test_fuzz_regressions LABEL sanitize)
+target_include_directories(test_fuzz_regressions PRIVATE ${PROJECT_SOURCE_DIR}/tools ${PROJECT_SOURCE_DIR}/fuzz)
+target_compile_definitions(test_fuzz_regressions PRIVATE DELAUNAY_MESH_FUZZ_DIR="${PROJECT_SOURCE_DIR}/fuzz")
+
+# Delaunay_mesh_traits_3<Simple_cartesian<double>> must not compile (static_assert of
+# internal/kernel_requirements.h); Simple_cartesian<Exact_rational> must. Syntax check only.
+set(delaunay_mesh_syntax_check ${CMAKE_CXX_COMPILER} -std=c++17 -fsyntax-only
+    "-I$<JOIN:$<TARGET_PROPERTY:CGAL::Delaunay_mesh,INTERFACE_INCLUDE_DIRECTORIES>,;-I>"
+    "-I$<JOIN:$<TARGET_PROPERTY:CGAL::CGAL,INTERFACE_INCLUDE_DIRECTORIES>,;-I>")
+add_test(NAME compile_fail_simple_cartesian_double
+         COMMAND ${delaunay_mesh_syntax_check} ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/simple_cartesian_double.cpp
+         COMMAND_EXPAND_LISTS)
+set_tests_properties(compile_fail_simple_cartesian_double PROPERTIES
+  PASS_REGULAR_EXPRESSION "neither filtered predicates nor an exact number type" LABELS compile TIMEOUT 300)
+add_test(NAME compile_simple_cartesian_exact_rational
+         COMMAND ${delaunay_mesh_syntax_check} ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/simple_cartesian_exact_rational.cpp
+         COMMAND_EXPAND_LISTS)
+set_tests_properties(compile_simple_cartesian_exact_rational PROPERTIES LABELS compile TIMEOUT 300)

@@ -6,6 +6,7 @@
 #ifndef CGAL_DELAUNAY_MESH_DELAUNAY_MESH_TRAITS_3_H
 #define CGAL_DELAUNAY_MESH_DELAUNAY_MESH_TRAITS_3_H
 
+#include <CGAL/Delaunay_mesh/internal/kernel_requirements.h>
 #include <CGAL/Delaunay_mesh/internal/predicates.h>
 
 namespace CGAL {
@@ -32,6 +33,8 @@ namespace Delaunay_mesh {
 template <class K>
 class Delaunay_mesh_traits_3
 {
+  static_assert(internal::Check_kernel_has_exact_predicates<K>::value, "");
+
 public:
   /// The kernel.
   typedef K Kernel;

@@ -53,8 +53,8 @@ public:
     bool nearest(double t_min, double t_max, double t_lo, double t_hi, double t_target, double& t,
                  bool& inside) const
     {
-      const auto clamp_k = [this](double x) {
-        return (std::max<std::int64_t>)(0, (std::min<std::int64_t>)(n, std::int64_t(x)));
+      const auto clamp_k = [this](double x) { // NaN -> 0; no out-of-range conversion
+        return (x > 0.) ? (x < double(n) ? std::int64_t(x) : n) : std::int64_t(0);
       };
       if(step <= 0.) { // a single candidate, at the middle
         t = parameter(0);

@@ -1,0 +1,47 @@
+// Copyright (c) 2026 The Delaunay_mesh developers.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// What `Delaunay_mesh_traits_3<K>` requires of its kernel: exact predicates. Every decision of the
+// package (locally Delaunay or not, coplanar or not, zero area or not) is a sign of a polynomial in
+// the stored coordinates; "is a Delaunay mesh" is a proven property only if those signs are exact.
+// A kernel gives exact signs if it filters its predicates (interval arithmetic with an exact
+// fallback: Epick, Epeck) or if its number type is exact (Simple_cartesian<Exact_rational>,
+// Simple_cartesian<Lazy_exact_nt<...>>). Simple_cartesian<double> or Cartesian<float> give
+// rounded signs: the refinement may stop on a mesh that is not Delaunay, or loop, so they are
+// rejected at compile time.
+
+#ifndef CGAL_DELAUNAY_MESH_INTERNAL_KERNEL_REQUIREMENTS_H
+#define CGAL_DELAUNAY_MESH_INTERNAL_KERNEL_REQUIREMENTS_H
+
+#include <CGAL/Algebraic_structure_traits.h>
+
+#include <type_traits>
+
+namespace CGAL {
+namespace Delaunay_mesh {
+namespace internal {
+
+/// Whether the predicates of the kernel `K` are exact: filtered, or on an exact number type.
+template <class K>
+struct Has_exact_predicates
+  : std::integral_constant<bool, bool(K::Has_filtered_predicates) ||
+                                     bool(CGAL::Algebraic_structure_traits<typename K::FT>::Is_exact::value)>
+{};
+
+/// Fails to compile, with the message below, for a kernel without exact predicates.
+template <class K>
+struct Check_kernel_has_exact_predicates
+{
+  static_assert(Has_exact_predicates<K>::value,
+                "Delaunay_mesh_traits_3<K>: the kernel K has neither filtered predicates nor an exact number "
+                "type, so its predicates round (e.g. Simple_cartesian<double>) and the Delaunay property could "
+                "not be proven; use CGAL::Exact_predicates_inexact_constructions_kernel, "
+                "CGAL::Exact_predicates_exact_constructions_kernel, or a kernel on an exact number type");
+  static constexpr bool value = true;
+};
+
+} // namespace internal
+} // namespace Delaunay_mesh
+} // namespace CGAL
+
+#endif // CGAL_DELAUNAY_MESH_INTERNAL_KERNEL_REQUIREMENTS_H
