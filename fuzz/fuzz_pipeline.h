@@ -402,7 +402,8 @@ inline std::string guess_extension(const std::string& data)
 
 /// Whether the PLY header makes CGAL 5.5.1's PLY reader crash or hang: a `property` line before
 /// any `element` line calls `m_elements.back()` on an empty vector (CGAL/IO/PLY/PLY_reader.h:550),
-/// an element count larger than the file loops past its end. The tool's reader does not guard
+/// an element count larger than the file loops past its end, integer vertex coordinates
+/// dereference a null pointer. The tool's reader does not guard
 /// against either (reported with fuzz/regressions/crash-cgal-ply-property-before-element.ply and
 /// oom-cgal-ply-huge-vertex-count.ply); such inputs are skipped so the run goes on.
 inline bool cgal_ply_header_crashes(const std::string& data)
@@ -410,7 +411,7 @@ inline bool cgal_ply_header_crashes(const std::string& data)
   if(data.compare(0, 3, "ply") != 0)
     return false;
   std::istringstream is(data);
-  std::string line;
+  std::string line, element;
   bool element_seen = false;
   for(int number = 1; std::getline(is, line); ++number) {
     if(number <= 2)
@@ -429,11 +430,22 @@ inline bool cgal_ply_header_crashes(const std::string& data)
       // (fuzz/regressions/oom-cgal-ply-huge-vertex-count.ply).
       std::string name;
       double count = 0.;
+      element.clear();
       if(ls >> name >> count && count > double(data.size()))
         return true;
+      element = name;
     }
     else if(keyword == "property" && !element_seen)
       return true;
+    else if(keyword == "property" && (element == "vertex" || element == "vertices")) {
+      // CGAL reads x, y, z as float or double only: an integer type (legal PLY) dereferences a
+      // null pointer (PLY_reader.h:419, an assertion without NDEBUG): a segfault of the tool
+      // (fuzz/regressions/crash-cgal-ply-integer-coordinates.ply).
+      std::string type, name;
+      if(ls >> type >> name && type != "list" && (name == "x" || name == "y" || name == "z") &&
+         type != "float" && type != "float32" && type != "double" && type != "float64")
+        return true;
+    }
   }
   return false;
 }

@@ -64,15 +64,16 @@ target_compile_definitions(test_fuzz_regressions PRIVATE DELAUNAY_MESH_FUZZ_DIR=
 
 # Delaunay_mesh_traits_3<Simple_cartesian<double>> must not compile (static_assert of
 # internal/kernel_requirements.h); Simple_cartesian<Exact_rational> must. Syntax check only.
-set(delaunay_mesh_syntax_check ${CMAKE_CXX_COMPILER} -std=c++17 -fsyntax-only
-    "-I$<JOIN:$<TARGET_PROPERTY:CGAL::Delaunay_mesh,INTERFACE_INCLUDE_DIRECTORIES>,;-I>"
-    "-I$<JOIN:$<TARGET_PROPERTY:CGAL::CGAL,INTERFACE_INCLUDE_DIRECTORIES>,;-I>")
+set(delaunay_mesh_syntax_check ${CMAKE_CXX_COMPILER} -std=c++17 -fsyntax-only -I${PROJECT_SOURCE_DIR}/include)
+foreach(dir ${CGAL_INCLUDE_DIRS} ${Boost_INCLUDE_DIRS}) # none on Debian: CGAL and Boost are in /usr/include
+  if(NOT dir STREQUAL "/usr/include")
+    list(APPEND delaunay_mesh_syntax_check -isystem ${dir})
+  endif()
+endforeach()
 add_test(NAME compile_fail_simple_cartesian_double
-         COMMAND ${delaunay_mesh_syntax_check} ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/simple_cartesian_double.cpp
-         COMMAND_EXPAND_LISTS)
+         COMMAND ${delaunay_mesh_syntax_check} ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/simple_cartesian_double.cpp)
 set_tests_properties(compile_fail_simple_cartesian_double PROPERTIES
   PASS_REGULAR_EXPRESSION "neither filtered predicates nor an exact number type" LABELS compile TIMEOUT 300)
 add_test(NAME compile_simple_cartesian_exact_rational
-         COMMAND ${delaunay_mesh_syntax_check} ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/simple_cartesian_exact_rational.cpp
-         COMMAND_EXPAND_LISTS)
+         COMMAND ${delaunay_mesh_syntax_check} ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/simple_cartesian_exact_rational.cpp)
 set_tests_properties(compile_simple_cartesian_exact_rational PROPERTIES LABELS compile TIMEOUT 300)

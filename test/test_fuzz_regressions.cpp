@@ -187,10 +187,12 @@ TEST_CASE("fuzz: a needle pair that Epeck cannot finish hits the split cap, inpu
 TEST_CASE("fuzz: CGAL reader issues are caught before they reach the tool's reader",
           "[fuzz][regression][reader]")
 {
-  // The fuzz harness screens the PLY headers that crash (property before element) or never end
-  // (a huge element count) CGAL 5.5.1's PLY reader.
+  // The fuzz harness screens the PLY headers that crash (property before element, integer vertex
+  // coordinates) or never end (a huge element count) CGAL 5.5.1's PLY reader; the tool's reader
+  // does not, yet: `delaunay_mesh check` segfaults on the first two.
   CHECK(dm_fuzz::cgal_ply_header_crashes(read_bytes(fuzz_dir + "/regressions/crash-cgal-ply-property-before-element.ply")));
   CHECK(dm_fuzz::cgal_ply_header_crashes(read_bytes(fuzz_dir + "/regressions/oom-cgal-ply-huge-vertex-count.ply")));
+  CHECK(dm_fuzz::cgal_ply_header_crashes(read_bytes(fuzz_dir + "/regressions/crash-cgal-ply-integer-coordinates.ply")));
   for(const std::string& f : files_in(fuzz_dir + "/corpus"))
     CHECK_FALSE(dm_fuzz::cgal_ply_header_crashes(read_bytes(f)));
 }
