@@ -20,9 +20,9 @@
 #    every fragment (its headings one level down).
 #
 # --quick: small sizes and few repeats (a smoke test of the whole pipeline; not the report's numbers).
-# It takes about an hour on 2 cores (most of it scale_benchmark's 1 M and 2 M simplifications and
-# CGAL's Heat_method_3 factorizations). A program that fails is reported in RESULTS.md and the
-# script goes on; its exit status is then 1.
+# It took 17 min on 2 shared cores, builds included (most of it scale_benchmark: the 1 M and 2 M
+# simplifications and CGAL's Heat_method_3 factorizations). A program that fails is reported in
+# RESULTS.md and the script goes on; its exit status is then 1.
 set -uo pipefail
 
 build=build
