@@ -255,14 +255,14 @@ void write_plot(const std::vector<Entry>& entries, const Linear_fit& fit, const 
       << "     f(x) with lines lw 2 lc rgb '#d62728' title sprintf('y = %.3g x %+.3g, R^2 = %.3f', " << fit.slope
       << ", " << fit.intercept << ", " << fit.r2 << ")\n";
     g << "set title 'log-log axes (meshes with x > 0 and y > 0)'\n";
-    g << "set logscale xy\nset format x '10^{%L}'\nset format y '10^{%L}'\nset key top left\n";
+    g << "set logscale xy\nset format x '10^{%L}'\nset format y '10^{%L}'\nunset key\nset key inside top left\n";
     g << "p(x) = exp(" << power.intercept << ") * x**" << power.slope << "\n";
     g << "plot '" << data_path << "' using ($1 > 0 ? $1 : NaN):($2 > 0 ? $2 : NaN) with points pt 7 ps 1 lc rgb "
          "'#1f77b4' title 'meshes', \\\n"
       << "     p(x) with lines lw 2 lc rgb '#2ca02c' title sprintf('log-log fit: y = %.3g x^{%.2f}, R^2 = %.3f', "
       << std::exp(power.intercept) << ", " << power.slope << ", " << power.r2 << "), \\\n"
       << "     '" << data_path << "' using ($1 > 0 && $2 > 5 ? $1 : NaN):2:3 with labels "
-         "offset 0,0.8 font 'Sans,8' notitle\n";
+         "offset 0,0.8 font 'Sans,8' noenhanced notitle\n";
     g << "unset multiplot\n";
   }
   (void)max_x;
