@@ -8,6 +8,10 @@
 #include "test_utils.h"
 
 #include <CGAL/Delaunay_mesh/Delaunay_mesh_traits_3.h>
+#include <CGAL/Delaunay_mesh/internal/vertex_queue.h>
+
+#include <map>
+#include <set>
 
 #include <cmath>
 #include <random>
@@ -329,4 +333,56 @@ TEST_CASE("construct_point_on_segment_3: a + t (b - a), exactly on the segment w
   CHECK(not_formula == 0);
   const Epeck::Point_3 m = tr.construct_point_on_segment_3_object()(P<Epeck>({{0, 0, 0}}), P<Epeck>({{2, 4, 6}}), 0.5);
   CHECK(m == Epeck::Point_3(1, 2, 3));
+}
+
+// The simplification's queue against a plain ordered set, on random pushes (insertions and key
+// changes), erases and pops: the same least element (key, then index) every time, and the same
+// membership, through many rebuilds.
+TEST_CASE("Vertex_queue agrees with an ordered set", "[queue]")
+{
+  const std::size_t n = 500;
+  CGAL::Delaunay_mesh::internal::Vertex_queue q(n);
+  std::set<std::pair<double, std::size_t> > ref;
+  std::map<std::size_t, double> key_of;
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<std::size_t> pick(0, n - 1);
+  std::uniform_int_distribution<int> op(0, 9), small(0, 20);
+  std::size_t pops = 0;
+  for(int step = 0; step < 200000; ++step) {
+    const int o = op(rng);
+    const std::size_t i = pick(rng);
+    if(o < 6) { // push: insert or change the key (coarse keys, so that ties happen)
+      const double k = double(small(rng));
+      if(key_of.count(i))
+        ref.erase({key_of[i], i});
+      key_of[i] = k;
+      ref.insert({k, i});
+      q.push(i, k);
+    } else if(o < 8) {
+      if(key_of.count(i)) {
+        ref.erase({key_of[i], i});
+        key_of.erase(i);
+      }
+      q.erase(i);
+    } else {
+      REQUIRE(q.empty() == ref.empty());
+      if(!ref.empty()) {
+        REQUIRE(q.top() == ref.begin()->second);
+        REQUIRE(q.top_key() == ref.begin()->first);
+        key_of.erase(ref.begin()->second);
+        ref.erase(ref.begin());
+        q.pop();
+        ++pops;
+      }
+    }
+    REQUIRE(q.contains(i) == (key_of.count(i) == 1));
+  }
+  CHECK(pops > 10000);
+  while(!ref.empty()) {
+    REQUIRE(!q.empty());
+    REQUIRE(q.top() == ref.begin()->second);
+    ref.erase(ref.begin());
+    q.pop();
+  }
+  CHECK(q.empty());
 }

@@ -24,9 +24,9 @@
 #include <CGAL/Delaunay_mesh/internal/quadrics.h>
 #include <CGAL/Delaunay_mesh/internal/removability.h>
 #include <CGAL/Delaunay_mesh/internal/validation.h>
+#include <CGAL/Delaunay_mesh/internal/vertex_queue.h>
 #include <CGAL/Delaunay_mesh/simplification_visitor.h>
 
-#include <CGAL/Modifiable_priority_queue.h>
 #include <CGAL/Real_timer.h>
 #include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/iterator.h>
@@ -70,21 +70,6 @@ class Delaunay_simplification
   };
   typedef typename boost::property_map<TriangleMesh, CGAL::dynamic_vertex_property_t<std::size_t> >::type Id_map;
 
-  struct Compare_error
-  {
-    const Delaunay_simplification* s;
-    bool operator()(vertex_descriptor a, vertex_descriptor b) const { return s->record(a).eps < s->record(b).eps; }
-  };
-  struct Vertex_id
-  {
-    typedef boost::readable_property_map_tag category;
-    typedef std::size_t value_type;
-    typedef std::size_t reference;
-    typedef vertex_descriptor key_type;
-    const Delaunay_simplification* s;
-    friend std::size_t get(const Vertex_id& m, vertex_descriptor v) { return m.s->vertex_id(v); }
-  };
-  typedef CGAL::Modifiable_priority_queue<vertex_descriptor, Compare_error, Vertex_id, CGAL::CGAL_BOOST_PAIRING_HEAP> Queue;
 
 public:
   std::size_t vertex_id(vertex_descriptor v) const { return get(id_, v); }
@@ -128,13 +113,17 @@ public:
     // only when it reaches the top. An exact entry at the top is then a true minimum, so the
     // removals come in the same order as with eager evaluation (up to ties), but vertices that
     // are never reached are never tested.
-    Queue queue(n, Compare_error{this}, Vertex_id{this});
+    Vertex_queue queue(n);
+    std::vector<vertex_descriptor> by_id(n);
+    for(const vertex_descriptor v : vertices(tm_))
+      by_id[get(id_, v)] = v;
+    const auto push = [&](vertex_descriptor v) { queue.push(get(id_, v), record(v).eps); };
     for(const vertex_descriptor v : vertices(tm_)) {
       if(halfedge(v, tm_) == GT::null_halfedge())
         continue;
       bound(v);
       if(record(v).eps < std::numeric_limits<double>::infinity())
-        queue.push(v);
+        push(v);
     }
 
     std::size_t live = stats.input_vertices;
@@ -153,7 +142,7 @@ public:
         stats.stop = Simplification_stop::NO_REMOVABLE_VERTEX;
         break;
       }
-      const vertex_descriptor v = queue.top();
+      const vertex_descriptor v = by_id[queue.top()];
       Vertex_record& r = record(v);
       if(r.eps > maximum_error) {
         stats.stop = Simplification_stop::ERROR_BOUND;
@@ -163,7 +152,7 @@ public:
       if(!r.exact) {
         evaluate(v);
         if(record(v).eps < std::numeric_limits<double>::infinity())
-          queue.push(v);
+          push(v);
         continue;
       }
       // e_v was valid when it was computed; neighbours may have changed since: check it again.
@@ -175,7 +164,7 @@ public:
       if(!still_valid) {
         evaluate(v);
         if(record(v).eps < std::numeric_limits<double>::infinity())
-          queue.push(v);
+          push(v);
         continue;
       }
       const vertex_descriptor w = target(g, tm_);
@@ -193,8 +182,7 @@ public:
       for(const vertex_descriptor u : CGAL::vertices_around_target(v, tm_))
         old_ring.push_back(u);
       stats.final_error = r.eps;
-      if(queue.contains(w))
-        queue.erase(w);
+      queue.erase(get(id_, w));
       // Euler::collapse_edge keeps the target of halfedge(e), which may be v: then v takes w's
       // point and w's record, so the survivor is w in all but its descriptor.
       // The constrained overload keeps, of each pair of edges the collapse merges, the feature
@@ -234,14 +222,10 @@ public:
       for(const vertex_descriptor u : ring) {
         bound(u);
         const bool finite = record(u).eps < std::numeric_limits<double>::infinity();
-        if(queue.contains(u)) {
-          if(finite)
-            queue.update(u);
-          else
-            queue.erase(u);
-        } else if(finite) {
-          queue.push(u);
-        }
+        if(finite)
+          push(u); // inserts, or changes the key
+        else
+          queue.erase(get(id_, u));
       }
     }
     stats.output_vertices = live;
