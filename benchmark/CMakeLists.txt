@@ -1,7 +1,8 @@
 # Benchmarks of the package. They are not tests: nothing here is registered with add_test.
 #
 #   cmake --build <build> --target refine_benchmark
-#   <build>/bin/refine_benchmark --out benchmark/RESULTS.md
+#   <build>/bin/refine_benchmark --out <build>/refine.md   (a section of benchmark/RESULTS.md;
+#   benchmark/make_report.sh rebuilds the whole report)
 #
 # One translation unit (Surface_mesh<Epick>, Surface_mesh<Epeck>, Polyhedron_3<Epick>).
 
@@ -63,7 +64,7 @@ endif()
 # Surface_mesh<Epick>); with --png it draws the error curves with gnuplot.
 #
 #   cmake --build <build> --target simplify_benchmark
-#   <build>/bin/simplify_benchmark --out benchmark/SIMPLIFY_RESULTS.md --png benchmark/simplify_error.png
+#   <build>/bin/simplify_benchmark --out <build>/simplify.md --png benchmark/fig/simplify_error.png
 # CGAL's Garland-Heckbert policies need Eigen; without it the target is skipped.
 find_package(Eigen3 3.3 QUIET)
 include(CGAL_Eigen3_support)
@@ -85,7 +86,7 @@ target_compile_definitions(simplify_benchmark PRIVATE
 # Surface_mesh<Epick>; Eigen, found above). Writes a markdown fragment:
 #
 #   cmake --build <build> --target payoff_benchmark
-#   <build>/bin/payoff_benchmark --out benchmark/PAYOFF_RESULTS.md
+#   <build>/bin/payoff_benchmark --out <build>/payoff.md
 add_executable(payoff_benchmark payoff_benchmark.cpp)
 target_link_libraries(payoff_benchmark PRIVATE CGAL::Delaunay_mesh CGAL::Eigen3_support)
 target_compile_definitions(payoff_benchmark PRIVATE

@@ -108,7 +108,7 @@ namespace PMP = CGAL::Polygon_mesh_processing;
 const char* const reproduce_command =
     "cmake -S . -B build -DCMAKE_BUILD_TYPE=Release && "
     "cmake --build build -j2 --target payoff_benchmark && "
-    "./build/bin/payoff_benchmark --out benchmark/PAYOFF_RESULTS.md";
+    "./build/bin/payoff_benchmark --out build/payoff.md";
 
 const char* const heat_meshes[] = {"armadillo", "camel", "man", "homer", "mech-holes-shark",
                                    "ChineseDragon-10kv", "fandisk"};

@@ -88,7 +88,7 @@ namespace DMP = CGAL::Delaunay_mesh::parameters;
 const char* const reproduce_command =
     "cmake -S . -B build -DCMAKE_BUILD_TYPE=Release && "
     "cmake --build build -j2 --target refine_benchmark && "
-    "./build/bin/refine_benchmark --out benchmark/RESULTS.md";
+    "./build/bin/refine_benchmark --out build/refine.md";
 
 const char* const default_meshes[] = {
     "elephant", "fandisk", "camel", "armadillo", "cow", "homer", "man", "ChineseDragon-10kv",

@@ -104,7 +104,7 @@ namespace SMS = CGAL::Surface_mesh_simplification;
 const char* const reproduce_command =
     "cmake -S . -B build -DCMAKE_BUILD_TYPE=Release && "
     "cmake --build build -j2 --target simplify_benchmark && "
-    "./build/bin/simplify_benchmark --out benchmark/SIMPLIFY_RESULTS.md --png benchmark/simplify_error.png";
+    "./build/bin/simplify_benchmark --out build/simplify.md --png benchmark/fig/simplify_error.png";
 
 const char* const default_meshes[] = {"armadillo", "camel", "man", "fandisk", "bunny00"};
 

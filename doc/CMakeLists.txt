@@ -27,7 +27,7 @@ foreach(_example IN LISTS _dm_examples)
 endforeach()
 
 # The error plot of the simplification benchmark is shown if it is there.
-if(EXISTS ${PROJECT_SOURCE_DIR}/benchmark/simplify_error.png)
+if(EXISTS ${PROJECT_SOURCE_DIR}/benchmark/fig/simplify_error.png)
   string(APPEND DELAUNAY_MESH_DOC_SECTIONS " HAVE_SIMPLIFY_ERROR_PNG")
 endif()
 
