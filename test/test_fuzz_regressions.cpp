@@ -145,16 +145,17 @@ TEST_CASE("fuzz: edge lengths over 500 orders of magnitude: a runtime_error, inp
   }
 }
 
-TEST_CASE("fuzz: a doubled triangle whose flips are blocked by the other sheet: a runtime_error, input restored",
-          "[fuzz][regression]")
+TEST_CASE("fuzz: a doubled triangle (a two-face pillow) is rejected before any change", "[fuzz][regression]")
 {
+  // Found as a flip blocked by the other sheet; a pillow is now refused by the input checks
+  // (DUPLICATE_FACE), since a split of it would join its new vertex twice to the same apex.
   {
     auto tm = read_off<dmt::Epeck>("crash-pillow-flip-blocked-by-other-sheet.off");
-    expect_runtime_error_and_rollback(tm, "would duplicate an existing edge", DMP::maximum_number_of_splits(2000));
+    dmt::expect_invalid(tm, DM::Input_problem::DUPLICATE_FACE, 0, "SM/Epeck pillow");
   }
   {
     auto tm = read_off<dmt::Epick>("crash-pillow-flip-blocked-by-other-sheet.off");
-    expect_runtime_error_and_rollback(tm, "would duplicate an existing edge", DMP::maximum_number_of_splits(2000));
+    dmt::expect_invalid(tm, DM::Input_problem::DUPLICATE_FACE, 0, "SM/Epick pillow");
   }
 }
 

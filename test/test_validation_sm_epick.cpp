@@ -7,6 +7,7 @@
 #include "refine_checks.h"
 
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/Polygon_mesh_processing/manifoldness.h>
 
 #include <limits>
@@ -120,6 +121,39 @@ TEST_CASE("a zero-area face (three collinear points)", "[validation][sm][epick]"
   const V p = tm2.add_vertex(Point(0, 0, 0)), q = tm2.add_vertex(Point(1, 3, 5)), r = tm2.add_vertex(Point(3, 9, 15));
   REQUIRE(tm2.add_face(p, q, r) != Mesh::null_face()); // face #4
   dmt::expect_invalid(tm2, DM::Input_problem::ZERO_AREA_FACE, 4, "collinear, oblique");
+}
+
+TEST_CASE("a doubled triangle (a closed two-face pillow) and a multiple edge", "[validation][sm][epick]")
+{
+  // Two faces on the same three vertices, glued along their three edges: a valid closed manifold,
+  // but a split would join the new vertex twice to the same apex.
+  Mesh pillow;
+  const V a = pillow.add_vertex(Point(0, 0, 0)), b = pillow.add_vertex(Point(1, 0, 0)),
+          c = pillow.add_vertex(Point(0, 1, 0));
+  REQUIRE(pillow.add_face(a, b, c) != Mesh::null_face());
+  REQUIRE(pillow.add_face(a, c, b) != Mesh::null_face());
+  REQUIRE(CGAL::is_valid_polygon_mesh(pillow));
+  dmt::expect_invalid(pillow, DM::Input_problem::DUPLICATE_FACE, 0, "pillow");
+
+  // A tetrahedron whose faces (0,1,3) and (1,2,3) are joined into a quad, which is then split
+  // again along 0-2: vertices 0 and 2 are joined by two edges.
+  Mesh tm = tetrahedron();
+  const auto h13 = halfedge(V(1), V(3), tm);
+  REQUIRE(h13.second);
+  CGAL::Euler::join_face(h13.first, tm);
+  Mesh::Halfedge_index to0, to2;
+  const Mesh::Face_index quad = face(halfedge(V(0), V(1), tm).first, tm);
+  for(auto h : CGAL::halfedges_around_face(halfedge(quad, tm), tm)) {
+    if(target(h, tm) == V(0))
+      to0 = h;
+    if(target(h, tm) == V(2))
+      to2 = h;
+  }
+  REQUIRE(CGAL::halfedges_around_face(halfedge(quad, tm), tm).size() == 4);
+  CGAL::Euler::split_face(to0, to2, tm);
+  REQUIRE(CGAL::is_valid_polygon_mesh(tm));
+  REQUIRE(CGAL::is_triangle_mesh(tm));
+  dmt::expect_invalid(tm, DM::Input_problem::MULTIPLE_EDGE, 0, "multiple edge 0-2");
 }
 
 TEST_CASE("an invalid halfedge structure", "[validation][sm][epick]")

@@ -26,7 +26,9 @@ enum class Input_problem
   NON_MANIFOLD_VERTEX,        ///< a vertex whose umbrella is not a single disk or half-disk (element: the vertex)
   NON_FINITE_COORDINATE,      ///< a point coordinate is NaN or infinite (element: the vertex)
   ZERO_AREA_FACE,             ///< the three points of a face are collinear, exactly (element: the face)
-  NOT_A_DELAUNAY_MESH         ///< a function that needs a Delaunay mesh got another one (element: the edge)
+  NOT_A_DELAUNAY_MESH,        ///< a function that needs a Delaunay mesh got another one (element: the edge)
+  MULTIPLE_EDGE,              ///< two edges join the same two vertices (element: one of the vertices)
+  DUPLICATE_FACE              ///< two faces have the same three vertices, e.g. a doubled triangle (element: a face)
 };
 
 /// \ingroup PkgDelaunayMeshRef
@@ -43,6 +45,8 @@ inline const char* to_string(Input_problem p)
     case Input_problem::NON_FINITE_COORDINATE: return "non-finite coordinate";
     case Input_problem::ZERO_AREA_FACE: return "zero-area face";
     case Input_problem::NOT_A_DELAUNAY_MESH: return "not a Delaunay mesh";
+    case Input_problem::MULTIPLE_EDGE: return "multiple edge";
+    case Input_problem::DUPLICATE_FACE: return "duplicate face";
   }
   return "unknown problem";
 }
@@ -84,7 +88,9 @@ private:
       const char* what = "element";
       switch(problem) {
         case Input_problem::NOT_TRIANGLE_MESH:
+        case Input_problem::DUPLICATE_FACE:
         case Input_problem::ZERO_AREA_FACE: what = "face"; break;
+        case Input_problem::MULTIPLE_EDGE:
         case Input_problem::NON_MANIFOLD_VERTEX:
         case Input_problem::NON_FINITE_COORDINATE: what = "vertex"; break;
         case Input_problem::NOT_A_DELAUNAY_MESH: what = "edge"; break;

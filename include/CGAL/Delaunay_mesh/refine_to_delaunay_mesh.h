@@ -34,7 +34,9 @@ namespace Delaunay_mesh {
 /// `CGAL::is_valid_polygon_mesh()` except that isolated vertices are allowed); every face is a
 /// triangle (`NOT_TRIANGLE_MESH`); then, vertex by vertex in the order of `vertices(tm)`, its
 /// coordinates are finite (`NON_FINITE_COORDINATE`, isolated vertices included) and it is manifold
-/// (`NON_MANIFOLD_VERTEX`: its faces form one fan); last, no face has three exactly collinear points
+/// (`NON_MANIFOLD_VERTEX`: its faces form one fan) and has no two edges to the same neighbour
+/// (`MULTIPLE_EDGE`); last, face by face, no other face has its three vertices (`DUPLICATE_FACE`,
+/// e.g. a triangle doubled into a closed "pillow") and its points are not exactly collinear
 /// (`ZERO_AREA_FACE`, decided by the traits' `Collinear_3`). Isolated vertices are allowed (and
 /// left alone). `refine_to_delaunay_mesh()` and `simplify_delaunay_mesh()` run the same checks first.
 ///

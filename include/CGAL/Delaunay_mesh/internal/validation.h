@@ -15,7 +15,9 @@
 
 #include <boost/graph/graph_traits.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 #include <cstddef>
 #include <string>
 
@@ -95,6 +97,7 @@ void check_input_mesh(const TriangleMesh& tm, const VertexPointMap& vpm, const T
     put(incoming, target(h, tm), get(incoming, target(h, tm)) + 1);
 
   i = 0;
+  std::vector<typename GT::vertex_descriptor> neighbours;
   for(typename GT::vertex_descriptor v : vertices(tm)) {
     const auto& p = get(vpm, v);
     for(int c = 0; c < 3; ++c) {
@@ -112,6 +115,14 @@ void check_input_mesh(const TriangleMesh& tm, const VertexPointMap& vpm, const T
       }
       if(around != get(incoming, v) || borders > 1)
         throw Invalid_input(Input_problem::NON_MANIFOLD_VERTEX, i, "its faces do not form one fan");
+      // Two edges from v to the same neighbour: splits and flips assume an edge is determined by
+      // its two ends.
+      neighbours.clear();
+      for(typename GT::halfedge_descriptor h : CGAL::halfedges_around_target(halfedge(v, tm), tm))
+        neighbours.push_back(source(h, tm));
+      std::sort(neighbours.begin(), neighbours.end());
+      if(std::adjacent_find(neighbours.begin(), neighbours.end()) != neighbours.end())
+        throw Invalid_input(Input_problem::MULTIPLE_EDGE, i, "two of its edges have the same other end");
     }
     ++i;
   }
@@ -120,6 +131,10 @@ void check_input_mesh(const TriangleMesh& tm, const VertexPointMap& vpm, const T
   i = 0;
   for(typename GT::face_descriptor f : faces(tm)) {
     const typename GT::halfedge_descriptor h = halfedge(f, tm);
+    // The two faces of an edge with the same apex are the same triangle twice (a "pillow").
+    for(typename GT::halfedge_descriptor g : CGAL::halfedges_around_face(h, tm))
+      if(!is_border(opposite(g, tm), tm) && target(next(g, tm), tm) == target(next(opposite(g, tm), tm), tm))
+        throw Invalid_input(Input_problem::DUPLICATE_FACE, i, "another face has the same three vertices");
     if(collinear(get(vpm, source(h, tm)), get(vpm, target(h, tm)), get(vpm, target(next(h, tm), tm))))
       throw Invalid_input(Input_problem::ZERO_AREA_FACE, i, "its three points are collinear");
     ++i;
