@@ -199,7 +199,7 @@ TEST_CASE("fuzz: CGAL reader issues are caught before they reach the tool's read
 }
 
 TEST_CASE("fuzz: the tool's reader turns CGAL reader failures into input errors (exit code 2)",
-          "[fuzz][regression][reader][!mayfail]")
+          "[fuzz][regression][reader]")
 {
   // Known: a facet of -10 vertices makes CGAL's OFF reader throw std::length_error, and 3e9
   // vertices allocate 24 GB (std::bad_alloc here, under the 256 MB cap); tools/mesh_io.h lets

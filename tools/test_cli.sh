@@ -90,6 +90,57 @@ expect_error 2 "garbage" "cannot parse" garbage.off
 expect 2 "check of a quad mesh" -- "$tool" check quad.off
 expect 2 "stats of a non-manifold mesh" -- "$tool" stats nm_edge.off
 
+# Malformed files that crashed or exhausted CGAL 5.5.1's readers (fuzz/regressions/): an input
+# error with a message, never a crash (139), an exception (3) or a huge allocation.
+printf 'OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3e9 0 1 2\n' >huge_facet.off
+printf 'OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n-10 3 1 2\n' >negative_facet.off
+printf 'OFF\n2000000000 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n' >huge_vertex_count.off
+printf 'OFF\n3 2000000000 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n' >huge_face_count.off
+printf 'nOFF\n3\n-5 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n' >negative_vertex_count.off
+printf 'ply\nformat ascii 1.0\nproperty double x\nelement vertex 0\nend_header\n' >property_first.ply
+printf 'ply\nformat ascii 1.0\nelement vertex 4888888888\nend_header\n' >huge_count_no_property.ply
+printf 'ply\nformat ascii 1.0\nelement vertex 4888888888\nproperty float x\nproperty float y\nproperty float z\nend_header\n0 0 0\n' >huge_vertex_count.ply
+printf 'ply\nformat binary_little_endian 1.0\nelement vertex 1000\nproperty double x\nproperty double y\nproperty double z\nend_header\n' >huge_binary_count.ply
+printf 'ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uint int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n4000000000 0 1 2\n' >huge_list.ply
+printf 'ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float96 z\nend_header\n' >unknown_type.ply
+printf 'ply\nformat ascii 1.0\nelement vertex 3\nproperty list uchar float x\nproperty float y\nproperty float z\nend_header\n' >list_x.ply
+printf 'ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 nan\n0 1 0\n3 0 1 2\n' >nan.ply
+printf 'ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1\n' >truncated.ply
+expect_error 2 "OFF facet of 3e9 vertices" "a face declares 3000000000 vertices" huge_facet.off
+expect_error 2 "OFF facet of -10 vertices" "a face declares a negative or huge number of vertices" negative_facet.off
+! grep -q "_M_default_append" err.txt || fail "OFF facet of -10 vertices: the library's message leaked out"
+expect_error 2 "OFF header of 2e9 vertices" "declares 2000000000 vertices" huge_vertex_count.off
+expect_error 2 "OFF header of 2e9 faces" "declares 2000000000 faces" huge_face_count.off
+expect_error 2 "nOFF header of -5 vertices" "negative or huge number of vertices" negative_vertex_count.off
+expect_error 2 "PLY property before any element" "'property' before any 'element'" property_first.ply
+expect_error 2 "PLY element vertex 4888888888 without properties" "has no property x" huge_count_no_property.ply
+expect_error 2 "PLY element vertex 4888888888" "declares 4888888888 items" huge_vertex_count.ply
+expect_error 2 "binary PLY with 1000 vertices and no data" "declares 1000 items" huge_binary_count.ply
+expect_error 2 "PLY face list of 4e9 indices" "declares 4000000000 values" huge_list.ply
+expect_error 2 "PLY unknown property type" "expected 'property TYPE NAME'" unknown_type.ply
+expect_error 2 "PLY coordinate that is a list" "is a list" list_x.ply
+expect_error 2 "PLY NaN coordinate" "cannot read property z" nan.ply
+expect_error 2 "PLY truncated face" "cannot read value #2" truncated.ply
+for f in huge_facet.off negative_facet.off property_first.ply huge_count_no_property.ply; do
+  expect 2 "check $f" -- "$tool" check "$f"
+done
+
+# PLY with integer vertex coordinates (legal; CGAL 5.5.1 crashed on them): read exactly, ASCII and
+# binary, as the same tetrahedron in OFF.
+printf 'OFF\n4 4 0\n0 0 0\n3 0 0\n0 -2 0\n0 0 7\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n' >tet_int.off
+printf 'ply\nformat ascii 1.0\ncomment integer coordinates\nelement vertex 4\nproperty int x\nproperty short y\nproperty uchar z\nelement face 4\nproperty list uchar uint vertex_indices\nend_header\n0 0 0\n3 0 0\n0 -2 0\n0 0 7\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n' >tet_int.ply
+{
+  printf 'ply\nformat binary_big_endian 1.0\nelement vertex 4\nproperty int32 x\nproperty int16 y\nproperty uint8 z\nelement face 4\nproperty list uchar ushort vertex_indices\nend_header\n'
+  printf '\x00\x00\x00\x00\x00\x00\x00''\x00\x00\x00\x03\x00\x00\x00''\x00\x00\x00\x00\xff\xfe\x00''\x00\x00\x00\x00\x00\x00\x07'
+  printf '\x03\x00\x00\x00\x02\x00\x01''\x03\x00\x00\x00\x01\x00\x03''\x03\x00\x00\x00\x03\x00\x02''\x03\x00\x01\x00\x02\x00\x03'
+} >tet_int_be.ply
+expect 0 "refine the OFF tetrahedron" -- "$tool" refine tet_int.off tet_int_dm.off
+for f in tet_int.ply tet_int_be.ply; do
+  expect 0 "refine $f (integer coordinates)" -- "$tool" refine "$f" "${f%.ply}_dm.off"
+  cmp -s tet_int_dm.off "${f%.ply}_dm.off" || fail "$f does not read as tet_int.off"
+  expect 0 "check $f" -- "$tool" check "$f"
+done
+
 # An existing OUT is left untouched by a failed run.
 echo keep >kept.off
 expect 2 "failed run over an existing OUT" -- "$tool" refine quad.off kept.off
