@@ -70,10 +70,7 @@ class Delaunay_simplification
   };
   typedef typename boost::property_map<TriangleMesh, CGAL::dynamic_vertex_property_t<std::size_t> >::type Id_map;
 
-
 public:
-  std::size_t vertex_id(vertex_descriptor v) const { return get(id_, v); }
-
   Delaunay_simplification(TriangleMesh& tm, VertexPointMap vpm, const Traits& traits, VertexConstrainedMap vcm,
                           EdgeConstrainedMap ecm, Visitor visitor)
     : tm_(tm), vpm_(vpm), traits_(traits), vcm_(vcm), ecm_(ecm), visitor_(visitor),

@@ -107,19 +107,17 @@ void check_input_mesh(const TriangleMesh& tm, const VertexPointMap& vpm, const T
     }
     // An isolated vertex is not part of the surface: it is left alone.
     if(halfedge(v, tm) != GT::null_halfedge()) {
-      std::size_t around = 0, borders = 0;
+      std::size_t borders = 0;
+      neighbours.clear();
       for(typename GT::halfedge_descriptor h : CGAL::halfedges_around_target(halfedge(v, tm), tm)) {
-        ++around;
+        neighbours.push_back(source(h, tm));
         if(is_border(h, tm))
           ++borders;
       }
-      if(around != get(incoming, v) || borders > 1)
+      if(neighbours.size() != get(incoming, v) || borders > 1)
         throw Invalid_input(Input_problem::NON_MANIFOLD_VERTEX, i, "its faces do not form one fan");
       // Two edges from v to the same neighbour: splits and flips assume an edge is determined by
       // its two ends.
-      neighbours.clear();
-      for(typename GT::halfedge_descriptor h : CGAL::halfedges_around_target(halfedge(v, tm), tm))
-        neighbours.push_back(source(h, tm));
       std::sort(neighbours.begin(), neighbours.end());
       if(std::adjacent_find(neighbours.begin(), neighbours.end()) != neighbours.end())
         throw Invalid_input(Input_problem::MULTIPLE_EDGE, i, "two of its edges have the same other end");
