@@ -129,9 +129,10 @@ inline bool close_rel(double a, double b, double tol)
 
 /// Checks the surface against the snapshot: valid triangle mesh, input vertices kept bit for bit,
 /// topology, area (exact per plane on exact kernels), boundary length. Used after a complete
-/// refinement and after an interrupted one (split cap).
+/// refinement and after an interrupted one (split cap). `tolerance`: the relative agreement
+/// required of the area and boundary length, measured in double.
 template <class Mesh>
-void check_surface_kept(const Mesh& tm, const Snapshot<Mesh>& s, const std::string& what)
+void check_surface_kept(const Mesh& tm, const Snapshot<Mesh>& s, const std::string& what, double tolerance = 1e-9)
 {
   INFO(what);
   REQUIRE(is_valid_ignoring_isolated(tm));
@@ -165,10 +166,10 @@ void check_surface_kept(const Mesh& tm, const Snapshot<Mesh>& s, const std::stri
 
   const double area = CGAL::to_double(CGAL::Polygon_mesh_processing::area(tm));
   INFO("area before " << s.area << " after " << area);
-  CHECK(close_rel(area, s.area, 1e-9));
+  CHECK(close_rel(area, s.area, tolerance));
   const double bl = boundary_length(tm);
   INFO("boundary length before " << s.blength << " after " << bl);
-  CHECK(close_rel(bl, s.blength, 1e-9));
+  CHECK(close_rel(bl, s.blength, tolerance));
   if(s.exact) {
     const Plane_areas planes = exact_plane_areas(tm);
     INFO("planes before " << s.planes.size() << " after " << planes.size());

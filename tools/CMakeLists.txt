@@ -13,4 +13,11 @@ if(BUILD_TESTING)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.sh
                    $<TARGET_FILE:delaunay_mesh> $<TARGET_FILE:dm_same_vertices>
                    ${DELAUNAY_MESH_DATA_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_test)
+  # Exact distances of the written vertices to the input edges (issue 15, item 1).
+  add_executable(dm_surface_distance surface_distance.cpp)
+  target_link_libraries(dm_surface_distance PRIVATE CGAL::CGAL)
+  add_test(NAME cli_rounding
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_rounding.sh
+                   $<TARGET_FILE:delaunay_mesh> $<TARGET_FILE:dm_surface_distance>
+                   ${DELAUNAY_MESH_DATA_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_rounding_test)
 endif()

@@ -270,6 +270,8 @@ inline void write_json(std::ostream& os, const std::string& input, const std::st
      << "  \"boundary_splits\": " << s.boundary_splits << ",\n"
      << "  \"candidate_misses\": " << s.candidate_misses << ",\n"
      << "  \"nld_after\": " << s.nld_after << ",\n"
+     << "  \"largest_split_point_deviation\": " << s.largest_split_point_deviation << ",\n"
+     << "  \"largest_relative_split_point_deviation\": " << s.largest_relative_split_point_deviation << ",\n"
      << "  \"output_vertices\": " << output_vertices << ",\n"
      << "  \"seconds\": " << s.seconds << "\n"
      << "}\n";

@@ -73,6 +73,7 @@ enum split_rule_t { split_rule };
 enum processing_order_t { processing_order };
 enum vertex_origin_map_t { vertex_origin_map };
 enum maximum_number_of_splits_t { maximum_number_of_splits };
+enum round_split_points_t { round_split_points };
 enum target_number_of_vertices_t { target_number_of_vertices };
 enum maximum_error_t { maximum_error };
 enum levels_t { levels };
@@ -133,6 +134,14 @@ CGAL_DELAUNAY_MESH_NAMED_PARAMETER(vertex_origin_map)
 /// `refine_to_delaunay_mesh()`; the split that would exceed it throws `Split_limit_exceeded`
 /// instead (default: no cap).
 CGAL_DELAUNAY_MESH_NAMED_PARAMETER(maximum_number_of_splits)
+/// \ingroup PkgDelaunayMeshRef
+/// `round_split_points(bool b [, np])`: if `true`, `refine_to_delaunay_mesh()` stores for every
+/// inserted vertex the point with double coordinates nearest to its exact position on its input
+/// edge (each coordinate rounded to nearest, ties to even), and takes every decision on what is
+/// stored; the result is a Delaunay mesh whose coordinates can be written to a file of doubles as
+/// they are (default `false`: the traits' `Construct_point_on_segment_3`, exact with an
+/// exact-constructions kernel).
+CGAL_DELAUNAY_MESH_NAMED_PARAMETER(round_split_points)
 
 /// \ingroup PkgDelaunayMeshRef
 /// `target_number_of_vertices(std::size_t n [, np])`: `simplify_delaunay_mesh()` stops at `n`

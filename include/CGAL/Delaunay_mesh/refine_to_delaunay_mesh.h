@@ -142,6 +142,16 @@ void validate_input_mesh(const TriangleMesh& tm, const NamedParameters& np = par
 ///     \cgalParamExtra{when reached, `Split_limit_exceeded` is thrown, after the mesh has been given
 ///                     back as it came in (see below)}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{round_split_points}
+///     \cgalParamDescription{if `true`, every inserted point is stored as the double point nearest to its
+///                           exact position on its input edge, and every decision is taken on what is
+///                           stored (`Delaunay_mesh::parameters::round_split_points()`)}
+///     \cgalParamType{`bool`}
+///     \cgalParamDefault{`false`}
+///     \cgalParamExtra{with an exact-constructions kernel, the output can then be written to a file of
+///                     doubles and read back as a Delaunay mesh, each new vertex within half an ulp
+///                     per coordinate of its input edge; see \ref Delaunay_mesh_rounding "Rounding"}
+///   \cgalParamNEnd
 /// \cgalNamedParamsEnd
 ///
 /// \pre `tm` is a valid triangle mesh, manifold, with finite coordinates and no zero-area face:
@@ -202,6 +212,7 @@ Refinement_statistics refine_to_delaunay_mesh(TriangleMesh& tm,
   options.maximum_number_of_splits =
       choose_parameter(get_parameter(np, internal_np::maximum_number_of_splits),
                        (std::numeric_limits<std::size_t>::max)());
+  options.round_split_points = choose_parameter(get_parameter(np, internal_np::round_split_points), false);
 
   internal::Delaunay_refinement<TriangleMesh, Vertex_point_map, Traits, decltype(visitor), decltype(origin_map)>
       refinement(tm, vpm, traits, visitor, origin_map, options);

@@ -28,6 +28,14 @@ struct Refinement_statistics
   std::size_t boundary_splits = 0;    ///< of which on boundary edges
   std::size_t candidate_misses = 0;   ///< splits whose candidate sample fell outside the chosen interval
   std::size_t nld_after = 0;          ///< NLD edges of the output, counted exactly (0 on success)
+  /// the largest distance between the point stored for a new vertex and the exact point
+  /// `source + t (target - source)` of its input edge (`Split_vertex_origin`) that it stands for:
+  /// 0 with an exact-constructions kernel, at most half an ulp per coordinate with
+  /// `round_split_points(true)`, at most \f$ 5 \cdot 2^{-53} \max(|a_i|, |b_i|) \f$ per coordinate
+  /// with a kernel that constructs in double (see \ref Delaunay_mesh_rounding "Rounding")
+  double largest_split_point_deviation = 0.;
+  /// the largest ratio of that distance to the length of the shortest edge at the vertex
+  double largest_relative_split_point_deviation = 0.;
   double seconds = 0.;                ///< wall-clock time of the whole call, validation included
 };
 

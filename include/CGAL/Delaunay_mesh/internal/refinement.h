@@ -25,6 +25,7 @@
 #include <CGAL/Delaunay_mesh/internal/local_delaunay.h>
 #include <CGAL/Delaunay_mesh/internal/mesh_operations.h>
 #include <CGAL/Delaunay_mesh/internal/planar_regions.h>
+#include <CGAL/Delaunay_mesh/internal/rounding.h>
 #include <CGAL/Delaunay_mesh/internal/split_rules.h>
 #include <CGAL/Delaunay_mesh/internal/validation.h>
 #include <CGAL/Delaunay_mesh/parameters.h>
@@ -57,6 +58,7 @@ struct Refinement_options
   Split_rule rule = Split_rule::GEOMETRY_AWARE;
   Processing_order order = Processing_order::STACK;
   std::size_t maximum_number_of_splits = (std::numeric_limits<std::size_t>::max)();
+  bool round_split_points = false; // store the nearest double point to each exact split point
 };
 
 template <class TriangleMesh, class VertexPointMap, class Traits, class Visitor, class OriginMap>
@@ -68,6 +70,9 @@ class Delaunay_refinement
   typedef typename GT::edge_descriptor edge_descriptor;
   typedef typename GT::face_descriptor face_descriptor;
   typedef typename Traits::Point_3 Point_3;
+  /// Whether the kernel constructs split points exactly (Epeck) rather than in double (Epick).
+  static constexpr bool exact_constructions =
+      CGAL::Algebraic_structure_traits<typename CGAL::Kernel_traits<Point_3>::Kernel::FT>::Is_exact::value;
 
   /// A vertex inserted on input edge `input_edge` at parameter `t`; -1 for input vertices.
   struct Vertex_data
@@ -124,6 +129,7 @@ public:
     try {
       flip_until_locally_delaunay();
       work_through_the_list();
+      measure_split_point_deviations();
     } catch(...) {
       roll_back(); // the split cap, the rounding limits of inexact kernels, or the visitor's own
       throw;
@@ -168,6 +174,35 @@ private:
     }
   }
 
+  /// The distance of every new vertex's stored point from the exact point of its input edge it
+  /// stands for (internal/rounding.h), checked against the bound of the way it was made.
+  void measure_split_point_deviations()
+  {
+    if(exact_constructions && !options_.round_split_points)
+      return; // stored exactly: deviation 0
+    for(const vertex_descriptor v : vertices(tm_)) {
+      const Vertex_data& vd = get(vertex_data_, v);
+      if(vd.input_edge < 0)
+        continue;
+      const Input_edge& ie = input_edges_[vd.input_edge];
+      const std::array<double, 3> p = unscaled_xyz(v);
+      const Split_point_deviation d(p, unscaled_xyz(ie.source), unscaled_xyz(ie.target), vd.t,
+                                    options_.round_split_points);
+      if(!(d.distance <= d.bound))
+        throw std::runtime_error("Delaunay_mesh: a stored split point is farther from its input edge than the "
+                                 "rounding of its construction allows (a traits class whose point construction "
+                                 "is not a + t (b - a)?)");
+      double shortest = (std::numeric_limits<double>::max)();
+      for(const halfedge_descriptor g : CGAL::halfedges_around_target(v, tm_)) {
+        const std::array<double, 3> q = unscaled_xyz(source(g, tm_));
+        shortest = (std::min)(shortest, std::hypot(q[0] - p[0], q[1] - p[1], q[2] - p[2]));
+      }
+      stats_.largest_split_point_deviation = (std::max)(stats_.largest_split_point_deviation, d.distance);
+      stats_.largest_relative_split_point_deviation =
+          (std::max)(stats_.largest_relative_split_point_deviation, d.distance / shortest);
+    }
+  }
+
   // --- the undo journal ----------------------------------------------------------------------
   // Every flip and split made, so that an exception thrown after the first change leaves the
   // caller's mesh as it came in: the same vertices with the same points, the same triangles.
@@ -209,6 +244,28 @@ private:
   {
     const Point_3& p = get(vpm_, v);
     return {{CGAL::to_double(p.x()) * scale_, CGAL::to_double(p.y()) * scale_, CGAL::to_double(p.z()) * scale_}};
+  }
+
+  std::array<double, 3> unscaled_xyz(vertex_descriptor v) const
+  {
+    const Point_3& p = get(vpm_, v);
+    return {{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}};
+  }
+
+  /// The point stored for the split of input edge `ie` at `t`: `a + t (b - a)` as the traits
+  /// construct it, or, with `round_split_points`, the nearest double point to its exact value.
+  Point_3 split_point(const Input_edge& ie, double t) const
+  {
+    const Point_3 a = get(vpm_, ie.source), b = get(vpm_, ie.target);
+    if(!options_.round_split_points)
+      return traits_.construct_point_on_segment_3_object()(a, b, t);
+    if constexpr(exact_constructions) {
+      const Point_3 x = traits_.construct_point_on_segment_3_object()(a, b, t);
+      return Point_3(nearest_double(x.x()), nearest_double(x.y()), nearest_double(x.z()));
+    } else {
+      const std::array<double, 3> x = nearest_double_point_on_segment(unscaled_xyz(ie.source), unscaled_xyz(ie.target), t);
+      return Point_3(x[0], x[1], x[2]);
+    }
   }
 
   void initialize()
@@ -461,7 +518,7 @@ private:
       throw std::runtime_error("Delaunay_mesh: no double parameter is left strictly inside a sub-edge to split "
                                "(the input's edge lengths span too many orders of magnitude)");
     const bool on_boundary = is_border_edge(h, tm_);
-    const Point_3 p = traits_.construct_point_on_segment_3_object()(get(vpm_, ie.source), get(vpm_, ie.target), t);
+    const Point_3 p = split_point(ie, t);
     // With an inexact kernel a sub-edge can become too short for its rounded split point to give
     // two proper triangles; stop with a clear error rather than create a zero-area face.
     const auto collinear = traits_.collinear_3_object();
