@@ -96,5 +96,22 @@ int main(int argc, char** argv)
     std::cout << "  refined again: " << mesh.number_of_vertices() << " vertices, Delaunay mesh: "
               << DM::is_delaunay_mesh(mesh) << "\n";
   }
+
+  // 3. Where doubles cannot represent what is needed, Precision_limit_reached says why, where and
+  //    with which sizes, and the mesh is given back as it came in. A triangle whose apex is 1e-10
+  //    off its long side, in general position: the points that would make its long edge Delaunay
+  //    lie within about 1e-20 of the foot of the apex, far below the spacing of doubles.
+  Mesh cap_triangle;
+  cap_triangle.add_face(cap_triangle.add_vertex(K::Point_3(0.1, 0.2, 0.3)), cap_triangle.add_vertex(K::Point_3(1.1, 0.7, 0.5)),
+                        cap_triangle.add_vertex(K::Point_3(0.6, 0.45 + 1e-10, 0.4)));
+  try {
+    DM::refine_to_delaunay_mesh(cap_triangle, DMP::maximum_number_of_splits(10000));
+    std::cout << "\nthe cap triangle: refined\n";
+  } catch(const DM::Precision_limit_reached& e) {
+    std::cout << "\nthe cap triangle: " << e.what() << "\n  the triangle is unchanged: "
+              << cap_triangle.number_of_vertices() << " vertices\n";
+  } catch(const DM::Split_limit_exceeded& e) {
+    std::cout << "\nthe cap triangle: " << e.what() << "\n";
+  }
   return DM::is_delaunay_mesh(mesh) ? 0 : 1;
 }

@@ -129,6 +129,24 @@ private:
   std::size_t limit_;
 };
 
+/// \ingroup PkgDelaunayMeshRef
+/// Thrown by `refine_to_delaunay_mesh()` when the precision of the representation stops it: a
+/// split point rounded to doubles (a kernel that constructs in double, or
+/// `parameters::round_split_points()`) would make a zero-area triangle, an NLD edge inside a planar
+/// region can be neither flipped (rounded points make its quadrilateral non-convex) nor split, the
+/// flips inside a planar region do not end, or no double parameter is left strictly inside a
+/// sub-edge that has to be split. `what()` says which, where (a point near the place), and the
+/// sizes involved (lengths, and how many ulps of the coordinates they are). The mesh is given back
+/// as it came in.
+///
+/// \cgalExample{examples/refine_with_named_parameters.cpp}
+class Precision_limit_reached : public std::runtime_error
+{
+public:
+  /// `message` says what limits the refinement.
+  explicit Precision_limit_reached(const std::string& message) : std::runtime_error(message) {}
+};
+
 } // namespace Delaunay_mesh
 } // namespace CGAL
 

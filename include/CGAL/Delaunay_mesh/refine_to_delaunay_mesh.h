@@ -163,11 +163,20 @@ void validate_input_mesh(const TriangleMesh& tm, const NamedParameters& np = par
 /// \throws Invalid_input before any modification if `validate_input_mesh()` rejects `tm`
 /// \throws Split_limit_exceeded if the cap on splits is reached (before the split that would
 ///         exceed it)
-/// \throws std::runtime_error with an inexact kernel only, when the rounding of constructed points
-///         reaches its limit: a split point that would create a zero-area triangle, no double
-///         parameter left inside a sub-edge, or flips inside a planar region that do not end (more
-///         than 16 E + 1024 in one round, E the number of edges). Use an exact-constructions kernel
-///         to avoid these.
+/// \throws Precision_limit_reached when the precision of doubles stops the refinement, with the
+///         cause, the place and the sizes involved in `what()`. With points rounded to doubles (a
+///         kernel that constructs in double, or `round_split_points(true)`): a rounded split point
+///         collinear with an apex (a zero-area triangle), an NLD edge inside a planar region that
+///         rounded points make unflippable, or flips inside a planar region that do not end (more
+///         than 16 E + 1024 in one round, E the number of edges). With any kernel: no double
+///         parameter left strictly inside a sub-edge to split (the splits cascade towards one
+///         point of an input edge, or the point needed is closer to an end than 2^-53 of the
+///         edge). An exact-constructions kernel avoids the first three, but on the inputs that
+///         cause them its splits need not end: bound them with `maximum_number_of_splits()`.
+/// \throws std::runtime_error when an NLD edge inside a planar region cannot be flipped because
+///         the coplanar faces there overlap or touch (the surface is not embedded), or a stored
+///         split point is farther from its input edge than the bound of its construction (a traits
+///         class whose `Construct_point_on_segment_3` is not `a + t (b - a)`)
 /// \throws any exception thrown by the visitor (a visitor may throw to cancel the run)
 ///
 /// <b>Exception safety:</b> strong. Input problems are found before anything changes; for every

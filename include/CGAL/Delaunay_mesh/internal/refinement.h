@@ -45,8 +45,11 @@
 #include <cmath>
 #include <cstdint>
 #include <deque>
+#include <iomanip>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace CGAL {
@@ -399,8 +402,16 @@ private:
       visitor_.on_flip(h);
       // In a planar region each flip lowers the lifted surface, so the flips end; this cap only
       // guards against a cycle made by rounding of split points (inexact kernels).
-      if(++flips_here > 16 * num_edges(tm_) + 1024)
-        throw std::runtime_error("Delaunay_mesh: edge flips do not terminate (numerical cycle)");
+      if(++flips_here > 16 * num_edges(tm_) + 1024) {
+        if(!stores_rounded_points())
+          CGAL_error_msg("flips inside a planar region with exact points do not end");
+        throw Precision_limit_reached("Delaunay_mesh: the rounding of split points to doubles reached its limit " +
+                                      near(source(h, tm_), target(h, tm_)) +
+                                      ": the edge flips inside a planar region do not end (more than " +
+                                      std::to_string(16 * num_edges(tm_) + 1024) +
+                                      " in one round), which only happens when rounded split points, off the "
+                                      "region's plane, make its quadrilaterals inconsistent" + rounding_note());
+      }
       for(const edge_descriptor a : around)
         examine(a);
     }
@@ -474,23 +485,52 @@ private:
     return is_border_edge(g, tm_) || get(region_, face(g, tm_)) != get(region_, face(opposite(g, tm_), tm_));
   }
 
+  // --- what limits the refinement, said with numbers ------------------------------------------
+
+  /// "near (x, y, z)": where something happens, for the messages.
+  std::string near(vertex_descriptor a, vertex_descriptor b) const
+  {
+    const std::array<double, 3> p = unscaled_xyz(a), q = unscaled_xyz(b);
+    std::ostringstream os;
+    os.precision(17);
+    os << "near (" << 0.5 * (p[0] + q[0]) << ", " << 0.5 * (p[1] + q[1]) << ", " << 0.5 * (p[2] + q[2]) << ")";
+    return os.str();
+  }
+
+  /// "3.2e-15 (14 ulps of its coordinates)": a length measured against the rounding of the
+  /// coordinates at `a` and `b`.
+  std::string length_in_ulps(double length, vertex_descriptor a, vertex_descriptor b) const
+  {
+    const std::array<double, 3> p = unscaled_xyz(a), q = unscaled_xyz(b);
+    double m = 0.;
+    for(int i = 0; i < 3; ++i)
+      m = (std::max)({m, std::abs(p[i]), std::abs(q[i])});
+    const double ulp = std::nextafter(m, std::numeric_limits<double>::infinity()) - m;
+    std::ostringstream os;
+    os.precision(2);
+    os << length << " (" << length / ulp << " ulps of its coordinates)";
+    return os.str();
+  }
+
+  double length(vertex_descriptor a, vertex_descriptor b) const
+  {
+    const std::array<double, 3> p = unscaled_xyz(a), q = unscaled_xyz(b);
+    return std::hypot(p[0] - q[0], p[1] - q[1], p[2] - q[2]);
+  }
+
+  bool stores_rounded_points() const { return !exact_constructions || options_.round_split_points; }
+
+  std::string rounding_note() const
+  {
+    return exact_constructions ? " (round_split_points(true) rounds every split point to doubles)"
+                               : " (the kernel constructs split points in double)";
+  }
+
   void split(halfedge_descriptor h)
   {
     const std::int32_t e_in = get(edge_data_, edge(h, tm_)).input_edge;
-    // Such an edge lies inside a planar region, where an NLD edge is flippable unless its flip
-    // would duplicate an edge, or rounded split points made its quadrilateral non-convex.
-    if(e_in < 0 && !is_border_edge(h, tm_)) {
-      const vertex_descriptor r = target(next(h, tm_), tm_), s = target(next(opposite(h, tm_), tm_), tm_);
-      if(r == s || halfedge(r, s, tm_).second) // two sheets of the surface share r and s
-        throw std::runtime_error("Delaunay_mesh: an NLD edge inside a planar region cannot be flipped: its flip "
-                                 "would duplicate an existing edge (two coplanar sheets of the surface share "
-                                 "vertices)");
-    }
-    if(e_in < 0 && !CGAL::Algebraic_structure_traits<typename CGAL::Kernel_traits<Point_3>::Kernel::FT>::Is_exact::value)
-      throw std::runtime_error("Delaunay_mesh: an NLD edge inside a planar region cannot be flipped (the rounding "
-                               "of an inexact kernel reached its limit; use an exact kernel)");
     if(e_in < 0)
-      throw std::logic_error("Delaunay_mesh: a non-flippable NLD edge does not lie on an input edge");
+      throw_unsplittable_edge_in_planar_region(h);
 
     const vertex_descriptor a = source(h, tm_), b = target(h, tm_);
     const double t_a = parameter_on(a, e_in), t_b = parameter_on(b, e_in);
@@ -506,6 +546,69 @@ private:
     insert_vertex(h, e_in, decision.t);
   }
 
+  /// An NLD edge made by a flip or a spoke lies inside a planar region, where it is flippable
+  /// unless its flip would duplicate an edge or its quadrilateral is not strictly convex; it lies
+  /// on no input edge, so it cannot be split either. Says why it got there.
+  [[noreturn]] void throw_unsplittable_edge_in_planar_region(halfedge_descriptor h) const
+  {
+    const vertex_descriptor p = source(h, tm_), q = target(h, tm_);
+    const bool border = is_border_edge(h, tm_);
+    const vertex_descriptor r = target(next(h, tm_), tm_);
+    const vertex_descriptor s = border ? r : target(next(opposite(h, tm_), tm_), tm_);
+    const bool duplicate = !border && (r == s || halfedge(r, s, tm_).second);
+    // The shortest edge of the quadrilateral: how far the splits around it have gone.
+    double shortest = length(p, q);
+    vertex_descriptor sa = p, sb = q;
+    for(const auto& pair : {std::make_pair(p, r), std::make_pair(r, q), std::make_pair(q, s), std::make_pair(s, p)})
+      if(pair.first != pair.second && length(pair.first, pair.second) < shortest) {
+        shortest = length(pair.first, pair.second);
+        sa = pair.first;
+        sb = pair.second;
+      }
+    const std::string why = duplicate ? "its flip would duplicate the edge that already joins its two opposite vertices"
+                                      : "its quadrilateral is not strictly convex";
+    if(stores_rounded_points())
+      throw Precision_limit_reached(
+          "Delaunay_mesh: the rounding of split points to doubles reached its limit " + near(p, q) +
+          ": an NLD edge inside a planar region can be neither flipped (" + why +
+          ": rounded split points are off the input edges by up to a few ulps, and there this bends the region) nor "
+          "split (it lies on no input edge). The splits there have come down to edges of " +
+          length_in_ulps(shortest, sa, sb) + rounding_note() +
+          ". An exact-constructions kernel has no such limit, but its splits need not end on such inputs either: "
+          "bound them with maximum_number_of_splits");
+    if(duplicate) // exact points: the region really meets itself at r and s
+      throw std::runtime_error("Delaunay_mesh: an NLD edge inside a planar region " + near(p, q) +
+                               " cannot be flipped: its flip would duplicate the edge that already joins its two "
+                               "opposite vertices, so the coplanar faces there overlap or touch each other (the "
+                               "surface is not embedded)");
+    CGAL_error_msg("a non-flippable NLD edge with exact points does not lie on an input edge");
+    throw std::logic_error("Delaunay_mesh: a non-flippable NLD edge does not lie on an input edge");
+  }
+
+  /// The message when no double parameter is left strictly inside the sub-edge (a, b) of input
+  /// edge `e_in`: the rule asks for points ever closer to one point of the edge.
+  [[noreturn]] void throw_no_parameter_left(vertex_descriptor a, vertex_descriptor b, std::int32_t e_in) const
+  {
+    const Input_edge& ie = input_edges_[e_in];
+    std::size_t on_edge = 0;
+    for(const vertex_descriptor v : vertices(tm_))
+      if(get(vertex_data_, v).input_edge == e_in)
+        ++on_edge;
+    std::ostringstream os;
+    os << "Delaunay_mesh: no double parameter is left strictly inside a sub-edge to split " << near(a, b)
+       << ": the sub-edge spans the parameters [" << std::setprecision(17) << parameter_on(a, e_in) << ", "
+       << parameter_on(b, e_in) << "] (consecutive doubles) of an input edge of length " << std::setprecision(3)
+       << length(ie.source, ie.target) << ", and is " << length_in_ulps(length(a, b), a, b) << " long, after " << on_edge
+       << " splits on that input edge. ";
+    if(on_edge >= 8)
+      os << "The splits cascade towards one point of this edge (each asks for a point closer to it than the "
+            "last), which a double parameter cannot follow further";
+    else
+      os << "The split point needed is closer to an end of the edge than a double parameter can express: the "
+            "lengths of the edges around it differ from this edge's by more than 2^-53";
+    throw Precision_limit_reached(os.str());
+  }
+
   /// Splits the edge of `h` (with a face) at parameter `t` of its input edge, then restores the
   /// local Delaunay property by flips inside the planar regions and queues what flips cannot fix.
   void insert_vertex(halfedge_descriptor h, std::int32_t e_in, double t)
@@ -515,8 +618,7 @@ private:
     const Input_edge& ie = input_edges_[e_in];
     const double t_a = parameter_on(source(h, tm_), e_in), t_b = parameter_on(target(h, tm_), e_in);
     if(!(t > (std::min)(t_a, t_b) && t < (std::max)(t_a, t_b)))
-      throw std::runtime_error("Delaunay_mesh: no double parameter is left strictly inside a sub-edge to split "
-                               "(the input's edge lengths span too many orders of magnitude)");
+      throw_no_parameter_left(source(h, tm_), target(h, tm_), e_in);
     const bool on_boundary = is_border_edge(h, tm_);
     const Point_3 p = split_point(ie, t);
     // With an inexact kernel a sub-edge can become too short for its rounded split point to give
@@ -528,9 +630,22 @@ private:
       if(is_border(side, tm_))
         continue;
       const Point_3& apex = get(vpm_, target(next(side, tm_), tm_));
-      if(collinear(pa, p, apex) || collinear(p, pb, apex))
-        throw std::runtime_error("Delaunay_mesh: a split point would create a zero-area triangle (the "
-                                 "rounding of an inexact kernel reached its limit; use an exact kernel)");
+      if(collinear(pa, p, apex) || collinear(p, pb, apex)) {
+        // Only a rounded point can be collinear with an apex off the edge's line.
+        const vertex_descriptor va = source(h, tm_), vb = target(h, tm_), vc = target(next(side, tm_), tm_);
+        const std::array<double, 3> A = unscaled_xyz(va), B = unscaled_xyz(vb), C = unscaled_xyz(vc);
+        const double ux = B[0] - A[0], uy = B[1] - A[1], uz = B[2] - A[2];
+        const double vx = C[0] - A[0], vy = C[1] - A[1], vz = C[2] - A[2];
+        const double height = std::hypot(uy * vz - uz * vy, uz * vx - ux * vz, ux * vy - uy * vx) / length(va, vb);
+        throw Precision_limit_reached(
+            "Delaunay_mesh: the rounding of split points to doubles reached its limit " + near(va, vb) +
+            ": the split point of an edge of length " + length_in_ulps(length(va, vb), va, vb) +
+            ", rounded to doubles, is collinear with the apex of a triangle whose height over that edge is " +
+            length_in_ulps(height, va, vb) + rounding_note() +
+            ": it would make a zero-area triangle. An exact-constructions kernel stores the exact point instead; on "
+            "triangles this thin the split parameter needed can still be finer than a double, and the splits need "
+            "not end: bound them with maximum_number_of_splits");
+      }
     }
     Change change;
     change.n_spokes = 0;
