@@ -88,21 +88,45 @@ const char* const help_text =
     "\n"
     "Formats (by extension): IN is .off, .ply, .obj or .stl; OUT is .off, .obj (17 significant\n"
     "digits) or .ply (binary doubles). Input vertices keep their order and their coordinates bit\n"
-    "for bit; refine's new vertices follow them. OUT and FILE.json are written only on success\n"
-    "(simplify writes each level file as soon as the run reaches it).\n"
+    "for bit; refine's new vertices follow them. IN must hold exactly the elements its header\n"
+    "declares (OFF, PLY): a vertex or face more or less, or content after them, is an input error\n"
+    "naming the line (comments and blank lines are fine), as is a face index out of range.\n"
+    "\n"
+    "Outputs are all or nothing: OUT, FILE.json, FILE.ply and simplify's level files are written\n"
+    "to temporary files next to them (NAME.partial-PID) and renamed into place only once every one\n"
+    "is written; if one cannot be written, or the run fails, none is created or changed. Their\n"
+    "directories are checked before the work starts; they must be distinct files.\n"
     "\n"
     "Exit codes:\n"
     "  0  success (check: the mesh is a Delaunay mesh)\n"
-    "  1  usage error (simplify: also N or a level above the vertices of IN)\n"
-    "  2  input error: unreadable file, polygon faces, non-manifold or non-orientable surface,\n"
-    "     non-finite coordinate, zero-area face\n"
+    "  1  usage error (simplify: also N or a level above the vertices of IN; two outputs that are\n"
+    "     the same file)\n"
+    "  2  input error: unreadable or malformed file (element counts that do not match the header,\n"
+    "     trailing content, an index out of range), polygon faces, non-manifold or non-orientable\n"
+    "     surface (e.g. a Moebius strip), non-finite coordinate, zero-area face\n"
     "  3  processing error: the refinement failed or reached --max-splits, or the simplification failed\n"
-    "  4  output error: OUT, a level file or FILE.json could not be written\n"
+    "  4  output error: OUT, a level file, FILE.json or FILE.ply could not be written (the message\n"
+    "     names it); no output file was created or changed\n"
     "  5  check: the mesh is valid but not a Delaunay mesh\n";
 
 Tool_error usage_error(const std::string& message)
 {
   return Tool_error(dm_tool::EXIT_USAGE, message + " (see delaunay_mesh --help)");
+}
+
+// Before any work: the outputs of a command, as (what, path), empty paths left out, are distinct
+// files (else a usage error) and each can be written (else Tool_error(EXIT_OUTPUT)).
+void check_outputs(const std::vector<std::pair<std::string, std::string> >& outputs)
+{
+  for(std::size_t i = 0; i < outputs.size(); ++i)
+    for(std::size_t j = i + 1; j < outputs.size(); ++j)
+      if(!outputs[i].second.empty() && !outputs[j].second.empty() &&
+         dm_tool::Output_files::same_file(outputs[i].second, outputs[j].second))
+        throw usage_error(outputs[i].first + " (" + outputs[i].second + ") and " + outputs[j].first + " (" +
+                          outputs[j].second + ") are the same file");
+  for(const auto& output : outputs)
+    if(!output.second.empty())
+      dm_tool::Output_files::check_writable(output.second);
 }
 
 // The command line after the subcommand: positional arguments and "--name value" options.
@@ -296,10 +320,10 @@ std::map<std::pair<std::size_t, std::size_t>, DM::Edge_class> nld_edges(const Me
 }
 
 // Writes `mesh` (a Surface_mesh without removed elements) with the colours `vertex_color(index)`
-// and `face_color(face)`.
+// and `face_color(face)` to `path`, in the output set `files`.
 template <class Mesh, class VertexColor, class FaceColor>
-void write_colored(const std::string& path, const Mesh& mesh, VertexColor vertex_color, FaceColor face_color,
-                   const std::string& comment)
+void write_colored(dm_tool::Output_files& files, const std::string& path, const Mesh& mesh, VertexColor vertex_color,
+                   FaceColor face_color, const std::string& comment)
 {
   std::vector<dm_tool::Double_point> points;
   std::vector<dm_tool::Rgb> vertex_colors, face_colors;
@@ -319,7 +343,7 @@ void write_colored(const std::string& path, const Mesh& mesh, VertexColor vertex
     triangles.push_back(t);
     face_colors.push_back(face_color(f));
   }
-  dm_tool::write_colored_ply(path, points, vertex_colors, triangles, face_colors, comment);
+  dm_tool::write_colored_ply(files, path, points, vertex_colors, triangles, face_colors, comment);
 }
 
 // The refined mesh with its new vertices in red and, in the colour of the input edge's class,
@@ -327,7 +351,8 @@ void write_colored(const std::string& path, const Mesh& mesh, VertexColor vertex
 // endpoints or vertices inserted on it); the other faces at a new vertex (splits of input edges
 // that were locally Delaunay, made necessary by earlier splits) in light red.
 template <class Mesh>
-void write_colored_refinement(const std::string& path, const Mesh& mesh, std::size_t input_vertices,
+void write_colored_refinement(dm_tool::Output_files& files, const std::string& path, const Mesh& mesh,
+                              std::size_t input_vertices,
                               const std::map<std::pair<std::size_t, std::size_t>, DM::Edge_class>& input_nld,
                               const std::vector<dm_tool::Split_record>& splits)
 {
@@ -364,7 +389,7 @@ void write_colored_refinement(const std::string& path, const Mesh& mesh, std::si
     return class_color(best);
   };
   auto vertex_color = [&](std::size_t v) { return v >= input_vertices ? new_vertex_color : plain_color; };
-  write_colored(path, mesh, vertex_color, face_color,
+  write_colored(files, path, mesh, vertex_color, face_color,
                 "delaunay_mesh refine: vertex colours: new vertices red; face colours: faces along the input's NLD "
                 "edges (orange non-flippable, purple boundary, blue flippable), other faces at a new vertex light red");
 }
@@ -387,9 +412,10 @@ int refine(const Refine_options& o)
   std::vector<dm_tool::Double_point> points;
   dm_tool::Triangles triangles;
   dm_tool::to_double_soup(mesh, report, points, triangles);
-  dm_tool::write_triangle_soup(o.output, points, triangles);
+  dm_tool::Output_files outputs; // OUT, FILE.ply and FILE.json: all or nothing
+  dm_tool::write_triangle_soup(outputs, o.output, points, triangles);
   if(!o.colored_ply.empty())
-    write_colored_refinement(o.colored_ply, mesh, input_vertices, input_nld, *record);
+    write_colored_refinement(outputs, o.colored_ply, mesh, input_vertices, input_nld, *record);
 
   // Inserted points constructed exactly (epeck) are rounded on output: say if that matters.
   std::size_t nld_rounded = 0;
@@ -400,11 +426,12 @@ int refine(const Refine_options& o)
   }
 
   if(!o.stats.empty())
-    dm_tool::write_atomically(o.stats, [&](std::ofstream& os) {
+    outputs.write(o.stats, [&](std::ofstream& os) {
       dm_tool::write_json(os, o.input, o.output, o.kernel, o.rule, o.order, report.file_vertices,
                           report.isolated.size(), points.size(), s);
       return bool(os);
     });
+  outputs.commit();
 
   std::cout << "refined " << o.input << ": " << report.file_vertices << " V -> " << points.size() << " V, "
             << plural(s.nld_before.total(), "NLD edge") << " (" << dm_tool::describe(s.nld_before) << "), "
@@ -448,6 +475,7 @@ int run_refine(int argc, char** argv)
   }
   if(!dm_tool::is_writable_format(dm_tool::extension(o.output)))
     throw usage_error("cannot write '" + o.output + "': the output must end in .off, .ply or .obj");
+  check_outputs({{"OUT", o.output}, {"--stats", o.stats}, {"--colored-ply", o.colored_ply}});
   if(o.kernel == "epeck")
     return refine<CGAL::Exact_predicates_exact_constructions_kernel>(o);
   return refine<CGAL::Exact_predicates_inexact_constructions_kernel>(o);
@@ -555,17 +583,20 @@ struct Named_vertices
 };
 
 // Tracks the removals (for the progress line and `Named_vertices::removed`) and writes one file
-// per level when the simplification reaches it. Visitors are copied: the state is shared.
+// per level when the simplification reaches it, to a temporary file of `files` (renamed into place
+// with OUT at the end). Visitors are copied: the state is shared.
 struct Simplify_visitor : DM::Default_simplification_visitor
 {
   struct State
   {
     Named_vertices* names;
     const std::string* output;
+    dm_tool::Output_files* files;
     dm_tool::Removal_progress progress;
     std::size_t removals = 0;
     std::vector<std::pair<std::size_t, std::string> > written;
-    State(Named_vertices* n, const std::string* o, std::size_t to_remove) : names(n), output(o), progress(to_remove) {}
+    State(Named_vertices* n, const std::string* o, dm_tool::Output_files* f, std::size_t to_remove)
+        : names(n), output(o), files(f), progress(to_remove) {}
   };
   std::shared_ptr<State> state;
 
@@ -582,7 +613,7 @@ struct Simplify_visitor : DM::Default_simplification_visitor
     dm_tool::Triangles triangles;
     state->names->soup(mesh, points, triangles);
     const std::string path = level_path(*state->output, n);
-    dm_tool::write_triangle_soup(path, points, triangles);
+    dm_tool::write_triangle_soup(*state->files, path, points, triangles);
     state->written.emplace_back(n, path);
   }
 };
@@ -616,8 +647,9 @@ int simplify(const Simplify_options& o)
                         " vertices of " + (refined_first ? "the refined " : "") + o.input);
 
   Named_vertices names(mesh);
+  dm_tool::Output_files outputs; // the level files, OUT and FILE.json: all or nothing
   Simplify_visitor visitor;
-  visitor.state = std::make_shared<Simplify_visitor::State>(&names, &o.output, V - o.target);
+  visitor.state = std::make_shared<Simplify_visitor::State>(&names, &o.output, &outputs, V - o.target);
   DM::Simplification_statistics s;
   try {
     s = DM::simplify_delaunay_mesh(
@@ -638,14 +670,15 @@ int simplify(const Simplify_options& o)
   std::vector<dm_tool::Double_point> points;
   dm_tool::Triangles triangles;
   names.soup(mesh, points, triangles);
-  dm_tool::write_triangle_soup(o.output, points, triangles);
+  dm_tool::write_triangle_soup(outputs, o.output, points, triangles);
   const auto& written = visitor.state->written;
   if(!o.stats.empty())
-    dm_tool::write_atomically(o.stats, [&](std::ofstream& os) {
+    outputs.write(o.stats, [&](std::ofstream& os) {
       dm_tool::write_simplification_json(os, o.input, o.output, o.kernel, report.file_vertices, refined_first,
                                          splits, o.target, o.max_error, written, s);
       return bool(os);
     });
+  outputs.commit();
 
   std::ostringstream error;
   error << std::setprecision(3) << s.final_error;
@@ -714,6 +747,10 @@ int run_simplify(int argc, char** argv)
   }
   if(!dm_tool::is_writable_format(dm_tool::extension(o.output)))
     throw usage_error("cannot write '" + o.output + "': the output must end in .off, .ply or .obj");
+  std::vector<std::pair<std::string, std::string> > outputs = {{"OUT", o.output}, {"--stats", o.stats}};
+  for(const std::size_t n : o.levels)
+    outputs.emplace_back("the file of level " + std::to_string(n), level_path(o.output, n));
+  check_outputs(outputs);
   if(o.kernel == "epeck")
     return simplify<CGAL::Exact_predicates_exact_constructions_kernel>(o);
   return simplify<CGAL::Exact_predicates_inexact_constructions_kernel>(o);
@@ -736,6 +773,7 @@ int run_check(int argc, char** argv)
   const std::string colored = a.get("--colored-ply", "");
   if(!colored.empty() && dm_tool::extension(colored) != "ply")
     throw usage_error("--colored-ply needs a file ending in .ply, not '" + colored + "'");
+  check_outputs({{"--colored-ply", colored}});
   CGAL::Surface_mesh<dm_tool::Double_point> mesh;
   read_valid_mesh(input, mesh);
   const DM::NLD_edge_counts c = DM::count_non_locally_delaunay_edges(mesh);
@@ -750,9 +788,11 @@ int run_check(int argc, char** argv)
       }
       return class_color(best);
     };
-    write_colored(colored, mesh, [](std::size_t) { return plain_color; }, face_color,
+    dm_tool::Output_files outputs;
+    write_colored(outputs, colored, mesh, [](std::size_t) { return plain_color; }, face_color,
                   "delaunay_mesh check: face colours: faces at NLD edges (orange non-flippable, purple boundary, "
                   "blue flippable)");
+    outputs.commit();
   }
   if(c.total() == 0) {
     std::cout << input << ": Delaunay mesh (all " << num_edges(mesh) << " edges are locally Delaunay)\n";

@@ -4,11 +4,15 @@
 // Reading and writing of triangle meshes for the `delaunay_mesh` tool.
 //
 // Reading goes through a polygon soup so that nothing is repaired behind the user's back: polygon
-// faces, out-of-range or repeated indices, non-manifold edges and vertices are reported, not
-// triangulated or duplicated away. OFF, OBJ and STL are read by CGAL's readers, with every count
-// checked against the file size; PLY by a reader of its own (CGAL 5.5.1's crashes on some legal
-// and malformed headers). A malformed file is always an input error (exit code 2). Writing goes to a temporary file renamed over the output only
-// once everything is written, with 17 significant digits (text formats) or raw doubles (PLY).
+// faces, out-of-range or repeated indices, non-manifold edges and vertices, non-orientable
+// surfaces are reported, not triangulated or duplicated away. Nothing in the file is dropped
+// either: ASCII OFF, OBJ and PLY are read by readers of their own (the same points, bit for bit,
+// and polygons as CGAL 5.5.1's readers on valid files) that check every count against the header
+// and the file size, refuse content after the declared elements and name the line of an error;
+// binary OFF and STL by CGAL's readers, into containers that refuse counts the file cannot hold.
+// A malformed file is always an input error (exit code 2). Writing is all or nothing
+// (Output_files: temporary files renamed into place once every output is written), with 17
+// significant digits (text formats) or raw doubles (PLY).
 
 #ifndef DELAUNAY_MESH_TOOLS_MESH_IO_H
 #define DELAUNAY_MESH_TOOLS_MESH_IO_H
@@ -42,6 +46,10 @@
 #include <utility>
 #include <vector>
 
+#include <filesystem>
+#include <system_error>
+
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace dm_tool {
@@ -88,6 +96,23 @@ inline bool is_readable_format(const std::string& ext)
 inline bool is_writable_format(const std::string& ext) { return ext == "off" || ext == "ply" || ext == "obj"; }
 
 namespace internal {
+
+// The first word of `line` that is "nan" or "inf" (any case, signed), or "".
+inline std::string find_non_finite_word(const std::string& line)
+{
+  std::istringstream is(line);
+  std::string token;
+  while(is >> token) {
+    std::string word;
+    for(const char c : token)
+      word += char(std::tolower(static_cast<unsigned char>(c)));
+    if(word[0] == '-' || word[0] == '+')
+      word.erase(0, 1);
+    if(word == "nan" || word.compare(0, 4, "nan(") == 0 || word == "inf" || word == "infinity")
+      return token;
+  }
+  return std::string();
+}
 
 // CGAL's text readers fail silently on "nan" or "inf": find the first such token to say why.
 inline std::string find_non_finite_token(const std::string& path)
@@ -172,6 +197,64 @@ struct Checked_polygon : std::vector<std::size_t>
     std::vector<std::size_t>::resize(n);
   }
 };
+
+// --- text helpers of the readers (OFF, OBJ, ASCII PLY), whose messages name the line ----------
+
+// The whole file (Tool_error if it cannot be read).
+inline std::string file_contents(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if(in.bad())
+    throw Tool_error(EXIT_INPUT, path + ": cannot read: " + std::strerror(errno));
+  return data;
+}
+
+// The number (from 1) of the line of `data` that holds the byte at `pos`.
+inline std::size_t line_at(const std::string& data, std::size_t pos)
+{
+  return 1 + std::size_t(std::count(data.begin(), data.begin() + std::ptrdiff_t((std::min)(pos, data.size())), '\n'));
+}
+
+inline std::vector<std::string> split_words(const std::string& line)
+{
+  std::vector<std::string> words;
+  std::istringstream is(line);
+  std::string w;
+  while(is >> w)
+    words.push_back(w);
+  return words;
+}
+
+// `text` shortened for a message.
+inline std::string shown(const std::string& text)
+{
+  std::string t = text;
+  const std::size_t b = t.find_first_not_of(" \t\r\n"), e = t.find_last_not_of(" \t\r\n");
+  t = b == std::string::npos ? std::string() : t.substr(b, e - b + 1);
+  if(t.size() > 40)
+    t = t.substr(0, 37) + "...";
+  return "'" + t + "'";
+}
+
+// A decimal integer without sign of at most 18 digits (so that it fits in any index type).
+inline bool is_index_word(const std::string& w)
+{
+  return !w.empty() && w.size() <= 18 && w.find_first_not_of("0123456789") == std::string::npos;
+}
+
+// A number as std::strtod reads it, the whole word.
+inline bool is_number_word(const std::string& w)
+{
+  char* end = nullptr;
+  std::strtod(w.c_str(), &end);
+  return !w.empty() && end == w.c_str() + w.size();
+}
+
+inline std::string count_of(std::size_t n, const char* one, const char* many)
+{
+  return std::to_string(n) + " " + (n == 1 ? one : many);
+}
 
 // PLY, read here rather than by CGAL 5.5.1, whose reader segfaults on a `property` line before any
 // `element` and on integer vertex coordinates, loops over a huge element count that has no
@@ -458,7 +541,15 @@ inline void read(const std::string& path, std::vector<Double_point>& points,
   }
 
   // The body.
+  std::uintmax_t vertex_count = 0; // declared: the faces may come first
+  for(const Element& e : elements)
+    if(e.name == "vertex" || e.name == "vertices")
+      vertex_count += e.count;
   Cursor in{data, pos, format};
+  // `path:line: ` of the last value read (ASCII), `path: ` (binary)
+  const auto at = [&] {
+    return format == ASCII ? path + ":" + std::to_string(line_at(data, in.pos == 0 ? 0 : in.pos - 1)) + ": " : path + ": ";
+  };
   for(const Element& e : elements) {
     if(e.properties.empty())
       continue; // its items take no byte
@@ -497,8 +588,12 @@ inline void read(const std::string& path, std::vector<Double_point>& points,
             throw Tool_error(EXIT_INPUT, path + ": " + item() + "cannot read value #" + std::to_string(m) + " of list " + p.name);
           if(keep) {
             if(i < 0)
-              throw Tool_error(EXIT_INPUT, path + ": PLY face #" + std::to_string(polygons.size()) +
+              throw Tool_error(EXIT_INPUT, at() + "PLY face #" + std::to_string(polygons.size()) +
                                                " has a negative vertex index (" + std::to_string(i) + ")");
+            if(std::uintmax_t(i) >= vertex_count)
+              throw Tool_error(EXIT_INPUT, at() + "face #" + std::to_string(polygons.size()) + " uses vertex index " +
+                                               std::to_string(i) + " but the file has " + std::to_string(vertex_count) +
+                                               " vertices");
             polygon.push_back(std::size_t(i));
           }
         }
@@ -509,9 +604,316 @@ inline void read(const std::string& path, std::vector<Double_point>& points,
         polygons.push_back(std::move(polygon));
     }
   }
+  // Nothing after the declared elements but whitespace (e.g. a face more than the header counts).
+  const std::size_t rest = data.find_first_not_of(" \t\r\n", in.pos);
+  if(rest != std::string::npos) {
+    if(format == ASCII) {
+      const std::size_t eol = data.find('\n', rest);
+      throw Tool_error(EXIT_INPUT, path + ":" + std::to_string(line_at(data, rest)) +
+                                       ": trailing content after the declared elements: " +
+                                       shown(data.substr(rest, eol == std::string::npos ? std::string::npos : eol - rest)));
+    }
+    throw Tool_error(EXIT_INPUT, path + ": trailing data after the declared elements (" +
+                                     std::to_string(data.size() - in.pos) + " bytes)");
+  }
 }
 
 } // namespace ply
+
+// ASCII OFF, as CGAL 5.5.1 reads it (its header parser; each element a line, its comment from '#'
+// removed; blank lines and lines that start with '#' skipped; coordinates read by CGAL's
+// IO::iformat, so the points are the same bit for bit), but every count is checked: an element
+// more or less than the header declares, content after the declared elements, an index out of
+// range or a word that is not an index is an input error naming the line. Binary OFF is left to
+// CGAL's reader (read_soup()).
+namespace off {
+
+// The position of the next element at or after `pos`: whitespace and comment lines skipped, as
+// CGAL's skip_comment_OFF does.
+inline std::size_t next_element(const std::string& data, std::size_t pos)
+{
+  while(pos < data.size()) {
+    if(std::isspace(static_cast<unsigned char>(data[pos]))) {
+      ++pos;
+    } else if(data[pos] == '#') {
+      pos = data.find('\n', pos);
+      if(pos == std::string::npos)
+        return data.size();
+    } else {
+      break;
+    }
+  }
+  return pos;
+}
+
+// The element (a line without its comment) at `pos`; `next` is set to the start of the next line.
+inline std::string element_at(const std::string& data, std::size_t pos, std::size_t& next)
+{
+  std::size_t eol = data.find('\n', pos);
+  if(eol == std::string::npos)
+    eol = data.size();
+  next = (std::min)(eol + 1, data.size());
+  std::string line = data.substr(pos, eol - pos);
+  const std::size_t hash = line.find('#');
+  if(hash != std::string::npos)
+    line.erase(hash);
+  return line;
+}
+
+// Whether `words` read as a face of at least 3 vertices: "n i_1 ... i_n [colour]", the colour a
+// colour-map index or 3 or 4 components. Only to tell, when the counts do not match, whether a
+// vertex or a face is more or less than the header says.
+inline bool looks_like_face(const std::vector<std::string>& words)
+{
+  if(words.empty() || !is_index_word(words[0]))
+    return false;
+  const unsigned long long n = std::stoull(words[0]);
+  if(n < 3 || words.size() < n + 1)
+    return false;
+  const std::size_t extra = words.size() - std::size_t(n) - 1;
+  if(extra != 0 && extra != 1 && extra != 3 && extra != 4)
+    return false;
+  for(std::size_t k = 1; k < words.size(); ++k)
+    if(!(k <= n ? is_index_word(words[k]) : is_number_word(words[k])))
+      return false;
+  return true;
+}
+
+// The start of every element from `pos` on.
+inline std::vector<std::size_t> elements_from(const std::string& data, std::size_t pos)
+{
+  std::vector<std::size_t> starts;
+  for(pos = next_element(data, pos); pos < data.size(); pos = next_element(data, pos)) {
+    starts.push_back(pos);
+    element_at(data, pos, pos);
+  }
+  return starts;
+}
+
+inline bool element_looks_like_face(const std::string& data, std::size_t pos)
+{
+  std::size_t next;
+  return looks_like_face(split_words(element_at(data, pos, next)));
+}
+
+inline void read(const std::string& path, const std::string& data, std::size_t body, const CGAL::File_header_OFF& header,
+                 std::vector<Double_point>& points, std::vector<std::vector<std::size_t> >& polygons)
+{
+  const std::size_t V = header.size_of_vertices(), F = header.size_of_facets();
+  const std::size_t at_least = header.is_homogeneous() ? 4 : 3; // values of a vertex
+  const std::size_t normal = header.has_normals() ? at_least : 0;
+  const std::size_t offset = header.index_offset();
+  // `path:line: `
+  const auto where = [&](std::size_t pos) { return path + ":" + std::to_string(line_at(data, pos)) + ": "; };
+  // The file ends before the declared elements: say which count is short, where the last one is.
+  const auto ends_early = [&](std::size_t vertices_read, std::size_t faces_read, std::size_t last) -> Tool_error {
+    const std::string at = last == std::string::npos ? path + ": " : where(last);
+    if(vertices_read < V)
+      return Tool_error(EXIT_INPUT, at + "the file ends after " + count_of(vertices_read, "vertex", "vertices") + ": " +
+                                        count_of(V - vertices_read, "vertex", "vertices") + " fewer than the header's " +
+                                        std::to_string(V) + " (and no face)");
+    // Fewer vertices than declared, so that the first faces were read as vertices? Then the
+    // elements end with exactly F faces, the first of them among the vertices.
+    const std::vector<std::size_t> elements = elements_from(data, body);
+    std::size_t first_face = elements.size();
+    while(first_face > 0 && element_looks_like_face(data, elements[first_face - 1]))
+      --first_face;
+    if(first_face < V && elements.size() - first_face == F)
+      return Tool_error(EXIT_INPUT, where(elements[first_face]) + count_of(V - first_face, "vertex", "vertices") +
+                                        " fewer than the header's " + std::to_string(V) + " (this line is face #0, not vertex #" +
+                                        std::to_string(first_face) + ")");
+    return Tool_error(EXIT_INPUT, at + "the file ends after " + count_of(faces_read, "face", "faces") + ": " +
+                                      count_of(F - faces_read, "face", "faces") + " fewer than the header's " + std::to_string(F));
+  };
+
+  points.reserve(V); // V is at most half the file size (read_soup())
+  std::size_t pos = body, last = std::string::npos;
+  for(std::size_t i = 0; i < V; ++i) {
+    pos = next_element(data, pos);
+    if(pos == data.size())
+      throw ends_early(i, 0, last);
+    last = pos;
+    const std::string line = element_at(data, pos, pos);
+    std::istringstream is(line);
+    std::vector<double> values;
+    double d;
+    while(is >> CGAL::IO::iformat(d))
+      values.push_back(d);
+    if(values.size() < at_least + normal) {
+      const std::string bad = find_non_finite_word(line);
+      if(!bad.empty())
+        throw Tool_error(EXIT_INPUT, where(last) + "non-finite coordinate (NaN or infinity) " + shown(bad) + " of vertex #" +
+                                         std::to_string(i));
+      throw Tool_error(EXIT_INPUT, where(last) + "vertex #" + std::to_string(i) + ": cannot read " +
+                                       std::to_string(at_least + normal) + " numbers from " + shown(line));
+    }
+    Double_point p;
+    CGAL::IO::internal::fill_point(values[0], values[1], values[2], header.is_homogeneous() ? values[3] : 1., p);
+    points.push_back(p);
+  }
+
+  polygons.reserve(F);
+  for(std::size_t f = 0; f < F; ++f) {
+    pos = next_element(data, pos);
+    if(pos == data.size())
+      throw ends_early(V, f, last);
+    const std::size_t start = pos;
+    last = pos;
+    const std::vector<std::string> words = split_words(element_at(data, pos, pos));
+    const std::string face = "face #" + std::to_string(f);
+    if(f == 0 && !looks_like_face(words)) {
+      // more vertices than declared? Then there are more elements than declared, and the first
+      // face is one of consecutive lines that are not faces.
+      const std::vector<std::size_t> elements = elements_from(data, body);
+      if(elements.size() > V + F) {
+        std::size_t k = V;
+        while(k < elements.size() && !element_looks_like_face(data, elements[k]))
+          ++k;
+        if(k - V == elements.size() - V - F)
+          throw Tool_error(EXIT_INPUT, where(start) + count_of(k - V, "more vertex", "more vertices") +
+                                           " than the header's " + std::to_string(V) + " (this line is not a face)");
+      }
+    }
+    if(!is_index_word(words[0])) // (not empty: an element)
+      throw Tool_error(EXIT_INPUT, where(start) + face + ": " + shown(words[0]) +
+                                       " is not a number of vertices (a non-negative integer)");
+    const unsigned long long n = std::stoull(words[0]);
+    if(words.size() - 1 < n)
+      throw Tool_error(EXIT_INPUT, where(start) + face + " declares " + std::to_string(n) + " vertices but lists " +
+                                       std::to_string(words.size() - 1));
+    polygons.emplace_back();
+    std::vector<std::size_t>& polygon = polygons.back();
+    polygon.reserve(std::size_t(n)); // n < words.size()
+    for(std::size_t k = 1; k <= n; ++k) {
+      if(!is_index_word(words[k]))
+        throw Tool_error(EXIT_INPUT, where(start) + face + ": " + shown(words[k]) + " is not a vertex index");
+      const unsigned long long index = std::stoull(words[k]);
+      if(index < offset || index - offset >= V)
+        throw Tool_error(EXIT_INPUT, where(start) + face + " uses vertex index " + words[k] + " but the file has " +
+                                         count_of(V, "vertex", "vertices"));
+      polygon.push_back(std::size_t(index - offset));
+    }
+    // then a colour: nothing, a colour-map index, or 3 or 4 components
+    const std::size_t extra = words.size() - 1 - std::size_t(n);
+    if(extra != 0 && extra != 1 && extra != 3 && extra != 4)
+      throw Tool_error(EXIT_INPUT, where(start) + face + ": " + count_of(extra, "value", "values") + " after its " +
+                                       std::to_string(n) + " vertex indices (a colour has 1, 3 or 4)");
+    for(std::size_t k = std::size_t(n) + 1; k < words.size(); ++k)
+      if(!is_number_word(words[k]))
+        throw Tool_error(EXIT_INPUT, where(start) + face + ": " + shown(words[k]) + " after its vertex indices is not a colour");
+  }
+
+  // Nothing but comments and blank lines after the declared elements.
+  pos = next_element(data, pos);
+  if(pos < data.size()) {
+    const std::vector<std::size_t> rest = elements_from(data, pos);
+    std::size_t faces = 0;
+    while(faces < rest.size() && element_looks_like_face(data, rest[faces]))
+      ++faces;
+    if(faces > 0)
+      throw Tool_error(EXIT_INPUT, where(pos) + count_of(faces, "more face", "more faces") + " than the header's " +
+                                       std::to_string(F));
+    std::size_t next;
+    throw Tool_error(EXIT_INPUT, where(pos) + "trailing content after the declared elements: " +
+                                     shown(element_at(data, pos, next)));
+  }
+}
+
+} // namespace off
+
+// OBJ, read as CGAL 5.5.1 does (the statements it knows; "v" read by CGAL's Point_3 extraction, so
+// the points are the same bit for bit; only the vertex of each "v/vt/vn" used), with indices
+// checked: 1-based, negative ones relative to the vertices defined so far (OBJ specification);
+// index 0, an index out of range, a word that is not an index, a vertex line with more than a
+// point, a weight or a colour, and an unknown statement are input errors naming the line.
+namespace obj {
+
+inline void read(const std::string& path, const std::string& data, std::vector<Double_point>& points,
+                 std::vector<std::vector<std::size_t> >& polygons)
+{
+  static const char* const ignored[] = {
+      "vt", "vn", "vp", "bevel", "lod", "ctech", "c_interp", "usemap", "usemtl", "stech", "d_interp", "mtllib",
+      "shadow_obj", "trace_obj", "o", "g", "s", "p", "cstype", "deg", "step", "bmat", "con", "curv", "curv2",
+      "surf", "parm", "trim", "hole", "scrv", "sp", "end", "surf_1", "q0_1", "q1_1", "curv2d_1", "surf_2", "q0_2",
+      "q1_2", "curv2d_2", "bsp", "bzp", "cdc", "cdp", "res"}; // as CGAL 5.5.1 ignores them
+  // the line of each face: positive indices are checked once every vertex is read (they may
+  // refer to a vertex defined later, as CGAL allows)
+  std::vector<std::size_t> face_line;
+  std::size_t number = 0;
+  for(std::size_t pos = 0; pos < data.size();) {
+    std::size_t eol = data.find('\n', pos);
+    if(eol == std::string::npos)
+      eol = data.size();
+    const std::string line = data.substr(pos, eol - pos);
+    pos = eol + 1;
+    ++number;
+    const std::string at = path + ":" + std::to_string(number) + ": ";
+    std::istringstream is(line);
+    std::string keyword;
+    if(!(is >> keyword) || keyword[0] == '#')
+      continue;
+    if(keyword == "v") {
+      Double_point p;
+      if(!(is >> p)) {
+        const std::string bad = find_non_finite_word(line);
+        if(!bad.empty())
+          throw Tool_error(EXIT_INPUT, at + "non-finite coordinate (NaN or infinity) " + shown(bad) + " of vertex #" +
+                                           std::to_string(points.size()));
+        throw Tool_error(EXIT_INPUT, at + "vertex #" + std::to_string(points.size()) + ": cannot read 3 coordinates from " +
+                                         shown(line));
+      }
+      // then a weight, or a colour (r g b), as some writers add: numbers only
+      std::string w;
+      for(std::size_t k = 0; is >> w; ++k)
+        if(k >= 4 || !is_number_word(w))
+          throw Tool_error(EXIT_INPUT, at + "vertex #" + std::to_string(points.size()) + ": unexpected " + shown(w) +
+                                           " after its coordinates");
+      points.push_back(p);
+    } else if(keyword == "f") {
+      const std::string face = "face #" + std::to_string(polygons.size());
+      std::vector<std::size_t> polygon;
+      std::string w;
+      while(is >> w) {
+        const std::string v = w.substr(0, w.find('/')); // the vertex of v/vt/vn
+        const bool negative = !v.empty() && v[0] == '-';
+        const std::string digits = negative ? v.substr(1) : v;
+        if(!is_index_word(digits)) {
+          if(!digits.empty() && digits.find_first_not_of("0123456789") == std::string::npos)
+            throw Tool_error(EXIT_INPUT, at + face + " uses vertex index " + v + " but the file has " +
+                                             count_of(points.size(), "vertex", "vertices") + " so far"); // > 18 digits
+          throw Tool_error(EXIT_INPUT, at + face + ": " + shown(w) + " is not a vertex index");
+        }
+        const unsigned long long i = std::stoull(digits);
+        if(i == 0)
+          throw Tool_error(EXIT_INPUT, at + face + " uses vertex index 0 (OBJ indices start at 1; negative ones count "
+                                                   "back from the last vertex defined)");
+        if(negative) {
+          if(i > points.size())
+            throw Tool_error(EXIT_INPUT, at + face + " uses vertex index " + v + " but only " +
+                                             count_of(points.size(), "vertex precedes", "vertices precede") + " it");
+          polygon.push_back(points.size() - std::size_t(i));
+        } else {
+          polygon.push_back(std::size_t(i - 1));
+        }
+      }
+      polygons.push_back(std::move(polygon));
+      face_line.push_back(number);
+    } else if(keyword == "l") {
+      throw Tool_error(EXIT_INPUT, at + "OBJ line elements ('l') are not supported: a triangle mesh is expected");
+    } else if(std::find_if(std::begin(ignored), std::end(ignored), [&](const char* k) { return keyword == k; }) ==
+              std::end(ignored)) {
+      throw Tool_error(EXIT_INPUT, at + "unknown OBJ statement " + shown(keyword));
+    }
+  }
+  for(std::size_t f = 0; f < polygons.size(); ++f)
+    for(const std::size_t v : polygons[f])
+      if(v >= points.size())
+        throw Tool_error(EXIT_INPUT, path + ":" + std::to_string(face_line[f]) + ": face #" + std::to_string(f) +
+                                         " uses vertex index " + std::to_string(v + 1) + " but the file has " +
+                                         count_of(points.size(), "vertex", "vertices"));
+}
+
+} // namespace obj
 
 inline void read_soup(const std::string& path, std::vector<Double_point>& points,
                       std::vector<std::vector<std::size_t> >& polygons)
@@ -530,7 +932,39 @@ inline void read_soup(const std::string& path, std::vector<Double_point>& points
       throw Tool_error(EXIT_INPUT, path + ": the file has no face");
     return;
   }
-  // CGAL's readers, into containers that refuse sizes the file cannot hold
+  if(ext == "obj" || ext == "off") { // not CGAL's readers, except for binary OFF: see off::read(), obj::read()
+    const std::string data = file_contents(path);
+    if(ext == "obj") {
+      obj::read(path, data, points, polygons);
+      if(polygons.empty())
+        throw Tool_error(EXIT_INPUT, path + ": the file has no face");
+      return;
+    }
+    CGAL::File_header_OFF header(false);
+    std::ifstream in(path, std::ios::binary);
+    in >> header; // CGAL's parser
+    if(in.fail())
+      throw Tool_error(EXIT_INPUT, path + ": cannot parse the OFF header (expected OFF, or a variant such as COFF or "
+                                          "NOFF, then the numbers of vertices, faces and edges)");
+    if(!header.binary()) {
+      const std::size_t body = in.eof() ? data.size() : std::size_t(std::streamoff(in.tellg()));
+      const std::uintmax_t bytes = data.size();
+      const std::pair<std::size_t, const char*> counts[] = {{header.size_of_vertices(), "vertices"},
+                                                            {header.size_of_facets(), "faces"}};
+      for(const auto& c : counts) // each takes at least two bytes, as for Checked_vector
+        if(c.first > bytes / 2 + 1)
+          throw Tool_error(EXIT_INPUT, path + ": malformed file: it declares " +
+                                           (c.first > (std::numeric_limits<std::size_t>::max)() / 2
+                                                ? std::string("a negative or huge number of ")
+                                                : std::to_string(c.first) + " ") +
+                                           c.second + ", more than its " + std::to_string(bytes) + " bytes can hold");
+      off::read(path, data, body, header, points, polygons);
+      if(polygons.empty())
+        throw Tool_error(EXIT_INPUT, path + ": the file has no face");
+      return;
+    }
+  }
+  // CGAL's readers (binary OFF, STL), into containers that refuse sizes the file cannot hold
   const std::uintmax_t bytes = file_size_of(path);
   Checked_vector<Double_point> checked_points;
   Checked_vector<Checked_polygon> checked_polygons;
@@ -568,6 +1002,75 @@ inline void read_soup(const std::string& path, std::vector<Double_point>& points
   }
   if(polygons.empty())
     throw Tool_error(EXIT_INPUT, path + ": the file has no face");
+}
+
+// Whether the triangles can be oriented consistently across every edge shared by exactly two of
+// them (edges of more faces are cut, as CGAL's orient_polygon_soup() does). If not (a Möbius strip,
+// a Klein bottle, a projective plane), sets `face`, `other`, `a`, `b`: walking from face `face`
+// across shared edges reaches face `other` with both orientations, at its edge (a, b).
+inline bool is_orientable(const Triangles& triangles, std::size_t& face, std::size_t& other, std::size_t& a,
+                          std::size_t& b)
+{
+  // the three edges of each face, sorted by their vertices: (smaller, larger, face, forward)
+  struct Side
+  {
+    std::size_t u, v, f;
+    bool forward; // the face goes from u to v
+    bool operator<(const Side& s) const { return u != s.u ? u < s.u : v != s.v ? v < s.v : f < s.f; }
+  };
+  std::vector<Side> sides;
+  sides.reserve(3 * triangles.size());
+  for(std::size_t f = 0; f < triangles.size(); ++f)
+    for(int k = 0; k < 3; ++k) {
+      const std::size_t p = triangles[f][std::size_t(k)], q = triangles[f][std::size_t((k + 1) % 3)];
+      sides.push_back({(std::min)(p, q), (std::max)(p, q), f, p < q});
+    }
+  std::sort(sides.begin(), sides.end());
+  // neighbours across edges of exactly two faces: (other face, whether one must be flipped)
+  struct Link
+  {
+    std::size_t f;
+    bool flip;
+    std::size_t u, v;
+  };
+  std::vector<std::vector<Link> > links(triangles.size());
+  for(std::size_t i = 0; i < sides.size();) {
+    std::size_t j = i;
+    while(j < sides.size() && sides[j].u == sides[i].u && sides[j].v == sides[i].v)
+      ++j;
+    if(j - i == 2 && sides[i].f != sides[i + 1].f) {
+      const bool flip = sides[i].forward == sides[i + 1].forward; // both faces run the edge the same way
+      links[sides[i].f].push_back({sides[i + 1].f, flip, sides[i].u, sides[i].v});
+      links[sides[i + 1].f].push_back({sides[i].f, flip, sides[i].u, sides[i].v});
+    }
+    i = j;
+  }
+  // breadth-first: the orientation of each face relative to the first of its component
+  std::vector<signed char> flipped(triangles.size(), -1);
+  std::vector<std::size_t> queue;
+  for(std::size_t start = 0; start < triangles.size(); ++start) {
+    if(flipped[start] != -1)
+      continue;
+    flipped[start] = 0;
+    queue.assign(1, start);
+    for(std::size_t q = 0; q < queue.size(); ++q) {
+      const std::size_t f = queue[q];
+      for(const Link& l : links[f]) {
+        const signed char want = static_cast<signed char>(flipped[f] ^ (l.flip ? 1 : 0));
+        if(flipped[l.f] == -1) {
+          flipped[l.f] = want;
+          queue.push_back(l.f);
+        } else if(flipped[l.f] != want) {
+          face = start;
+          other = l.f;
+          a = l.u;
+          b = l.v;
+          return false;
+        }
+      }
+    }
+  }
+  return true;
 }
 
 // Counts the reasons why CGAL's soup orientation would have to duplicate vertices.
@@ -626,8 +1129,9 @@ Read_report read_triangle_mesh(const std::string& path, Mesh& mesh)
     }
     for(const std::size_t v : p)
       if(v >= points.size())
-        throw Tool_error(EXIT_INPUT, path + ": face #" + std::to_string(f) + " refers to vertex #" +
-                                         std::to_string(v) + " of " + std::to_string(points.size()));
+        throw Tool_error(EXIT_INPUT, path + ": face #" + std::to_string(f) + " uses vertex index " +
+                                         std::to_string(v) + " but the file has " + std::to_string(points.size()) +
+                                         " vertices");
     if(p[0] == p[1] || p[1] == p[2] || p[2] == p[0])
       throw Tool_error(EXIT_INPUT, path + ": zero-area face #" + std::to_string(f) + " (a vertex is repeated)");
     triangles.push_back({{p[0], p[1], p[2]}});
@@ -658,6 +1162,15 @@ Read_report read_triangle_mesh(const std::string& path, Mesh& mesh)
                                        " edge(s) have more than two faces (first: vertices #" +
                                        std::to_string(bad_edges.begin()->first) + " and #" +
                                        std::to_string(bad_edges.begin()->second) + ")");
+    // A surface that has no consistent orientation (CGAL cuts it along an edge, which makes the
+    // vertices of that edge look non-manifold): say so first.
+    std::size_t face = 0, other = 0, a = 0, b = 0;
+    if(!internal::is_orientable(triangles, face, other, a, b))
+      throw Tool_error(EXIT_INPUT, path + ": non-orientable surface (e.g. a Möbius strip): its faces cannot be "
+                                          "oriented consistently (walking from face #" + std::to_string(face) +
+                                          " across shared edges reaches face #" + std::to_string(other) +
+                                          " with both orientations, at its edge of vertices #" + std::to_string(a) +
+                                          " and #" + std::to_string(b) + ")");
     if(!bad_vertices.empty())
       throw Tool_error(EXIT_INPUT, path + ": non-manifold input: " + std::to_string(bad_vertices.size()) +
                                        " vertex(es) whose faces do not form one fan (first: vertex #" +
@@ -723,40 +1236,214 @@ void to_double_soup(const Mesh& mesh, const Read_report& report, std::vector<Dou
   }
 }
 
-/// Calls `write(std::ofstream&)` on a temporary file next to `path` and renames it to `path` if
-/// `write` returned true and the stream is good; otherwise removes it and throws
-/// `Tool_error(EXIT_OUTPUT)`. So `path` is either complete or untouched.
+/// The output files of one run, written all or nothing. `write()` writes each to a temporary file
+/// in the directory of its destination (`DEST.partial-PID`); `commit()` renames them all into place
+/// once every one is written. If one cannot be written, or a rename fails, every temporary file is
+/// removed and every destination renamed so far is put back as it was (an existing file restored
+/// from a hard link kept until the end, a new one removed), and `Tool_error(EXIT_OUTPUT)` names the
+/// file. The destructor removes the temporary files of an uncommitted set, so an error thrown
+/// between the writes and the commit leaves no file created or changed.
+class Output_files
+{
+public:
+  Output_files() = default;
+  Output_files(const Output_files&) = delete;
+  Output_files& operator=(const Output_files&) = delete;
+  ~Output_files() { discard(); }
+
+  /// Throws `Tool_error(EXIT_OUTPUT)` unless `path` can be created or replaced: its directory
+  /// exists and is writable, and `path` is not a directory nor another file that is not a regular
+  /// one (a device or a FIFO is never replaced by a rename). Cheap: for a check before long work.
+  static void check_writable(const std::string& path)
+  {
+    const std::string target = resolved(path);
+    struct stat st;
+    if(::stat(target.c_str(), &st) == 0) {
+      if(S_ISDIR(st.st_mode))
+        throw Tool_error(EXIT_OUTPUT, path + ": cannot write: it is a directory");
+      if(!S_ISREG(st.st_mode))
+        throw Tool_error(EXIT_OUTPUT, path + ": cannot write: not a regular file (outputs are written to a "
+                                             "temporary file renamed over it)");
+    } else if(errno != ENOENT) {
+      throw Tool_error(EXIT_OUTPUT, path + ": cannot write: " + std::strerror(errno));
+    }
+    const std::string dir = directory_of(target);
+    if(::stat(dir.c_str(), &st) != 0)
+      throw Tool_error(EXIT_OUTPUT, path + ": cannot write: the directory " + dir +
+                                        (errno == ENOENT ? std::string(" does not exist") : ": " + std::string(std::strerror(errno))));
+    if(!S_ISDIR(st.st_mode))
+      throw Tool_error(EXIT_OUTPUT, path + ": cannot write: " + dir + " is not a directory");
+    if(::access(dir.c_str(), W_OK | X_OK) != 0)
+      throw Tool_error(EXIT_OUTPUT, path + ": cannot write in the directory " + dir + ": " + std::strerror(errno));
+  }
+
+  /// Whether `a` and `b` name the same file (after `.`, `..` and symbolic links, or the same inode).
+  static bool same_file(const std::string& a, const std::string& b)
+  {
+    std::error_code ea, eb;
+    const std::filesystem::path ca = std::filesystem::weakly_canonical(std::filesystem::absolute(a, ea), ea);
+    const std::filesystem::path cb = std::filesystem::weakly_canonical(std::filesystem::absolute(b, eb), eb);
+    if(!ea && !eb && ca == cb)
+      return true;
+    if((ea || eb) && a == b)
+      return true;
+    struct stat sa, sb;
+    return ::stat(a.c_str(), &sa) == 0 && ::stat(b.c_str(), &sb) == 0 && sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
+  }
+
+  /// Calls `writer(std::ofstream&)` (which returns false on failure) on a temporary file next to
+  /// `path`. On failure, removes it and every other temporary file of the set, and throws.
+  template <class Writer>
+  void write(const std::string& path, Writer writer)
+  {
+    File f;
+    f.path = path;
+    f.target = resolved(path);
+    f.temporary = f.target + ".partial-" + std::to_string(::getpid()) +
+                  (files_.empty() ? std::string() : "-" + std::to_string(files_.size()));
+    errno = 0;
+    bool ok = false;
+    {
+      std::ofstream os(f.temporary, std::ios::binary);
+      if(os) {
+        ok = writer(os);
+        os.close();
+        ok = ok && !os.fail();
+      }
+    }
+    if(!ok) {
+      const std::string reason = errno != 0 ? std::strerror(errno) : "write error";
+      std::remove(f.temporary.c_str());
+      discard();
+      throw Tool_error(EXIT_OUTPUT, path + ": cannot write: " + reason + "; no output file written");
+    }
+    struct stat st; // a file replaced keeps its permissions
+    if(::stat(f.target.c_str(), &st) == 0 && S_ISREG(st.st_mode))
+      ::chmod(f.temporary.c_str(), st.st_mode & 07777);
+    files_.push_back(f);
+  }
+
+  /// Renames every temporary file into place, all or nothing (see the class).
+  void commit()
+  {
+    struct Renamed
+    {
+      std::string target, backup; // backup empty: there was no file
+    };
+    std::vector<Renamed> renamed;
+    auto undo = [&]() {
+      for(std::size_t k = renamed.size(); k-- > 0;) {
+        if(renamed[k].backup.empty())
+          std::remove(renamed[k].target.c_str());
+        else
+          std::rename(renamed[k].backup.c_str(), renamed[k].target.c_str());
+      }
+    };
+    for(File& f : files_) {
+      struct stat st;
+      std::string backup;
+      bool moved_aside = false;
+      if(::lstat(f.target.c_str(), &st) == 0) {
+        if(!S_ISREG(st.st_mode)) {
+          undo();
+          const std::string path = f.path;
+          discard();
+          throw Tool_error(EXIT_OUTPUT, path + ": cannot write: " + (S_ISDIR(st.st_mode) ? "it is a directory" : "not a regular file") +
+                                            "; no output file written");
+        }
+        // keep the existing file under a second name until every rename is done (a hard link,
+        // else the file itself moved aside)
+        backup = f.target + ".backup-" + std::to_string(::getpid());
+        std::remove(backup.c_str());
+        if(::link(f.target.c_str(), backup.c_str()) != 0) {
+          moved_aside = std::rename(f.target.c_str(), backup.c_str()) == 0;
+          if(!moved_aside) {
+            const std::string reason = std::strerror(errno), path = f.path;
+            undo();
+            discard();
+            throw Tool_error(EXIT_OUTPUT, path + ": cannot replace it: " + reason + "; no output file written");
+          }
+        }
+      }
+      if(std::rename(f.temporary.c_str(), f.target.c_str()) != 0) {
+        const std::string reason = std::strerror(errno), path = f.path;
+        if(moved_aside)
+          std::rename(backup.c_str(), f.target.c_str());
+        else if(!backup.empty())
+          std::remove(backup.c_str());
+        undo();
+        discard();
+        throw Tool_error(EXIT_OUTPUT, path + ": cannot write: " + reason + "; no output file written");
+      }
+      f.temporary.clear();
+      renamed.push_back({f.target, backup});
+    }
+    for(const Renamed& r : renamed)
+      if(!r.backup.empty())
+        std::remove(r.backup.c_str());
+    files_.clear();
+  }
+
+  /// Removes the temporary files not renamed yet.
+  void discard()
+  {
+    for(const File& f : files_)
+      if(!f.temporary.empty())
+        std::remove(f.temporary.c_str());
+    files_.clear();
+  }
+
+private:
+  struct File
+  {
+    std::string path;      // as given
+    std::string target;    // what gets replaced: `path`, or the file a symbolic link `path` points to
+    std::string temporary; // empty once renamed
+  };
+  std::vector<File> files_;
+
+  static std::string resolved(const std::string& path)
+  {
+    struct stat st;
+    if(::lstat(path.c_str(), &st) == 0 && S_ISLNK(st.st_mode)) {
+      char* real = ::realpath(path.c_str(), nullptr);
+      if(real != nullptr) {
+        const std::string target = real;
+        std::free(real);
+        return target;
+      }
+    }
+    return path;
+  }
+
+  static std::string directory_of(const std::string& path)
+  {
+    const std::size_t slash = path.find_last_of('/');
+    if(slash == std::string::npos)
+      return ".";
+    return slash == 0 ? "/" : path.substr(0, slash);
+  }
+};
+
+/// Writes one file all or nothing (an `Output_files` of one file, committed).
 template <class Writer>
 void write_atomically(const std::string& path, Writer write)
 {
-  const std::string temporary = path + ".partial-" + std::to_string(::getpid());
-  errno = 0;
-  bool ok = false;
-  {
-    std::ofstream os(temporary, std::ios::binary);
-    if(os) {
-      ok = write(os);
-      os.close();
-      ok = ok && !os.fail();
-    }
-  }
-  if(!ok || std::rename(temporary.c_str(), path.c_str()) != 0) {
-    const std::string reason = errno != 0 ? std::strerror(errno) : "write error";
-    std::remove(temporary.c_str());
-    throw Tool_error(EXIT_OUTPUT, path + ": cannot write: " + reason);
-  }
+  Output_files files;
+  files.write(path, write);
+  files.commit();
 }
 
-/// Writes the soup of a mesh to `path` in the format of its extension (OFF, PLY or OBJ), so that
-/// every coordinate reads back bit for bit: 17 significant digits in OFF and OBJ, raw
-/// little-endian doubles in (binary) PLY.
-inline void write_triangle_soup(const std::string& path, const std::vector<Double_point>& points,
+/// Writes the soup of a mesh to `path` (in the set `files`) in the format of its extension (OFF,
+/// PLY or OBJ), so that every coordinate reads back bit for bit: 17 significant digits in OFF and
+/// OBJ, raw little-endian doubles in (binary) PLY.
+inline void write_triangle_soup(Output_files& files, const std::string& path, const std::vector<Double_point>& points,
                                 const Triangles& triangles)
 {
   const std::string ext = extension(path);
   if(!is_writable_format(ext))
     throw Tool_error(EXIT_USAGE, path + ": cannot write format '" + ext + "' (use .off, .ply or .obj)");
-  write_atomically(path, [&](std::ofstream& os) {
+  files.write(path, [&](std::ofstream& os) {
     const auto np = CGAL::parameters::stream_precision(17);
     if(ext == "off")
       return CGAL::IO::write_OFF(os, points, triangles, np);
@@ -767,17 +1454,25 @@ inline void write_triangle_soup(const std::string& path, const std::vector<Doubl
   });
 }
 
+inline void write_triangle_soup(const std::string& path, const std::vector<Double_point>& points,
+                                const Triangles& triangles)
+{
+  Output_files files;
+  write_triangle_soup(files, path, points, triangles);
+  files.commit();
+}
+
 /// An RGB colour.
 typedef std::array<unsigned char, 3> Rgb;
 
 /// Writes a binary little-endian PLY for viewing (e.g. with f3d or ParaView): float coordinates,
 /// per-vertex and per-face `red green blue` colours (VTK reads both as an array named "RGB").
-/// Written atomically, like every output of the tool.
-inline void write_colored_ply(const std::string& path, const std::vector<Double_point>& points,
+/// Written to `files`, like every output of the tool.
+inline void write_colored_ply(Output_files& files, const std::string& path, const std::vector<Double_point>& points,
                               const std::vector<Rgb>& vertex_colors, const Triangles& triangles,
                               const std::vector<Rgb>& face_colors, const std::string& comment)
 {
-  write_atomically(path, [&](std::ofstream& os) {
+  files.write(path, [&](std::ofstream& os) {
     os << "ply\nformat binary_little_endian 1.0\ncomment " << comment << "\n"
        << "element vertex " << points.size() << "\n"
        << "property float x\nproperty float y\nproperty float z\n"

@@ -84,7 +84,7 @@ expect_error 2 "zero-area face" "zero-area face" zero_area.off
 expect_error 2 "face with a repeated vertex" "zero-area face" repeated.off
 expect_error 2 "non-manifold edge" "non-manifold" nm_edge.off
 expect_error 2 "non-manifold vertex" "non-manifold" nm_vertex.off
-expect_error 2 "face index out of range" "cannot parse" bad_index.off
+expect_error 2 "face index out of range" "bad_index.off:6: face #0 uses vertex index 9 but the file has 3 vertices" bad_index.off
 expect_error 2 "no face" "no face" no_face.off
 expect_error 2 "garbage" "cannot parse" garbage.off
 expect 2 "check of a quad mesh" -- "$tool" check quad.off
@@ -106,8 +106,8 @@ printf 'ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty floa
 printf 'ply\nformat ascii 1.0\nelement vertex 3\nproperty list uchar float x\nproperty float y\nproperty float z\nend_header\n' >list_x.ply
 printf 'ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 nan\n0 1 0\n3 0 1 2\n' >nan.ply
 printf 'ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1\n' >truncated.ply
-expect_error 2 "OFF facet of 3e9 vertices" "a face declares 3000000000 vertices" huge_facet.off
-expect_error 2 "OFF facet of -10 vertices" "a face declares a negative or huge number of vertices" negative_facet.off
+expect_error 2 "OFF facet of 3e9 vertices" "huge_facet.off:6: face #0: '3e9' is not a number of vertices" huge_facet.off
+expect_error 2 "OFF facet of -10 vertices" "negative_facet.off:8: face #1: '-10' is not a number of vertices" negative_facet.off
 ! grep -q "_M_default_append" err.txt || fail "OFF facet of -10 vertices: the library's message leaked out"
 expect_error 2 "OFF header of 2e9 vertices" "declares 2000000000 vertices" huge_vertex_count.off
 expect_error 2 "OFF header of 2e9 faces" "declares 2000000000 faces" huge_face_count.off
@@ -124,6 +124,100 @@ expect_error 2 "PLY truncated face" "cannot read value #2" truncated.ply
 for f in huge_facet.off negative_facet.off property_first.ply huge_count_no_property.ply; do
   expect 2 "check $f" -- "$tool" check "$f"
 done
+
+# The counts of the header are the file's contract: an element more or less, or content after the
+# declared elements, is an input error naming the line (never a face dropped, a vertex isolated or
+# a line ignored silently). Comments (#) and blank lines are fine anywhere in OFF.
+off_square() { # off_square "V F" LINES...: the unit square's 4 vertices with the header "OFF\nV F 0"
+  local counts=$1
+  shift
+  printf 'OFF\n%s 0\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n' "$counts"
+  printf '%s\n' "$@"
+}
+off_square "4 1" "3 0 1 2" "3 1 3 2" >more_faces.off
+off_square "4 2" "3 0 1 2" "3 1 3 2" "3 0 3 1" "3 0 2 3" >two_more_faces.off
+off_square "4 3" "3 0 1 2" "3 1 3 2" >fewer_faces.off
+off_square "4 2" "3 0 1 2" "3 1 3 2" "this is not a face" >trailing.off
+off_square "4 2" "3 0 1 2" "3 1 3 2" "end" "# a comment" >trailing_word.off
+off_square "4 2" "3 0 1 2" "3 1 3 2" "" "# comments and blank lines after the elements" "" "  # are fine" "" >trailing_comments.off
+off_square "4 2" "# a comment between faces" "3 0 1 2  # and after one" "" "3 1 3 2" >inner_comments.off
+printf 'OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n3 0 1 2\n3 1 3 2\n' >more_vertices.off
+printf 'OFF\n5 2 0\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n3 0 1 2\n3 1 3 2\n' >fewer_vertices.off
+off_square "4 2" "3 0 1 2" "3 1 12 2" >index_12.off
+off_square "4 2" "3 0 1 2" "3 1 3 2 5 6" >face_extra_value.off
+off_square "4 2" "3 0 1 2 7" "3 1 3 2 0.5 0.5 0.5  # a colour-map index, RGB" >face_colours.off
+off_square "4 1" "3 0 1 2 255 0 0 255" "3 1 3 2 # RGBA, none" >face_colours_more.off
+off_square "4 2" "3 0 1 2" "3 1 x 2" >face_bad_index.off
+off_square "4 2" "3 0 1 2" "3 1 3" >face_short.off
+expect_error 2 "OFF: one face more than the header declares" "more_faces.off:8: 1 more face than the header's 1" more_faces.off
+expect_error 2 "OFF: two faces more than the header declares" "two_more_faces.off:9: 2 more faces than the header's 2" two_more_faces.off
+expect_error 2 "OFF: one face fewer than the header declares" "fewer_faces.off:8: .*1 face fewer than the header's 3" fewer_faces.off
+expect_error 2 "OFF: one vertex more than the header declares" "more_vertices.off:6: 1 more vertex than the header's 3" more_vertices.off
+expect_error 2 "OFF: one vertex fewer than the header declares" "fewer_vertices.off:7: 1 vertex fewer than the header's 5" fewer_vertices.off
+expect_error 2 "OFF: trailing content" "trailing.off:9: trailing content after the declared elements" trailing.off
+expect_error 2 "OFF: a trailing word" "trailing_word.off:9: trailing content after the declared elements" trailing_word.off
+expect 0 "OFF: comments and blank lines after the elements are fine" -- "$tool" refine trailing_comments.off trailing_comments_dm.off
+expect 0 "OFF: comments and blank lines between the elements are fine" -- "$tool" refine inner_comments.off inner_comments_dm.off
+cmp -s trailing_comments_dm.off inner_comments_dm.off || fail "the comments changed the mesh read"
+expect_error 2 "OFF: index out of range, named" "index_12.off:8: face #1 uses vertex index 12 but the file has 4 vertices" index_12.off
+expect_error 2 "OFF: a value after the indices that is not a colour" "face_extra_value.off:8: face #1: 2 values after its 3 vertex indices" face_extra_value.off
+expect 0 "OFF: face colours are fine" -- "$tool" refine face_colours.off face_colours_dm.off
+cmp -s face_colours_dm.off trailing_comments_dm.off || fail "face_colours.off does not read as the square"
+expect_error 2 "OFF: a face more than declared, after a coloured one" "face_colours_more.off:8: 1 more face than the header's 1" face_colours_more.off
+expect_error 2 "OFF: a face index that is not a number" "face_bad_index.off:8: face #1: 'x' is not a vertex index" face_bad_index.off
+expect_error 2 "OFF: a face with too few indices" "face_short.off:8: face #1 declares 3 vertices but lists 2" face_short.off
+for f in more_faces.off fewer_faces.off more_vertices.off trailing.off index_12.off; do
+  expect 2 "check $f" -- "$tool" check "$f"
+  expect 2 "stats $f" -- "$tool" stats "$f"
+done
+
+# OBJ: no counts, but every line is a statement; indices are 1-based, negative ones relative to
+# the vertices defined so far (OBJ specification).
+printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 3\nf 2 4 3\n' >square.obj
+printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf -4 -3 -2\nf -3 -1 -2\n' >square_relative.obj
+printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf -3 -2 -1\nv 1 1 0\nf 2/7/1 -1/8/2 3//3\n' >square_mixed.obj
+printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 3\nf 2 9 3\n' >index_9.obj
+printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 3\nf 2 5 3\n' >index_5.obj
+printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 0 1 2\n' >index_0.obj
+printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf -1 -2 -4\nv 1 1 0\n' >relative_out.obj
+printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 3\nf 2 4 3 x\n' >obj_bad_index.obj
+printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 3\nf 2 4 3\nthis is not OBJ\n' >obj_garbage.obj
+expect 0 "OBJ: refine the square" -- "$tool" refine square.obj square_obj.off
+expect 0 "OBJ: relative (negative) indices" -- "$tool" refine square_relative.obj square_relative.off
+cmp -s square_obj.off square_relative.off || fail "relative OBJ indices do not read as the absolute ones"
+expect 0 "OBJ: relative indices between vertices, with texture and normal indices" -- "$tool" refine square_mixed.obj square_mixed.off
+cmp -s square_obj.off square_mixed.off || fail "square_mixed.obj does not read as square.obj"
+expect_error 2 "OBJ: index out of range, named" "index_9.obj:6: face #1 uses vertex index 9 but the file has 4 vertices" index_9.obj
+expect_error 2 "OBJ: index one past the end" "index_5.obj:6: face #1 uses vertex index 5 but the file has 4 vertices" index_5.obj
+expect_error 2 "OBJ: index 0" "index_0.obj:5: face #0 uses vertex index 0 (OBJ indices start at 1" index_0.obj
+expect_error 2 "OBJ: relative index before the first vertex" "relative_out.obj:4: face #0 uses vertex index -4 but only 3 vertices precede it" relative_out.obj
+expect_error 2 "OBJ: a face index that is not a number" "obj_bad_index.obj:6: face #1: 'x' is not a vertex index" obj_bad_index.obj
+expect_error 2 "OBJ: a line that is not a statement" "obj_garbage.obj:7: unknown OBJ statement 'this'" obj_garbage.obj
+
+# ASCII PLY: data after the declared elements (here a second face the header does not count).
+ply_head='ply\nformat ascii 1.0\nelement vertex 4\nproperty double x\nproperty double y\nproperty double z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n'
+printf "${ply_head}"'0 0 0\n1 0 0\n0 1 0\n1 1 0\n3 0 1 2\n3 1 3 2\n' >more_faces.ply
+printf "${ply_head}"'0 0 0\n1 0 0\n0 1 0\n1 1 0\n3 0 1 2\n\n  \n' >trailing_blank.ply
+printf "${ply_head}"'0 0 0\n1 0 0\n0 1 0\n1 1 0\n3 0 1 9\n' >index_9.ply
+expect_error 2 "PLY: data after the declared elements" "more_faces.ply:15: trailing content after the declared elements" more_faces.ply
+expect 0 "PLY: trailing blank lines are fine" -- "$tool" stats trailing_blank.ply
+expect_error 2 "PLY: index out of range, named" "index_9.ply:14: face #0 uses vertex index 9 but the file has 4 vertices" index_9.ply
+
+# A Möbius strip is a manifold but has no consistent orientation: said so, not "non-manifold".
+awk 'BEGIN {
+  n = 5; pi = atan2(0, -1); print "OFF"; print 2 * n, 2 * n, 0
+  for(i = 0; i < n; ++i) { a = 2 * pi * i / n
+    for(s = -1; s <= 1; s += 2) { w = 0.3 * s; r = 1 + w * cos(a / 2)
+      printf "%.6f %.6f %.6f\n", r * cos(a), r * sin(a), w * sin(a / 2) } }
+  for(i = 0; i < n; ++i) { a0 = 2 * i; b0 = a0 + 1
+    if(i + 1 < n) { a1 = a0 + 2; b1 = a0 + 3 } else { a1 = 1; b1 = 0 } # the half twist
+    print 3, a0, a1, b0; print 3, b0, a1, b1 } }' >mobius.off
+expect_error 2 "Möbius strip" "non-orientable surface (e.g. a Möbius strip)" mobius.off
+! grep -q "non-manifold" err.txt || fail "a Möbius strip is reported as non-manifold: $(cat err.txt)"
+expect 2 "check of a Möbius strip" -- "$tool" check mobius.off
+contains err.txt "non-orientable surface"
+expect 2 "stats of a Möbius strip" -- "$tool" stats mobius.off
+contains err.txt "non-orientable surface"
 
 # PLY with integer vertex coordinates (legal; CGAL 5.5.1 crashed on them): read exactly, ASCII and
 # binary, as the same tetrahedron in OFF.
@@ -152,6 +246,89 @@ contains err.txt "cap of 2 splits"
 [[ ! -e capped.off && ! -e capped.json ]] || fail "an output was written after a processing error"
 expect 4 "unwritable OUT" -- "$tool" refine "$data/elephant.off" no_such_dir/out.off
 contains err.txt "cannot write"
+
+# All or nothing: OUT, FILE.json, FILE.ply (and simplify's level files) are written to temporary
+# files next to them and renamed into place only once every one is written. If any cannot be
+# written: exit code 4, a message naming it, no output created, existing files left byte for byte.
+# no_outputs WHAT FILES...: none of FILES exists, nor a temporary file of the tool anywhere here.
+no_outputs() {
+  local what=$1 f
+  shift
+  for f in "$@"; do
+    [[ ! -e $f ]] || fail "$what: $f was written"
+  done
+  ! find . -name '*.partial-*' | grep -q . || fail "$what: a temporary file was left: $(find . -name '*.partial-*')"
+}
+# unchanged WHAT FILE: FILE is still byte-identical to FILE.before.
+unchanged() { cmp -s "$2" "$2.before" || fail "$1: the existing $2 was changed"; }
+# expect_output_error WHAT FILE_NAMED -- COMMAND...: exit code 4 and FILE_NAMED in the message.
+expect_output_error() {
+  local what=$1 named=$2
+  shift 3
+  expect 4 "$what" -- "$@"
+  grep -qF -- "$named" err.txt || fail "$what: the message does not name $named: $(cat err.txt)"
+}
+printf 'an existing OUT\n' >kept_out.off && cp kept_out.off kept_out.off.before
+printf '{"an existing": "stats file"}\n' >kept.json && cp kept.json kept.json.before
+mkdir -p a_dir.ply a_dir.off
+expect_output_error "refine --stats into a missing directory" "no_such_dir/x.json" -- \
+  "$tool" refine tet_int.off kept_out.off --stats no_such_dir/x.json
+unchanged "refine --stats into a missing directory" kept_out.off
+no_outputs "refine --stats into a missing directory" no_such_dir
+expect_output_error "refine --stats into a missing directory, new OUT and --colored-ply" "no_such_dir/x.json" -- \
+  "$tool" refine tet_int.off new_out.off --stats no_such_dir/x.json --colored-ply new_out.ply
+no_outputs "refine --stats into a missing directory, new OUT" new_out.off new_out.ply no_such_dir
+expect_output_error "refine --colored-ply into a missing directory" "no_such_dir/c.ply" -- \
+  "$tool" refine tet_int.off kept_out.off --colored-ply no_such_dir/c.ply --stats kept.json
+unchanged "refine --colored-ply into a missing directory" kept_out.off
+unchanged "refine --colored-ply into a missing directory" kept.json
+expect_output_error "refine --colored-ply onto a directory" "a_dir.ply" -- \
+  "$tool" refine tet_int.off kept_out.off --colored-ply a_dir.ply --stats new_stats.json
+unchanged "refine --colored-ply onto a directory" kept_out.off
+no_outputs "refine --colored-ply onto a directory" new_stats.json
+[[ -d a_dir.ply && -z $(ls -A a_dir.ply) ]] || fail "refine --colored-ply onto a directory: a_dir.ply was changed"
+expect_output_error "refine to an OUT in a missing directory, with --stats and --colored-ply" "no_such_dir/out.off" -- \
+  "$tool" refine tet_int.off no_such_dir/out.off --stats new_stats.json --colored-ply new_c.ply
+no_outputs "refine to an OUT in a missing directory" new_stats.json new_c.ply no_such_dir
+expect_output_error "refine to an OUT that is a directory" "a_dir.off" -- \
+  "$tool" refine tet_int.off a_dir.off --stats kept.json --colored-ply new_c.ply
+unchanged "refine to an OUT that is a directory" kept.json
+no_outputs "refine to an OUT that is a directory" new_c.ply
+[[ -d a_dir.off && -z $(ls -A a_dir.off) ]] || fail "refine to an OUT that is a directory: a_dir.off was changed"
+expect_output_error "refine --stats onto a device (never replaced)" "/dev/null" -- \
+  "$tool" refine tet_int.off kept_out.off --stats /dev/null
+unchanged "refine --stats onto a device" kept_out.off
+[[ -c /dev/null ]] || fail "/dev/null is no longer a device"
+expect_output_error "check --colored-ply into a missing directory" "no_such_dir/c.ply" -- \
+  "$tool" check tet_int.off --colored-ply no_such_dir/c.ply
+no_outputs "check --colored-ply into a missing directory" no_such_dir
+if [[ $(id -u) -ne 0 ]]; then # permissions do not stop root
+  mkdir -p read_only && chmod 555 read_only
+  expect_output_error "refine --stats into a read-only directory" "read_only/x.json" -- \
+    "$tool" refine tet_int.off kept_out.off --stats read_only/x.json
+  unchanged "refine --stats into a read-only directory" kept_out.off
+  no_outputs "refine --stats into a read-only directory" read_only/x.json
+  chmod 755 read_only
+fi
+# A failure after the work (the checks before it pass): a FILE.json whose name is too long for its
+# temporary file (NAME_MAX is 255), which is made after OUT's.
+long_name=$(printf 'x%.0s' $(seq 245)).json
+expect_output_error "refine: --stats fails after the work" "$long_name" -- \
+  "$tool" refine tet_int.off kept_out.off --stats "$long_name" --colored-ply new_c.ply
+unchanged "refine: --stats fails after the work" kept_out.off
+no_outputs "refine: --stats fails after the work" "$long_name" new_c.ply
+expect_output_error "refine: --stats fails after the work, new OUT" "$long_name" -- \
+  "$tool" refine tet_int.off new_out.off --stats "$long_name"
+no_outputs "refine: --stats fails after the work, new OUT" new_out.off "$long_name"
+expect 1 "refine: OUT and --stats the same file" -- "$tool" refine tet_int.off same.off --stats ./same.off
+contains err.txt "same file"
+no_outputs "refine: OUT and --stats the same file" same.off
+expect 0 "refine with --stats and --colored-ply over existing files" -- \
+  "$tool" refine tet_int.off kept_out.off --stats kept.json --colored-ply kept_out.ply
+cmp -s kept_out.off tet_int_dm.off || fail "the existing OUT was not replaced by the refined mesh"
+contains kept.json '"nld_after": 0'
+[[ -s kept_out.ply ]] || fail "kept_out.ply was not written"
+no_outputs "refine with --stats and --colored-ply over existing files"
 
 # --- refine, then check -------------------------------------------------------------------------
 for mesh in elephant elephant-with-holes; do
@@ -255,7 +432,7 @@ expect_simplify_error 2 "simplify a quad mesh" "not a triangle mesh" quad.off si
 expect_simplify_error 2 "simplify a non-manifold mesh" "non-manifold" nm_edge.off simp.off --vertices 4
 expect_simplify_error 2 "simplify a missing file" "cannot open" does_not_exist.off simp.off --vertices 4
 expect 4 "simplify to an unwritable OUT" -- "$tool" simplify elephant.off no_such_dir/simp.off --vertices 500
-contains err.txt "cannot write"
+contains err.txt "no_such_dir/simp.off"
 
 # IN is not a Delaunay mesh: refined first (as `refine` does, so elephant.off of the refine
 # section above is that refined mesh), said on stdout.
@@ -298,6 +475,31 @@ contains el_e0.json '"stop": "error bound reached"'
 expect 0 "  the result is a Delaunay mesh" -- "$tool" check el_e0.off
 expect 0 "simplify a tetrahedron to its 4 vertices" -- "$tool" simplify tet.stl tet_s.off --vertices 4
 contains out.txt "4 V -> 4 V, 0 type-I removals, 0 type-II removals"
+
+# simplify writes OUT, its level files and FILE.json all or nothing, too.
+printf 'an existing OUT\n' >kept_s.off && cp kept_s.off kept_s.off.before
+mkdir -p kept_s_300.off # a level file that cannot be written: a directory has its name
+expect_output_error "simplify, a level file that cannot be written" "kept_s_300.off" -- \
+  "$tool" simplify el_500.off kept_s.off --vertices 200 --levels 400,300 --stats new_s.json
+unchanged "simplify, a level file that cannot be written" kept_s.off
+no_outputs "simplify, a level file that cannot be written" kept_s_400.off new_s.json
+[[ -d kept_s_300.off && -z $(ls -A kept_s_300.off) ]] || fail "simplify: the directory kept_s_300.off was changed"
+expect_output_error "simplify --stats into a missing directory" "no_such_dir/s.json" -- \
+  "$tool" simplify el_500.off kept_s.off --vertices 200 --levels 400 --stats no_such_dir/s.json
+unchanged "simplify --stats into a missing directory" kept_s.off
+no_outputs "simplify --stats into a missing directory" kept_s_400.off no_such_dir
+expect_output_error "simplify to an OUT in a missing directory" "no_such_dir/s.off" -- \
+  "$tool" simplify el_500.off no_such_dir/s.off --vertices 200 --levels 400 --stats new_s.json
+no_outputs "simplify to an OUT in a missing directory" new_s.json no_such_dir
+expect 1 "simplify: a level file and --stats the same file" -- \
+  "$tool" simplify el_500.off same.off --vertices 200 --levels 400 --stats same_400.off
+contains err.txt "same file"
+no_outputs "simplify: a level file and --stats the same file" same.off same_400.off
+expect 0 "simplify over an existing OUT, with levels and --stats" -- \
+  "$tool" simplify el_500.off kept_s.off --vertices 200 --levels 400 --stats kept_s.json
+[[ $(off_vertices kept_s.off) == 200 && $(off_vertices kept_s_400.off) == 400 ]] || fail "simplify did not replace kept_s.off or write kept_s_400.off"
+contains kept_s.json '"output_vertices": 200'
+no_outputs "simplify over an existing OUT"
 
 # The other kernel, formats, boundaries and isolated vertices.
 expect 0 "simplify --kernel epeck" -- "$tool" simplify "$data/elephant.off" el_epeck_500.off --vertices 500 --kernel epeck
