@@ -94,3 +94,13 @@ target_compile_definitions(payoff_benchmark PRIVATE
   DELAUNAY_MESH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   DELAUNAY_MESH_BENCHMARK_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
   DELAUNAY_MESH_BENCHMARK_REVISION="${_dm_revision}")
+
+# The three constructions of Section 4 side by side (Theorem 2, Algorithm 1, Algorithm 2):
+#   <build>/bin/voronoi_benchmark --out <build>/voronoi.md
+add_executable(voronoi_benchmark voronoi_benchmark.cpp)
+target_link_libraries(voronoi_benchmark PRIVATE CGAL::Delaunay_mesh)
+target_compile_definitions(voronoi_benchmark PRIVATE
+  DELAUNAY_MESH_DATA_DIR="${DELAUNAY_MESH_DATA_DIR}"
+  DELAUNAY_MESH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  DELAUNAY_MESH_BENCHMARK_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
+  DELAUNAY_MESH_BENCHMARK_REVISION="${_dm_revision}")

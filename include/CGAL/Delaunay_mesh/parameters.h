@@ -47,6 +47,22 @@ enum class Processing_order
 };
 
 /// \ingroup PkgDelaunayMeshRef
+/// The construction run by `refine_to_delaunay_mesh_by_voronoi()` (named parameter `construction`):
+/// the three constructions of Liu et al. 2015, Section 4.
+///
+/// \sa \ref Delaunay_mesh_voronoi "Delaunay meshes from geodesic Voronoi diagrams" in the user manual
+enum class Construction
+{
+  /// Algorithm 1: samples taken from the candidate pools one by one, each where a Voronoi cell
+  /// leaves the 1-ring of its generator, until Theorem 1's condition holds
+  GEODESIC_VORONOI,
+  /// Theorem 2: every candidate sample of every edge (the Delaunay mesh sampling criterion)
+  NAIVE_SAMPLING,
+  /// Algorithm 2, i.e. `refine_to_delaunay_mesh()`
+  EDGE_REFINEMENT
+};
+
+/// \ingroup PkgDelaunayMeshRef
 /// Where a vertex inserted by `refine_to_delaunay_mesh()` lies: on the input edge from `source` to
 /// `target` (both input vertices, kept by the refinement), at the point
 /// `source + t * (target - source)`, with `0 < t < 1`. The point stored in the mesh is the traits'
@@ -77,6 +93,7 @@ enum round_split_points_t { round_split_points };
 enum target_number_of_vertices_t { target_number_of_vertices };
 enum maximum_error_t { maximum_error };
 enum levels_t { levels };
+enum construction_t { construction };
 } // namespace internal_np
 
 /// Named parameters of the package. Each function starts a chain, or extends the pack given as its
@@ -157,6 +174,10 @@ CGAL_DELAUNAY_MESH_NAMED_PARAMETER(maximum_error)
 /// `on_level()` when the mesh reaches each of these vertex counts, in one pass (in any order; a
 /// count above the vertices of the input, or one the run does not reach, is skipped silently).
 CGAL_DELAUNAY_MESH_NAMED_PARAMETER(levels)
+/// \ingroup PkgDelaunayMeshRef
+/// `construction(Construction c [, np])`: the construction of `refine_to_delaunay_mesh_by_voronoi()`
+/// (default `Construction::GEODESIC_VORONOI`).
+CGAL_DELAUNAY_MESH_NAMED_PARAMETER(construction)
 
 #undef CGAL_DELAUNAY_MESH_NAMED_PARAMETER
 
