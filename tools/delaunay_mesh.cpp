@@ -54,9 +54,10 @@ const char* const help_text =
     "  delaunay_mesh help | --help | -h       print this help\n"
     "\n"
     "Options of refine:\n"
-    "  --kernel epick|epeck   epick (default): split points constructed in double;\n"
-    "                         epeck: constructed exactly, rounded to doubles on output\n"
-    "                         (and refined again where the rounding broke an edge)\n"
+    "  --kernel epick|epeck   epick (default): split points constructed in double\n"
+    "                         (within 5*2^-53*|coordinate| of their input edge);\n"
+    "                         epeck: constructed exactly and rounded to the nearest\n"
+    "                         doubles as they are made (half an ulp at most)\n"
     "  --rule geometry|dyer   split rule: Liu et al. 2015 (default) or Dyer et al. 2007\n"
     "  --order stack|queue    order of the work list of edges to split (default: stack)\n"
     "  --max-splits N         stop with exit code 3 once N splits are not enough\n"
@@ -203,6 +204,13 @@ std::string plural(std::size_t n, const std::string& noun)
   return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
 }
 
+std::string deviation_string(double d)
+{
+  std::ostringstream os;
+  os << std::setprecision(2) << d;
+  return os.str();
+}
+
 std::string seconds_string(double seconds)
 {
   std::ostringstream os;
@@ -211,23 +219,23 @@ std::string seconds_string(double seconds)
 }
 
 // Refines `mesh` (read from o.input with `report`) into a Delaunay mesh with the options of `o`.
-// With an exact kernel, the points are then rounded to doubles and the mesh refined again until
-// the rounded coordinates pass the exact check, so that what gets written is a Delaunay mesh.
+// With an exact kernel every split point is rounded to the nearest double point as it is made
+// (`round_split_points`), and every decision is taken on the rounded points: what gets written is
+// a Delaunay mesh as it is, each new vertex the rounding of a point exactly on its input edge.
 template <class Mesh>
 DM::Refinement_statistics refine_mesh(Mesh& mesh, const Refine_options& o, const dm_tool::Read_report& report,
                                       std::shared_ptr<std::vector<dm_tool::Split_record> > record = nullptr)
 {
-  typedef typename boost::property_traits<
-      typename boost::property_map<Mesh, CGAL::vertex_point_t>::type>::value_type Point;
-  typedef typename CGAL::Kernel_traits<Point>::Kernel K;
   dm_tool::Progress_visitor visitor;
   visitor.splits = record;
-  const auto np = DMP::maximum_number_of_splits(
-                      o.max_splits,
-                      DMP::processing_order(o.order == "queue" ? DM::Processing_order::QUEUE
-                                                                : DM::Processing_order::STACK,
-                                            DMP::split_rule(o.rule == "dyer" ? DM::Split_rule::DYER
-                                                                             : DM::Split_rule::GEOMETRY_AWARE)))
+  const auto np = DMP::round_split_points(
+                      o.kernel == "epeck",
+                      DMP::maximum_number_of_splits(
+                          o.max_splits,
+                          DMP::processing_order(o.order == "queue" ? DM::Processing_order::QUEUE
+                                                                    : DM::Processing_order::STACK,
+                                                DMP::split_rule(o.rule == "dyer" ? DM::Split_rule::DYER
+                                                                                 : DM::Split_rule::GEOMETRY_AWARE))))
                       .visitor(visitor);
   DM::Refinement_statistics s;
   try {
@@ -240,31 +248,6 @@ DM::Refinement_statistics refine_mesh(Mesh& mesh, const Refine_options& o, const
     throw Tool_error(dm_tool::EXIT_PROCESSING, o.input + ": " + e.what());
   }
   visitor.line->finish();
-  if constexpr(std::is_same<K, CGAL::Exact_predicates_exact_constructions_kernel>::value) {
-    // Exact split points are rounded to doubles on output, which can break the Delaunay property
-    // of a few edges; refine the rounded mesh again (its points are now exact doubles) until the
-    // coordinates that get written pass the exact check.
-    for(int round = 0; round < 16; ++round) {
-      for(const auto v : vertices(mesh)) {
-        const auto& p = mesh.point(v);
-        mesh.point(v) = typename K::Point_3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
-      }
-      if(DM::is_delaunay_mesh(mesh))
-        break;
-      DM::Refinement_statistics again;
-      try {
-        again = DM::refine_to_delaunay_mesh(mesh, DMP::maximum_number_of_splits(o.max_splits - (std::min)(o.max_splits, s.splits)));
-      } catch(const std::exception& e) {
-        throw Tool_error(dm_tool::EXIT_PROCESSING, o.input + ": after rounding: " + e.what());
-      }
-      s.splits += again.splits;
-      s.boundary_splits += again.boundary_splits;
-      s.flips += again.flips;
-      s.candidate_misses += again.candidate_misses;
-      s.seconds += again.seconds;
-      s.nld_after = again.nld_after;
-    }
-  }
   if(s.nld_after != 0)
     throw Tool_error(dm_tool::EXIT_PROCESSING, o.input + ": the refinement left " + std::to_string(s.nld_after) +
                                                    " edges that are not locally Delaunay");
@@ -412,18 +395,21 @@ int refine(const Refine_options& o)
   std::vector<dm_tool::Double_point> points;
   dm_tool::Triangles triangles;
   dm_tool::to_double_soup(mesh, report, points, triangles);
+  // An independent check of what will be written (the doubles of the file, read back as a mesh):
+  // with round_split_points the stored points are these doubles, so it can only fail on a bug.
+  {
+    CGAL::Surface_mesh<dm_tool::Double_point> written;
+    CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, triangles, written);
+    const std::size_t nld_written = DM::count_non_locally_delaunay_edges(written).total();
+    if(nld_written != 0)
+      throw Tool_error(dm_tool::EXIT_PROCESSING, o.input + ": the double coordinates to be written leave " +
+                                                     std::to_string(nld_written) +
+                                                     " edge(s) not locally Delaunay; nothing written");
+  }
   dm_tool::Output_files outputs; // OUT, FILE.ply and FILE.json: all or nothing
   dm_tool::write_triangle_soup(outputs, o.output, points, triangles);
   if(!o.colored_ply.empty())
     write_colored_refinement(outputs, o.colored_ply, mesh, input_vertices, input_nld, *record);
-
-  // Inserted points constructed exactly (epeck) are rounded on output: say if that matters.
-  std::size_t nld_rounded = 0;
-  if(o.kernel == "epeck") {
-    CGAL::Surface_mesh<dm_tool::Double_point> rounded;
-    CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, triangles, rounded);
-    nld_rounded = DM::count_non_locally_delaunay_edges(rounded).total();
-  }
 
   if(!o.stats.empty())
     outputs.write(o.stats, [&](std::ofstream& os) {
@@ -438,9 +424,13 @@ int refine(const Refine_options& o)
             << plural(s.splits, "split") << " (" << s.boundary_splits << " on the boundary), "
             << plural(s.flips, "flip") << ", "
             << s.nld_after << " NLD left, " << seconds_string(s.seconds) << " -> " << o.output << "\n";
-  if(nld_rounded != 0)
-    throw Tool_error(dm_tool::EXIT_PROCESSING, o.output + ": rounding the inserted points to doubles left " +
-                                                   std::to_string(nld_rounded) + " edge(s) not locally Delaunay");
+  if(s.splits > 0)
+    std::cout << "  new vertices: at most " << deviation_string(s.largest_split_point_deviation) << " ("
+              << deviation_string(100. * s.largest_relative_split_point_deviation)
+              << " % of the shortest edge there) from the exact point of their input edge"
+              << (o.kernel == "epeck" ? " (rounded to nearest: half an ulp per coordinate at most)"
+                                      : " (constructed in double: 5 * 2^-53 * |coordinate| at most)")
+              << "\n";
   return dm_tool::EXIT_OK;
 }
 
