@@ -178,17 +178,20 @@ bool valid_ignoring_isolated(const Mesh& tm)
   return CGAL::is_valid_polygon_mesh(copy) && CGAL::is_triangle_mesh(copy);
 }
 
-/// The documented limits of floating point: rounded split points (inexact kernels only) and the
-/// double parameter of a split point along its input edge (any kernel).
-inline bool is_precision_limit(const std::runtime_error& e, bool exact_kernel)
+/// The documented limits of floating point (`Precision_limit_reached`): rounded split points
+/// (inexact kernels only) and the double parameter of a split point along its input edge (any
+/// kernel).
+inline bool is_precision_limit(const DM::Precision_limit_reached& e, bool exact_kernel)
 {
   const std::string w = e.what();
-  if(w.find("no double parameter is left") != std::string::npos ||
-     w.find("would duplicate an existing edge") != std::string::npos) // see README.md, known issues
-    return true;
-  return !exact_kernel && (w.find("zero-area triangle") != std::string::npos ||
-                           w.find("numerical cycle") != std::string::npos ||
-                           w.find("cannot be flipped (the rounding") != std::string::npos);
+  return !exact_kernel || w.find("no double parameter is left") != std::string::npos;
+}
+
+/// The other documented runtime error: coplanar faces that overlap or touch (not embedded), on
+/// which an NLD edge cannot be flipped without duplicating an edge (see README.md, known issues).
+inline bool is_overlapping_planar_region(const std::runtime_error& e)
+{
+  return std::string(e.what()).find("would duplicate the edge that already joins") != std::string::npos;
 }
 
 /// Whether two edges of `tm` join the same two vertices.
@@ -306,11 +309,18 @@ void run_package(CGAL::Surface_mesh<typename K::Point_3>& tm, std::size_t max_sp
     DM_FUZZ_REQUIRE(e.limit() == max_splits, "Split_limit_exceeded::limit()");
     check_rolled_back("Split_limit_exceeded");
     return;
+  } catch(const DM::Precision_limit_reached& e) {
+    if(!is_precision_limit(e, exact))
+      throw Invariant_violation(std::string("a rounding limit with exact points: ") + e.what());
+    ++out.rounding_errors;
+    out.last_message = e.what();
+    check_rolled_back("a precision-limit error");
+    return;
   } catch(const std::runtime_error& e) {
-    if(is_precision_limit(e, exact)) {
+    if(is_overlapping_planar_region(e)) {
       ++out.rounding_errors;
       out.last_message = e.what();
-      check_rolled_back("a precision-limit error");
+      check_rolled_back("an overlapping planar region");
       return;
     }
     throw Invariant_violation(std::string("unexpected std::runtime_error from refine_to_delaunay_mesh(): ") + e.what());
