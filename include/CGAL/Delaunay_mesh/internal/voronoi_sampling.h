@@ -109,17 +109,17 @@ public:
   };
 
   Voronoi_sampling(const TriangleMesh& tm, const VertexPointMap& vpm)
-    : tm_(tm), vpm_(vpm), vim_(CGAL::get_initialized_vertex_index_map(tm)),
-      eim_(CGAL::get_initialized_edge_index_map(tm))
+    : tm_(tm), vpm_(vpm)
   {
+    // Indices without the mesh's own index maps (a Polyhedron_3 need not have ids): sorted
+    // descriptors for the vertices, sorted pairs of vertex indices for the edges.
     std::int32_t i = 0;
     for(const vertex_descriptor v : vertices(tm_)) {
-      const std::size_t x = std::size_t(get(vim_, v));
-      if(x >= vertex_pos_.size())
-        vertex_pos_.resize(x + 1, -1);
-      vertex_pos_[x] = i++;
+      vertex_index_.push_back(std::make_pair(v, i++));
       vertices_.push_back(v);
     }
+    std::sort(vertex_index_.begin(), vertex_index_.end(),
+              [](const auto& a, const auto& b) { return a.first < b.first; });
     double l_min = (std::numeric_limits<double>::max)();
     std::vector<double> lengths;
     std::int32_t k = 0;
@@ -131,13 +131,11 @@ public:
       ie.target = index(target(h, tm_));
       ie.border = is_border_edge(h, tm_);
       edges_.push_back(ie);
-      const std::size_t x = std::size_t(get(eim_, e));
-      if(x >= edge_pos_.size())
-        edge_pos_.resize(x + 1, -1);
-      edge_pos_[x] = k++;
+      edge_index_.push_back(std::make_pair(edge_key(ie.source, ie.target), k++));
       lengths.push_back(std::sqrt(squared_length(ie.source, ie.target)));
       l_min = (std::min)(l_min, lengths.back());
     }
+    std::sort(edge_index_.begin(), edge_index_.end());
     double sin_theta_min = 1.;
     for(const face_descriptor f : faces(tm_)) {
       const halfedge_descriptor h = halfedge(f, tm_);
@@ -166,8 +164,18 @@ public:
   /// The samples of each input edge, by increasing parameter.
   const std::vector<std::vector<double> >& samples() const { return samples_; }
 
-  std::int32_t index(vertex_descriptor v) const { return vertex_pos_[std::size_t(get(vim_, v))]; }
-  std::int32_t index(halfedge_descriptor h) const { return edge_pos_[std::size_t(get(eim_, edge(h, tm_)))]; }
+  std::int32_t index(vertex_descriptor v) const
+  {
+    const auto it = std::lower_bound(vertex_index_.begin(), vertex_index_.end(), std::make_pair(v, std::int32_t(0)),
+                                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    return it->second;
+  }
+  std::int32_t index(halfedge_descriptor h) const
+  {
+    const std::uint64_t key = edge_key(index(source(h, tm_)), index(target(h, tm_)));
+    const auto it = std::lower_bound(edge_index_.begin(), edge_index_.end(), std::make_pair(key, std::int32_t(-1)));
+    return it->second;
+  }
 
   /// The number of candidates of all pools: the sample set of Theorem 2.
   double pool_size() const
@@ -520,9 +528,12 @@ private:
   const TriangleMesh& tm_;
   VertexPointMap vpm_;
   std::vector<vertex_descriptor> vertices_;
-  typename CGAL::GetInitializedVertexIndexMap<TriangleMesh>::const_type vim_;
-  typename CGAL::GetInitializedEdgeIndexMap<TriangleMesh>::const_type eim_;
-  std::vector<std::int32_t> vertex_pos_, edge_pos_;
+  static std::uint64_t edge_key(std::int32_t a, std::int32_t b)
+  {
+    return (std::uint64_t(std::uint32_t((std::min)(a, b))) << 32) | std::uint64_t(std::uint32_t((std::max)(a, b)));
+  }
+  std::vector<std::pair<vertex_descriptor, std::int32_t> > vertex_index_;
+  std::vector<std::pair<std::uint64_t, std::int32_t> > edge_index_;
   std::vector<Input_edge> edges_;
   Candidate_samples candidates_;
   std::vector<std::vector<double> > samples_;
