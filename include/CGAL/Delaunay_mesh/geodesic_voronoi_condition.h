@@ -80,7 +80,6 @@ struct Voronoi_cell_violation
 /// <b>Complexity:</b> linear in the size of `tm` and `samples` for a bounded number of samples per edge.
 ///
 /// \sa `refine_to_delaunay_mesh_by_voronoi()`
-/// \cgalExample{examples/voronoi_construction.cpp}
 template <class TriangleMesh, class SampleRange, class NamedParameters = parameters::Default_named_parameters>
 std::vector<Voronoi_cell_violation<typename boost::graph_traits<TriangleMesh>::vertex_descriptor> >
 voronoi_cells_outside_one_rings(const TriangleMesh& tm, const SampleRange& samples,
