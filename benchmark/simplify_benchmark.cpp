@@ -21,7 +21,8 @@
 // call (GH: building the policies and the collapse; naive: GH on the input plus the refinement).
 // Every output is measured against the ORIGINAL input: symmetric Hausdorff distance and mean
 // distance, both relative to the input's bounding-box diagonal, on the same sampling density for
-// every mesh; and its NLD edges are counted exactly.
+// every mesh; and its NLD edges and its folded edges (dihedral angle below 30 degrees, the
+// package's Is_folded_3, exact) are counted.
 //
 // The work of one mesh runs in a forked child process, so a crash or a time-out is reported in
 // the tables instead of ending the benchmark. The program prints a markdown report and writes it to
@@ -131,6 +132,7 @@ struct Method_result
   double hausdorff = -1.;      // symmetric, relative to the input's bbox diagonal
   double mean_distance = -1.;  // mean of the two one-sided mean distances, relative
   std::size_t nld = 0;         // count_non_locally_delaunay_edges(output).total()
+  std::size_t folds = 0;       // count_folded_edges(output)
   bool deterministic = true;   // the same output vertex count in every run
   // ours only
   int stop = 0;
@@ -147,7 +149,7 @@ struct Curve_point
 {
   std::size_t vertices = 0;
   double hausdorff = -1., mean_distance = -1.;
-  std::size_t nld = 0;
+  std::size_t nld = 0, folds = 0;
   std::size_t type_I = 0, type_II = 0; // ours: removals of each type since the previous level (Figure 12b)
 };
 
@@ -158,7 +160,7 @@ struct Mesh_result
   std::size_t input_vertices = 0, input_edges = 0, input_faces = 0, input_border_edges = 0;
   double diagonal = 0.;
   std::size_t samples_on_input = 0;
-  std::size_t D_vertices = 0, D_nld = 0;
+  std::size_t D_vertices = 0, D_nld = 0, D_folds = 0;
   double D_seconds = 0., D_hausdorff = -1.;
   std::size_t targets[NUM_TARGETS] = {0};
   Method_result ours[NUM_TARGETS], gh[NUM_TARGETS], naive[NUM_TARGETS];
@@ -322,11 +324,29 @@ void gh_collapse(Mesh& m, std::size_t target, bool endpoint = false)
     SMS::edge_collapse(m, stop, CGAL::parameters::get_cost(gh.get_cost()).get_placement(gh.get_placement()));
 }
 
+// Interior edges whose two triangles make a dihedral angle below 30 degrees (normals more than 150
+// degrees apart): the folded edges, by the exact predicate simplify_delaunay_mesh() uses.
+std::size_t count_folded_edges(const Mesh& m)
+{
+  const auto is_folded = DM::Delaunay_mesh_traits_3<Epick>().is_folded_3_object();
+  std::size_t n = 0;
+  for(const auto e : edges(m)) {
+    const auto h = halfedge(e, m), o = opposite(h, m);
+    if(is_border(h, m) || is_border(o, m))
+      continue;
+    if(is_folded(m.point(source(h, m)), m.point(target(h, m)), m.point(target(next(h, m), m)),
+                 m.point(target(next(o, m), m))))
+      ++n;
+  }
+  return n;
+}
+
 void finish(Method_result& r, Mesh& out, const Reference& ref)
 {
   out.collect_garbage();
   r.vertices = out.number_of_vertices();
   r.nld = DM::count_non_locally_delaunay_edges(out).total();
+  r.folds = count_folded_edges(out);
   ref.evaluate(out, r.hausdorff, r.mean_distance);
 }
 
@@ -475,6 +495,7 @@ Mesh_result run_mesh(const Mesh& input, int repeat)
     D.collect_garbage();
     r.D_vertices = D.number_of_vertices();
     r.D_nld = DM::count_non_locally_delaunay_edges(D).total();
+    r.D_folds = count_folded_edges(D);
     double mean = 0.;
     ref.evaluate(D, r.D_hausdorff, mean);
 
@@ -522,6 +543,7 @@ Mesh_result run_mesh(const Mesh& input, int repeat)
         c.type_II = level_types[i][1];
         c.vertices = lm.number_of_vertices();
         c.nld = DM::count_non_locally_delaunay_edges(lm).total();
+        c.folds = count_folded_edges(lm);
         ref.evaluate(lm, c.hausdorff, c.mean_distance);
       }
       // Where the levels pass stopped early, its final mesh is the last point of the curve.
@@ -530,6 +552,7 @@ Mesh_result run_mesh(const Mesh& input, int repeat)
         Curve_point& c = r.ours_curve[r.ours_levels_reached];
         c.vertices = m.number_of_vertices();
         c.nld = DM::count_non_locally_delaunay_edges(m).total();
+        c.folds = count_folded_edges(m);
         ref.evaluate(m, c.hausdorff, c.mean_distance);
       }
     }
@@ -540,6 +563,7 @@ Mesh_result run_mesh(const Mesh& input, int repeat)
       Curve_point& c = r.gh_curve[i];
       c.vertices = m.number_of_vertices();
       c.nld = DM::count_non_locally_delaunay_edges(m).total();
+      c.folds = count_folded_edges(m);
       ref.evaluate(m, c.hausdorff, c.mean_distance);
     }
     r.status = OK;
@@ -733,27 +757,30 @@ void write_report(std::ostream& out, const std::vector<Named_result>& results, i
          "one-sided means), each from samples on both meshes (the vertices plus "
          << fmt("%.0f", samples_per_input_area) << " random points per input area, fixed seed, the same density "
          "for every mesh), each distance exact to the other mesh through an AABB tree. "
-         "NLD = `count_non_locally_delaunay_edges(output).total()`. All numbers come from this one run "
+         "NLD = `count_non_locally_delaunay_edges(output).total()`; folds = the interior edges whose two "
+         "triangles make a dihedral angle below 30° (normals more than 150° apart), by the exact predicate "
+         "`Delaunay_mesh_traits_3::Is_folded_3` (ours never adds one: 0 wherever D has none). "
+         "All numbers come from this one run "
          "(one forked child per mesh); the machine is shared, so times can vary by up to 2× between runs.\n\n";
 
   // --- input
   {
     Table t;
-    t.header = {"mesh", "input V", "E", "border edges", "D = refined V", "D NLD", "refine (ms)",
+    t.header = {"mesh", "input V", "E", "border edges", "D = refined V", "D NLD", "D folds", "refine (ms)",
                 "H(D, input) ‰", "bbox diagonal", "input samples", "distance evaluations (s)"};
     for(const Named_result& nr : results) {
       const Mesh_result& r = nr.r;
       if(!nr.load_error.empty()) {
-        t.rows.push_back({nr.name, "not loaded: " + nr.load_error, "", "", "", "", "", "", "", "", ""});
+        t.rows.push_back({nr.name, "not loaded: " + nr.load_error, "", "", "", "", "", "", "", "", "", ""});
         continue;
       }
       if(!r.ok()) {
         t.rows.push_back({nr.name, std::string(status_word(r.status)) + ": " + r.message, "", "", "", "", "", "", "",
-                          "", ""});
+                          "", "", ""});
         continue;
       }
       t.rows.push_back({nr.name, count(r.input_vertices), count(r.input_edges), count(r.input_border_edges),
-                        count(r.D_vertices), count(r.D_nld), ms(r.D_seconds), rel(r.D_hausdorff),
+                        count(r.D_vertices), count(r.D_nld), count(r.D_folds), ms(r.D_seconds), rel(r.D_hausdorff),
                         fmt("%.4g", r.diagonal), count(r.samples_on_input),
                         fmt("%.1f", r.evaluation_seconds) + " (" + std::to_string(r.evaluations) + ")"});
     }
@@ -766,7 +793,7 @@ void write_report(std::ostream& out, const std::vector<Named_result>& results, i
     Table t;
     t.header = {"mesh", "target", "V ours", "V GH", "time ours (ms)", "time GH (ms)", "ours / GH time",
                 "H ours ‰", "H GH ‰", "ours / GH H", "mean ours ‰", "mean GH ‰", "NLD ours", "NLD GH",
-                "ours: stop", "type I / II"};
+                "folds ours", "folds GH", "ours: stop", "type I / II"};
     for(const Named_result& nr : results) {
       const Mesh_result& r = nr.r;
       if(!r.ok())
@@ -790,6 +817,8 @@ void write_report(std::ostream& out, const std::vector<Named_result>& results, i
         row.push_back(b.ok() ? rel(b.mean_distance) : "–");
         row.push_back(a.ok() ? count(a.nld) : "–");
         row.push_back(b.ok() ? count(b.nld) : "–");
+        row.push_back(a.ok() ? count(a.folds) : "–");
+        row.push_back(b.ok() ? count(b.folds) : "–");
         row.push_back(a.ok() ? stop_word(a.stop) : "–");
         row.push_back(a.ok() ? count(a.type_I) + " / " + count(a.type_II) : "–");
         t.rows.push_back(row);
@@ -803,7 +832,7 @@ void write_report(std::ostream& out, const std::vector<Named_result>& results, i
   {
     Table t;
     t.header = {"mesh", "target", "H GH ‰", "H GH endpoint ‰", "H ours ‰", "GH endpoint / GH",
-                "ours / GH endpoint", "NLD GH endpoint"};
+                "ours / GH endpoint", "NLD GH endpoint", "folds GH endpoint"};
     std::vector<double> placement, constraint;
     for(const Named_result& nr : results) {
       const Mesh_result& r = nr.r;
@@ -822,7 +851,8 @@ void write_report(std::ostream& out, const std::vector<Named_result>& results, i
                           b.ok() ? rel(b.hausdorff) : "–", c.ok() ? rel(c.hausdorff) : "–",
                           a.ok() ? rel(a.hausdorff) : "–",
                           all ? ratio(safe_ratio(c.hausdorff, b.hausdorff)) : "–",
-                          all ? ratio(safe_ratio(a.hausdorff, c.hausdorff)) : "–", c.ok() ? count(c.nld) : "–"});
+                          all ? ratio(safe_ratio(a.hausdorff, c.hausdorff)) : "–", c.ok() ? count(c.nld) : "–",
+                          c.ok() ? count(c.folds) : "–"});
       }
     }
     out << "## Where the Hausdorff gap comes from\n\n"
@@ -840,7 +870,7 @@ void write_report(std::ostream& out, const std::vector<Named_result>& results, i
   {
     Table t;
     t.header = {"mesh", "target", "V after GH", "V after refine", "overshoot", "overshoot / target",
-                "time GH (ms)", "time GH + refine (ms)", "H naive ‰", "mean naive ‰", "NLD naive"};
+                "time GH (ms)", "time GH + refine (ms)", "H naive ‰", "mean naive ‰", "NLD naive", "folds naive"};
     for(const Named_result& nr : results) {
       const Mesh_result& r = nr.r;
       if(!r.ok())
@@ -850,13 +880,14 @@ void write_report(std::ostream& out, const std::vector<Named_result>& results, i
         const std::string target = count(r.targets[k]) + " (" + target_names[k] + ")";
         if(!c.ok()) {
           t.rows.push_back({nr.name, target, std::string(status_word(c.status)) + ": " + c.message, "", "", "", "",
-                            "", "", "", ""});
+                            "", "", "", "", ""});
           continue;
         }
         const long long over = (long long)c.vertices - (long long)r.targets[k];
         t.rows.push_back({nr.name, target, count(c.gh_vertices), count(c.vertices), signed_count(over),
                           fmt("%+.1f %%", 100. * double(over) / double(r.targets[k])), ms(c.gh_seconds),
-                          ms(c.median_seconds), rel(c.hausdorff), rel(c.mean_distance), count(c.nld)});
+                          ms(c.median_seconds), rel(c.hausdorff), rel(c.mean_distance), count(c.nld),
+                          count(c.folds)});
       }
     }
     out << "## The naive route: GH on the input, then refine_to_delaunay_mesh()\n\n";
@@ -866,8 +897,8 @@ void write_report(std::ostream& out, const std::vector<Named_result>& results, i
   // --- curves
   {
     Table t;
-    t.header = {"mesh", "level", "V ours", "H ours ‰", "mean ours ‰", "NLD ours", "type I / II since the previous level",
-                "V GH", "H GH ‰", "mean GH ‰", "NLD GH"};
+    t.header = {"mesh", "level", "V ours", "H ours ‰", "mean ours ‰", "NLD ours", "folds ours",
+                "type I / II since the previous level", "V GH", "H GH ‰", "mean GH ‰", "NLD GH", "folds GH"};
     for(const Named_result& nr : results) {
       const Mesh_result& r = nr.r;
       if(!r.ok())
@@ -880,10 +911,10 @@ void write_report(std::ostream& out, const std::vector<Named_result>& results, i
         t.rows.push_back({nr.name, count(r.level_counts[i]),
                           has_a ? count(a.vertices) + (reached ? "" : " (stopped)") : "not reached",
                           has_a ? rel(a.hausdorff) : "–", has_a ? rel(a.mean_distance) : "–",
-                          has_a ? count(a.nld) : "–",
+                          has_a ? count(a.nld) : "–", has_a ? count(a.folds) : "–",
                           reached ? count(a.type_I) + " / " + count(a.type_II) : "–",
                           count(b.vertices), rel(b.hausdorff), rel(b.mean_distance),
-                          count(b.nld)});
+                          count(b.nld), count(b.folds)});
       }
     }
     out << "## Error curves (one `levels()` pass of ours; one GH run on D per count)\n\n";
@@ -935,6 +966,9 @@ void write_report(std::ostream& out, const std::vector<Named_result>& results, i
             problems.push_back(where + ": " + status_word(m->status) + " (" + m->message + ")");
         if(a.ok() && a.nld != 0)
           problems.push_back(where + ": **ours' output has " + count(a.nld) + " NLD edges**");
+        if(a.ok() && a.folds > r.D_folds)
+          problems.push_back(where + ": **ours' output has " + count(a.folds) + " folded edges, D " +
+                             count(r.D_folds) + "**");
         if(a.ok() && !a.deterministic)
           problems.push_back(where + ": ours' runs did not all remove the same vertices");
         if(r.naive[k].ok() && r.naive[k].nld != 0)
@@ -965,6 +999,10 @@ void write_report(std::ostream& out, const std::vector<Named_result>& results, i
         if(r.ours_curve[i].vertices > 0 && r.ours_curve[i].nld != 0)
           problems.push_back(nr.name + " level " + count(r.level_counts[i]) + ": **ours has " +
                              count(r.ours_curve[i].nld) + " NLD edges**");
+      for(int i = 0; i < NUM_LEVELS; ++i)
+        if(r.ours_curve[i].vertices > 0 && r.ours_curve[i].folds > r.D_folds)
+          problems.push_back(nr.name + " level " + count(r.level_counts[i]) + ": **ours has " +
+                             count(r.ours_curve[i].folds) + " folded edges, D " + count(r.D_folds) + "**");
     }
     auto list = [](const std::vector<std::string>& v) {
       std::string s;
@@ -998,7 +1036,8 @@ void write_report(std::ostream& out, const std::vector<Named_result>& results, i
     out << "\nFailures and oddities: ";
     if(problems.empty())
       out << "none — no crash, exception or time-out; every output of ours (each target and each level) has "
-             "0 NLD edges; the repeated runs of ours removed the same number of vertices of each type.\n";
+             "0 NLD edges and no more folded edges than D; the repeated runs of ours removed the same number of "
+             "vertices of each type.\n";
     else {
       out << "\n\n";
       for(const std::string& p : problems)
@@ -1171,12 +1210,13 @@ int main(int argc, char** argv)
     std::cerr << "report written to " << out_path << "\n";
   }
 
-  // Exit status: 0 when every mesh ran and every output of ours is a Delaunay mesh.
+  // Exit status: 0 when every mesh ran and every output of ours is a Delaunay mesh without more
+  // folded edges than D.
   for(const Named_result& nr : results) {
     if(!nr.load_error.empty() || !nr.r.ok())
       return 2;
     for(int k = 0; k < NUM_TARGETS; ++k)
-      if(!nr.r.ours[k].ok() || nr.r.ours[k].nld != 0)
+      if(!nr.r.ours[k].ok() || nr.r.ours[k].nld != 0 || nr.r.ours[k].folds > nr.r.D_folds)
         return 2;
   }
   return 0;

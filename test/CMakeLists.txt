@@ -58,6 +58,8 @@ delaunay_mesh_add_test(test_simplify_sm_epick)
 delaunay_mesh_add_test(test_simplify_sm_epeck)
 delaunay_mesh_add_test(test_simplify_poly_epick)
 delaunay_mesh_add_test(test_simplify_poly_epeck)
+delaunay_mesh_add_test(test_simplify_folds_sm_epick)
+delaunay_mesh_add_test(test_simplify_folds_poly_epeck)
 delaunay_mesh_add_test(test_progressive_sm_epick)
 
 # Hardening: adversarial geometry on both kernels, the fuzz regressions (fuzz/), and the

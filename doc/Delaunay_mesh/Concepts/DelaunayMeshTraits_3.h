@@ -4,7 +4,7 @@
 
 The geometric traits of the %Delaunay_mesh package: the predicates that decide whether an edge is
 locally Delaunay, whether two triangles are coplanar and a flip valid, whether a collapse keeps a
-triangle's orientation, and the construction of a split point.
+triangle's orientation or folds the surface, and the construction of a split point.
 
 All predicates must be exact on the coordinates they are given: the package's guarantee ("the
 output passes an exact Delaunay check") rests on them. None of them needs a square root, so a
@@ -52,6 +52,13 @@ public:
   /// (v, x, y) to w keeps the triangle oriented the same way. Used by the simplification to reject
   /// collapses that fold or flatten a triangle.
   typedef unspecified_type Normal_agreement_3;
+  /// A functor `bool operator()(p, q, r, s)` (four `Point_3`) returning whether the triangles
+  /// (p, q, r) and (q, p, s) are *folded* at their common edge pq: their dihedral angle there is
+  /// below 30 degrees (the normals of the two triangles are more than 150 degrees apart), that is,
+  /// with n_r = (q - p) x (r - p) and n_s = (q - p) x (s - p), n_r . n_s > (sqrt(3) / 2) |n_r| |n_s|
+  /// (decided without a square root: n_r . n_s > 0 and 4 (n_r . n_s)^2 > 3 |n_r|^2 |n_s|^2). Used by
+  /// the simplification to create no fold-over.
+  typedef unspecified_type Is_folded_3;
   /// A model of `Kernel::Coplanar_3`: whether four points are coplanar (the planar regions of the
   /// input, flippable edges).
   typedef unspecified_type Coplanar_3;
@@ -79,6 +86,8 @@ public:
   Orientation_along_normal_3 orientation_along_normal_3_object() const;
   /// returns a `Normal_agreement_3`
   Normal_agreement_3 normal_agreement_3_object() const;
+  /// returns an `Is_folded_3`
+  Is_folded_3 is_folded_3_object() const;
   /// returns a `Coplanar_3`
   Coplanar_3 coplanar_3_object() const;
   /// returns a `Coplanar_orientation_3`

@@ -59,6 +59,10 @@ public:
   /// `CGAL::Sign operator()(v, w, x, y)`: the sign of ((x - v) x (y - v)) . ((x - w) x (y - w)),
   /// POSITIVE iff moving the corner v of the triangle (v, x, y) to w keeps it oriented the same way.
   typedef internal::Normal_agreement_3<K> Normal_agreement_3;
+  /// `bool operator()(p, q, r, s)`: whether the triangles (p, q, r) and (q, p, s) are folded at
+  /// their common edge pq, i.e. their dihedral angle there is below 30 degrees: with
+  /// n_r = (q - p) x (r - p) and n_s = (q - p) x (s - p), n_r . n_s > (sqrt(3) / 2) |n_r| |n_s|.
+  typedef internal::Is_folded_3<K> Is_folded_3;
   /// `K::Coplanar_3`: whether four points are coplanar (planar regions, flippable edges).
   typedef typename K::Coplanar_3 Coplanar_3;
   /// `K::Coplanar_orientation_3`.
@@ -96,6 +100,8 @@ public:
   Orientation_along_normal_3 orientation_along_normal_3_object() const { return Orientation_along_normal_3(); }
   /// returns a `Normal_agreement_3`
   Normal_agreement_3 normal_agreement_3_object() const { return Normal_agreement_3(); }
+  /// returns an `Is_folded_3`
+  Is_folded_3 is_folded_3_object() const { return Is_folded_3(); }
   /// returns the kernel's `Coplanar_3`
   Coplanar_3 coplanar_3_object() const { return kernel_.coplanar_3_object(); }
   /// returns the kernel's `Coplanar_orientation_3`

@@ -47,6 +47,23 @@ namespace Delaunay_mesh {
 /// Every collapse is checked with the exact predicates of the traits, so the result, and each
 /// intermediate mesh, is a Delaunay mesh.
 ///
+/// No fold-over is created, even on thin parts (plates, extruded profiles) where a Delaunay
+/// collapse could lay a new triangle back to back with a neighbour. An interior edge is *folded*
+/// when its two triangles make a dihedral angle below 30 degrees (their normals are more than 150
+/// degrees apart), as decided exactly by the traits' `Is_folded_3`. A removal is refused if
+///  - a new triangle does not agree with an old triangle of the removed star with which it shares
+///    a side of the hole (the dot product of their normals is not positive, `Normal_agreement_3`):
+///    for a collapse \f$v \to w\f$, the triangle \f$(v, a, b)\f$ it comes from, and at the two edges
+///    \f$(w, a)\f$ where two edges merge, also the vanishing triangle \f$(v, w, a)\f$; or
+///  - an edge whose triangles change (a side of the hole, against the triangle outside it, or an edge
+///    inside the hole) is folded while none of the edges it replaces was (the same side, or the
+///    spoke \f$(v, x)\f$ for \f$(w, x)\f$, or one of two merged edges; a diagonal flipped inside the
+///    hole is new and must not be folded).
+///
+/// So the number of folded edges never grows, and a mesh without one keeps none. On thin parts this
+/// can stop the simplification earlier than a version that folds would
+/// (`Simplification_stop::NO_REMOVABLE_VERTEX`; see \ref Delaunay_mesh_folds "No fold-overs").
+///
 /// The evaluation is lazy: a vertex enters the priority queue with a lower
 /// bound of its error and is evaluated exactly (removability test included) only when it reaches the
 /// top, so the removals come in the order of least error (up to ties). A `Surface_mesh` keeps the
@@ -105,7 +122,8 @@ namespace Delaunay_mesh {
 ///
 /// \pre `tm` is a Delaunay mesh (`is_delaunay_mesh(tm, np)`) that passes `validate_input_mesh()`:
 ///      both are checked first
-/// \post `tm` is a Delaunay mesh whose vertices are input vertices with their input points, and
+/// \post `tm` is a Delaunay mesh whose vertices are input vertices with their input points, with no
+///       more folded edges than the input (none if it had none), and
 ///       `Simplification_statistics::output_vertices` is at least the target
 ///
 /// \returns what was done, and why it stopped (`Simplification_statistics`)

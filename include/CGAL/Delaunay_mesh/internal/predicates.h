@@ -279,6 +279,62 @@ struct Normal_agreement_3<K, true> : public Filtered_if_possible<K, Normal_agree
   }
 };
 
+/// Whether the triangles (p, q, r) and (q, p, s) are folded at their common edge pq: their dihedral
+/// angle is below 30 degrees (they lie nearly back to back; their normals are more than 150 degrees
+/// apart). With the normals n_r = (q - p) x (r - p) and n_s = (q - p) x (s - p) of the two
+/// half-planes, cos(dihedral) = n_r . n_s / (|n_r| |n_s|), so the test is
+/// 4 (n_r . n_s)^2 > 3 |n_r|^2 |n_s|^2 and n_r . n_s > 0, in this order: the first comparison is far
+/// from equality for right angles (where the sign of n_r . n_s is not, after a rotation), so a
+/// filter decides it. Degenerate triangles are never folded.
+template <class K>
+struct Is_folded_3_impl
+{
+  typedef bool result_type;
+  typedef typename K::Point_3 Point_3;
+  typedef typename K::FT FT;
+
+  result_type operator()(const Point_3& p, const Point_3& q, const Point_3& r, const Point_3& s) const
+  {
+    const FT ex = q.x() - p.x(), ey = q.y() - p.y(), ez = q.z() - p.z();
+    const FT ax = r.x() - p.x(), ay = r.y() - p.y(), az = r.z() - p.z();
+    const FT bx = s.x() - p.x(), by = s.y() - p.y(), bz = s.z() - p.z();
+    const FT rx = ey * az - ez * ay, ry = ez * ax - ex * az, rz = ex * ay - ey * ax;
+    const FT sx = ey * bz - ez * by, sy = ez * bx - ex * bz, sz = ex * by - ey * bx;
+    const FT d = rx * sx + ry * sy + rz * sz;
+    const FT lr = rx * rx + ry * ry + rz * rz, ls = sx * sx + sy * sy + sz * sz;
+    if(CGAL::compare(4 * d * d, 3 * lr * ls) != CGAL::LARGER)
+      return false;
+    return CGAL::is_positive(d);
+  }
+};
+
+/// `Is_folded_3`: where coordinates are doubles, the static filter of `Normal_agreement_3` first
+/// settles the usual case, a dihedral angle certainly above 90 degrees; then the filtered predicate.
+template <class K, bool double_coordinates = std::is_same<typename K::FT, double>::value>
+struct Is_folded_3 : public Filtered_if_possible<K, Is_folded_3_impl>
+{
+  typedef Filtered_if_possible<K, Is_folded_3_impl> Base;
+  using Base::operator();
+};
+
+template <class K>
+struct Is_folded_3<K, true> : public Filtered_if_possible<K, Is_folded_3_impl>
+{
+  typedef Filtered_if_possible<K, Is_folded_3_impl> Base;
+  typedef bool result_type;
+  typedef typename K::Point_3 Point_3;
+
+  result_type operator()(const Point_3& p, const Point_3& q, const Point_3& r, const Point_3& s) const
+  {
+    const double P[3] = {p.x(), p.y(), p.z()}, Q[3] = {q.x(), q.y(), q.z()}, R[3] = {r.x(), r.y(), r.z()},
+                 S[3] = {s.x(), s.y(), s.z()};
+    CGAL::Sign dot; // of ((p - r) x (q - r)) . ((p - s) x (q - s)) = n_r . n_s
+    if(static_normal_agreement(R, S, P, Q, dot) && dot == CGAL::NEGATIVE)
+      return false;
+    return Base::operator()(p, q, r, s);
+  }
+};
+
 } // namespace internal
 } // namespace Delaunay_mesh
 } // namespace CGAL

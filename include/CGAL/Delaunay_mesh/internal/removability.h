@@ -9,9 +9,29 @@
  *   - the link edges (x, y) of the triangles that come from the star of v: the new angle at w and
  *     the unchanged angle across (alpha_i + beta_i <= pi),
  * with the boundary variants (one angle, <= pi/2). The collapse must also keep the surface a
- * 2-manifold of the same topology (link condition, boundary vertices only along the boundary) and
- * leave no triangle degenerate or folded over. Every test is an exact predicate on existing points:
- * a collapse moves no point, so exact kernels work unchanged.
+ * 2-manifold of the same topology (link condition, boundary vertices only along the boundary),
+ * leave no triangle degenerate, and not fold the surface onto itself (see "Fold-overs" below).
+ * Every test is an exact predicate on existing points: a collapse moves no point, so exact kernels
+ * work unchanged.
+ *
+ * Fold-overs (on thin parts, a collapse can put a new triangle back to back with a neighbour: the
+ * result is still Delaunay but no longer an embedded surface). A removal replaces the triangles of
+ * the star of v by new triangles filling the same hole, the polygon of v's ring. It is accepted
+ * only if
+ *   (a) each new triangle agrees with every old triangle (v, x, y) with which it shares a side
+ *       (x, y) of the hole: their normals have a positive dot product (`Normal_agreement_3`). In
+ *       the plane, these are the old triangles a new one is sure to overlap, near that side: for a
+ *       collapse v -> w, the triangle (v, x, y) it comes from, and for the two new triangles at
+ *       the merged edges (w, a) and (w, b), also the vanishing triangle (v, w, a) or (w, v, b);
+ *   (b) it makes no new folded edge: an edge is folded when the dihedral angle between its two
+ *       triangles is below 30 degrees (they lie nearly back to back, their normals more than
+ *       150 degrees apart; decided exactly by `Is_folded_3`). Every edge whose triangles change
+ *       is tested (the sides of the hole against the triangles outside, and the edges inside
+ *       it); one that is folded is accepted only if an edge it replaces (the same side before,
+ *       the spoke (v, x) for (w, x), either of the two edges merged into one) was folded
+ *       already; a diagonal flipped inside the hole is new and never may be. So the number of
+ *       folded edges never grows: a mesh without one keeps none, and right angles (90 degrees,
+ *       rounded either way by a rotation) stay far from the threshold.
  *
  *          x ----- y                 x ----- y
  *         / \     / \               / \     / \
@@ -67,8 +87,39 @@ bool collapse_is_allowed(typename boost::graph_traits<TriangleMesh>::halfedge_de
   return n_lines == 0 || (n_lines == 2 && g_on_line);
 }
 
+/// Whether the triangles (p, q, r) and (q, p, s), sharing the edge pq, are folded: their dihedral
+/// angle at pq is below 30 degrees (`Is_folded_3`, exact).
+template <class Traits, class Point>
+bool is_folded(const Point& p, const Point& q, const Point& r, const Point& s, const Traits& traits)
+{
+  return traits.is_folded_3_object()(p, q, r, s);
+}
+
+/// Whether the edge of `h` is folded in `tm` (false for a boundary edge).
+template <class TriangleMesh, class VertexPointMap, class Traits>
+bool is_folded_edge(typename boost::graph_traits<TriangleMesh>::halfedge_descriptor h, const TriangleMesh& tm,
+                    const VertexPointMap& vpm, const Traits& traits)
+{
+  const auto o = opposite(h, tm);
+  if(is_border(h, tm) || is_border(o, tm))
+    return false;
+  return is_folded(get(vpm, source(h, tm)), get(vpm, target(h, tm)), get(vpm, target(next(h, tm), tm)),
+                   get(vpm, target(next(o, tm), tm)), traits);
+}
+
+/// Whether the edge (a, b) exists in `tm` and is folded.
+template <class TriangleMesh, class VertexPointMap, class Traits>
+bool is_folded_edge(typename boost::graph_traits<TriangleMesh>::vertex_descriptor a,
+                    typename boost::graph_traits<TriangleMesh>::vertex_descriptor b, const TriangleMesh& tm,
+                    const VertexPointMap& vpm, const Traits& traits)
+{
+  const auto h = halfedge(a, b, tm);
+  return h.second && is_folded_edge(h.first, tm, vpm, traits);
+}
+
 /// Whether the half-edge collapse of `g` (its source v removed, its target w kept where it is) keeps
-/// the mesh a Delaunay mesh, manifold, of the same topology and without degenerate or folded faces.
+/// the mesh a Delaunay mesh, manifold, of the same topology, without degenerate triangles and
+/// without a new fold-over (conditions (a) and (b) at the top of this file).
 /// `is_fixed(v)` forbids removing v; `is_feature(e)` marks constrained edges, along which alone a
 /// vertex with exactly two of them may be removed (like a boundary vertex along the boundary).
 template <class TriangleMesh, class VertexPointMap, class Traits, class IsFixed, class IsFeature>
@@ -100,6 +151,7 @@ bool is_type_I_collapse(typename boost::graph_traits<TriangleMesh>::halfedge_des
   };
   static thread_local std::vector<Star_triangle> star; // reused: this test runs very often
   star.clear();
+  const auto& pv = get(vpm, v);
   const auto& pw = get(vpm, w);
   for(const vertex_descriptor center : {v, w}) {
     for(const halfedge_descriptor h : CGAL::halfedges_around_target(center, tm)) {
@@ -119,12 +171,19 @@ bool is_type_I_collapse(typename boost::graph_traits<TriangleMesh>::halfedge_des
       if(t.from_v) {
         const auto& py = get(vpm, y);
         const auto& px = get(vpm, x);
-        if(collinear(pw, py, px) || agree(get(vpm, v), pw, py, px) != CGAL::POSITIVE)
+        // (a) for the side (y, x): proper, and turned as the triangle (v, y, x) it comes from
+        if(collinear(pw, py, px) || agree(pv, pw, py, px) != CGAL::POSITIVE)
           return false;
         // the link edge (y, x): new angle at w, unchanged one across
         const CGAL::Sign sg = t.outer_border ? cot(py, px, pw) : cot_sum(py, px, pw, get(vpm, t.outer));
         if(sg == CGAL::NEGATIVE)
           return false;
+        // (b) the link edge (y, x) against the triangle outside
+        if(!t.outer_border) {
+          const auto& po = get(vpm, t.outer);
+          if(is_folded(py, px, pw, po, traits) && !is_folded(py, px, pv, po, traits))
+            return false;
+        }
       }
       star.push_back(t);
     }
@@ -133,31 +192,61 @@ bool is_type_I_collapse(typename boost::graph_traits<TriangleMesh>::halfedge_des
   // The apices of the two triangles of (v, w): their spokes lose that triangle (and become boundary
   // edges when v's other triangle there is gone too, e.g. for an ear).
   const halfedge_descriptor go = opposite(g, tm);
-  const vertex_descriptor apex_left = is_border(g, tm) ? vertex_descriptor() : target(next(g, tm), tm);
-  const vertex_descriptor apex_right = is_border(go, tm) ? vertex_descriptor() : target(next(go, tm), tm);
+  const bool left = !is_border(g, tm), right = !is_border(go, tm);
+  const vertex_descriptor apex_left = left ? target(next(g, tm), tm) : vertex_descriptor();
+  const vertex_descriptor apex_right = right ? target(next(go, tm), tm) : vertex_descriptor();
 
-  // Spokes (w, x): the apices of the (one or two) new triangles around them.
+  // Spokes (w, x), each once: the new triangles (w, x, r) and (x, w, s) around it (one of them for
+  // a boundary spoke).
   for(std::size_t i = 0; i < star.size(); ++i) {
     for(const vertex_descriptor x : {star[i].p, star[i].q}) {
-      std::array<vertex_descriptor, 2> apex;
       int n = 0;
-      bool changed = (!is_border(g, tm) && x == apex_left) || (!is_border(go, tm) && x == apex_right);
-      for(const Star_triangle& t : star) {
+      std::size_t first = star.size();
+      const Star_triangle *tr = nullptr, *ts = nullptr; // with w -> x, with x -> w
+      bool changed = (left && x == apex_left) || (right && x == apex_right);
+      for(std::size_t j = 0; j < star.size(); ++j) {
+        const Star_triangle& t = star[j];
         if(t.p == x || t.q == x) {
           if(n == 2)
             return false; // would not be a manifold fan
-          apex[n++] = (t.p == x) ? t.q : t.p;
+          ++n;
+          if(t.p == x)
+            tr = &t;
+          else
+            ts = &t;
+          first = (std::min)(first, j);
           changed = changed || t.from_v;
         }
       }
-      if(!changed)
-        continue;
+      if(first != i || !changed)
+        continue; // tested from an earlier triangle, or unchanged
       const auto& px = get(vpm, x);
-      const CGAL::Sign s = (n == 2) ? cot_sum(pw, px, get(vpm, apex[0]), get(vpm, apex[1]))
-                                    : cot(pw, px, get(vpm, apex[0]));
-      if(s == CGAL::NEGATIVE)
+      if(n == 1) {
+        const Star_triangle& t = tr ? *tr : *ts;
+        if(cot(pw, px, get(vpm, tr ? t.q : t.p)) == CGAL::NEGATIVE)
+          return false;
+        continue;
+      }
+      const auto& pr = get(vpm, tr->q);
+      const auto& ps = get(vpm, ts->p);
+      if(cot_sum(pw, px, pr, ps) == CGAL::NEGATIVE)
+        return false;
+      // (b) a folded spoke only where an edge it replaces, (v, x) or (w, x), was folded
+      if(is_folded(pw, px, pr, ps, traits) && !is_folded_edge(v, x, tm, vpm, traits) &&
+         !is_folded_edge(w, x, tm, vpm, traits))
         return false;
     }
+  }
+
+  // (a) for the sides (w, a) and (b, w) of the hole: the new triangle there from v's star, (w, a, y)
+  // or (w, y, b), also agrees with the vanishing triangle (v, w, a) or (w, v, b).
+  for(const Star_triangle& t : star) {
+    if(!t.from_v)
+      continue;
+    if(left && t.p == apex_left && agree(pv, get(vpm, t.q), pw, get(vpm, apex_left)) != CGAL::POSITIVE)
+      return false;
+    if(right && t.q == apex_right && agree(pv, get(vpm, t.p), get(vpm, apex_right), pw) != CGAL::POSITIVE)
+      return false;
   }
   return CGAL::Euler::does_satisfy_link_condition(edge(g, tm), tm);
 }
@@ -268,22 +357,38 @@ bool is_type_II_collapse(
   if(flips.empty())
     return false; // no flip needed or possible: then it is type I or not removable
 
-  // Every diagonal and every side of the hole must now be locally Delaunay.
+  // Every diagonal and every side of the hole must now be locally Delaunay, and the hole must not
+  // fold the surface (conditions (a) and (b) at the top of this file).
   const auto cot = traits.cotangent_sign_3_object();
+  const auto& pv = get(vpm, v);
   for(const Tri& t : tris) {
     for(int c = 0; c < 3; ++c) {
       const int i = t[c], j = t[(c + 1) % 3], r = t[(c + 2) % 3];
       if(is_side(i, j)) {
-        // the side ring[i] -> ring[i+1]; its outer triangle is across side[i]
-        const int lo = ((i + 1) % k == j) ? i : j;
-        const halfedge_descriptor out = opposite(side[lo], tm);
-        const CGAL::Sign sg = is_border(out, tm) ? cot(P(i), P(j), P(r))
-                                                 : cot_sum(P(i), P(j), P(r), get(vpm, target(next(out, tm), tm)));
+        // the side ring[i] -> ring[i+1] (the triangles turn as the ring, so i is its first end);
+        // its outer triangle is across side[i]
+        CGAL_assertion((i + 1) % k == j);
+        const halfedge_descriptor out = opposite(side[i], tm);
+        const bool border = is_border(out, tm);
+        const CGAL::Sign sg = border ? cot(P(i), P(j), P(r))
+                                     : cot_sum(P(i), P(j), P(r), get(vpm, target(next(out, tm), tm)));
         if(sg == CGAL::NEGATIVE)
           return false;
+        // (a) the new triangle agrees with the old one (v, ring[i], ring[i+1]) on this side
+        if(agree(pv, P(r), P(i), P(j)) != CGAL::POSITIVE)
+          return false;
+        // (b) the side against the triangle outside: folded only if it was before
+        if(!border) {
+          const auto& po = get(vpm, target(next(out, tm), tm));
+          if(is_folded(P(i), P(j), P(r), po, traits) && !is_folded(P(i), P(j), pv, po, traits))
+            return false;
+        }
       } else {
         int s_ = -1;
         if(find(j, i, s_) < 0 || cot_sum(P(i), P(j), P(r), P(s_)) == CGAL::NEGATIVE)
+          return false;
+        // (b) a diagonal is a new edge: never folded (tested from one of its two triangles)
+        if(i < j && is_folded(P(i), P(j), P(r), P(s_), traits))
           return false;
       }
     }

@@ -14,7 +14,7 @@
 // otherwise type II when a collapse followed by flips inside the hole does (Definition 6; error
 // plus (lambda_v + lambda_v') d_H^2, eq. 3), lambda_v counting the faces merged into v.
 // Every collapse is verified by exact predicates just before it is made, so each intermediate mesh
-// is a Delaunay mesh.
+// is a Delaunay mesh, with no more folded edges than the input (removability.h).
 
 #ifndef CGAL_DELAUNAY_MESH_INTERNAL_SIMPLIFICATION_H
 #define CGAL_DELAUNAY_MESH_INTERNAL_SIMPLIFICATION_H
