@@ -5,8 +5,8 @@
 // 60-tooth gear, a 0.001-thick plate with 169 holes and a cylinder of height 0.01, as built and
 // under a random rotation, refined and then simplified as far as possible: no folded edge
 // (dihedral angle below 30 degrees, counted exactly by simplify_fold_checks.h) in any output, and
-// every post-condition of simplify_checks.h. On a mesh with sharp edges (fandisk), the number of
-// folded edges does not grow.
+// every post-condition of simplify_checks.h. On real meshes, with folded edges of their own
+// (mech-holes-shark) or without (fandisk), the number of folded edges does not grow.
 
 #include "simplify_fold_checks.h"
 
@@ -45,12 +45,18 @@ TEST_CASE("simplify folds SM/Epick: cylinder of height 0.01", "[simplify][folds]
   }
 }
 
-TEST_CASE("simplify folds SM/Epick: folded edges never grow in number (fandisk)", "[simplify][folds][sm][epick]")
+TEST_CASE("simplify folds SM/Epick: folded edges never grow in number", "[simplify][folds][sm][epick]")
 {
-  Mesh tm = dmt::refined_mesh<Mesh>("fandisk.off");
-  const dmt::Dihedral_census before = dmt::dihedral_census(tm);
-  dmt::simplify_and_check(tm, 300, "fandisk");
-  const dmt::Dihedral_census after = dmt::dihedral_census(tm);
-  std::cout << "fandisk: input " << before << "; output " << after << std::endl;
-  CHECK(after.folded() <= before.folded());
+  // mech-holes-shark has folded edges of its own (sharp creases below 30 degrees): they may stay,
+  // but no removal adds one; fandisk has none (its creases are of 90 degrees or more).
+  for(const char* name : {"mech-holes-shark.off", "fandisk.off"}) {
+    Mesh tm = dmt::refined_mesh<Mesh>(name);
+    const dmt::Dihedral_census before = dmt::dihedral_census(tm);
+    dmt::simplify_and_check(tm, 300, name);
+    const dmt::Dihedral_census after = dmt::dihedral_census(tm);
+    std::cout << name << ": input " << before << "; output " << after << std::endl;
+    if(std::string(name) == "mech-holes-shark.off")
+      CHECK(before.folded() > 0);
+    CHECK(after.folded() <= before.folded());
+  }
 }
