@@ -29,7 +29,9 @@
 #include <CGAL/Delaunay_mesh/is_delaunay_mesh.h>
 #include <CGAL/Delaunay_mesh/refine_to_delaunay_mesh.h>
 
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/boost/graph/copy_face_graph.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Surface_mesh.h>
@@ -46,6 +48,7 @@
 #include <fstream>
 #include <iostream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -75,10 +78,16 @@ namespace CH = dm_bench::child;
 typedef CGAL::Exact_predicates_inexact_constructions_kernel Epick;
 typedef Epick::Point_3 Point;
 typedef CGAL::Surface_mesh<Point> Mesh;
+typedef CGAL::Exact_predicates_exact_constructions_kernel Epeck;
+typedef CGAL::Surface_mesh<Epeck::Point_3> EMesh;
+
 
 namespace DM = CGAL::Delaunay_mesh;
 namespace DMP = CGAL::Delaunay_mesh::parameters;
 namespace PMP = CGAL::Polygon_mesh_processing;
+
+DM::Split_rule bench_rule = DM::Split_rule::ADAPTIVE; // --rule
+bool bench_epeck = false;                              // --kernel epeck
 
 const char* const reproduce_command =
     "cmake -S . -B build -DCMAKE_BUILD_TYPE=Release && "
@@ -192,10 +201,23 @@ Result measure(Shape shape, int tau, std::size_t target, std::size_t k, const st
     if(!write_dir.empty())
       CGAL::IO::write_polygon_mesh(write_dir + "/" + shape_names[shape] + "_tau" + std::to_string(tau) + ".off", tm,
                                    CGAL::parameters::stream_precision(17));
-    const double start = now_seconds();
-    const DM::Refinement_statistics s =
-        DM::refine_to_delaunay_mesh(tm, DMP::maximum_number_of_splits(k * r.vertices + 1000));
-    r.seconds = now_seconds() - start;
+    const auto np = DMP::maximum_number_of_splits(k * r.vertices + 1000, DMP::split_rule(bench_rule));
+    DM::Refinement_statistics s;
+    if(bench_epeck) { // the same mesh, refined with exact constructions
+      EMesh em;
+      CGAL::copy_face_graph(tm, em);
+      const double start = now_seconds();
+      s = DM::refine_to_delaunay_mesh(em, np);
+      r.seconds = now_seconds() - start;
+      if(!DM::is_delaunay_mesh(em))
+        throw std::runtime_error("Epeck output is not a Delaunay mesh");
+      tm.clear();
+      CGAL::copy_face_graph(em, tm); // the rounded copy only for the counts and the files
+    } else {
+      const double start = now_seconds();
+      s = DM::refine_to_delaunay_mesh(tm, np);
+      r.seconds = now_seconds() - start;
+    }
     r.nld_flippable = s.nld_before.flippable;
     r.nld_non_flippable = s.nld_before.non_flippable;
     r.nld_boundary = s.nld_before.boundary;
@@ -204,7 +226,7 @@ Result measure(Shape shape, int tau, std::size_t target, std::size_t k, const st
     r.flips = s.flips;
     r.nld_after = s.nld_after;
     r.output_vertices = tm.number_of_vertices();
-    r.delaunay = DM::is_delaunay_mesh(tm);
+    r.delaunay = bench_epeck || DM::is_delaunay_mesh(tm); // Epeck: checked on the exact output above
     if(!write_dir.empty())
       CGAL::IO::write_polygon_mesh(write_dir + "/" + shape_names[shape] + "_tau" + std::to_string(tau) + "_dm.off",
                                    tm, CGAL::parameters::stream_precision(17));
@@ -354,6 +376,8 @@ void usage(const char* argv0)
                "  --timeout SEC     give up on one tessellation after SEC seconds (default 300, 0: never)\n"
                "  --max-splits-per-vertex K  split limit K x V + 1000 (default 500)\n"
                "  --no-fork         refine in this process (a crash ends the benchmark)\n"
+               "  --kernel K        epick (default) or epeck (the same meshes, exact constructions)\n"
+               "  --rule NAME       adaptive (default), geometry, dyer or midpoint\n"
                "  --write-meshes DIR  also write every input and its Delaunay mesh as OFF files into DIR\n";
 }
 
@@ -390,7 +414,15 @@ int main(int argc, char** argv)
       timeout = std::atoi(value().c_str());
     else if(a == "--max-splits-per-vertex")
       k = std::size_t(std::atol(value().c_str()));
-    else if(a == "--no-fork")
+    else if(a == "--kernel")
+      bench_epeck = value() == "epeck";
+    else if(a == "--rule") {
+      const std::string v = value();
+      bench_rule = v == "geometry" ? DM::Split_rule::GEOMETRY_AWARE
+                   : v == "dyer"   ? DM::Split_rule::DYER
+                   : v == "midpoint" ? DM::Split_rule::MIDPOINT
+                                     : DM::Split_rule::ADAPTIVE;
+    } else if(a == "--no-fork")
       use_fork = false;
     else if(a == "--write-meshes")
       write_dir = value();

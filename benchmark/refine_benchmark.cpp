@@ -9,9 +9,10 @@
 // For every mesh (read once into a Surface_mesh<Epick>), it measures
 //   - the input: V, E, the NLD edges by class, the time of copying the mesh (copy_face_graph into a
 //     fresh Surface_mesh), the floor any in-place refinement is compared with;
-//   - {geometry-aware, Dyer} split rule x {stack, queue} order on Surface_mesh<Epick>: splits,
-//     flips, splits per non-flippable NLD edge (boundary NLD edges counted with them), time;
-//   - the default configuration (geometry-aware, stack) on Surface_mesh<Epeck> and on
+//   - the split rules {adaptive (default), geometry-aware (paper), Dyer, midpoint}, stack order,
+//     on Surface_mesh<Epick>: splits, flips, splits per non-flippable NLD edge (boundary NLD edges
+//     counted with them), time;
+//   - the default configuration (adaptive, stack) on Surface_mesh<Epeck> and on
 //     Polyhedron_3<Epick>.
 // Every time is the median of --repeat runs, each on a fresh copy of the loaded mesh, timing only
 // the refine_to_delaunay_mesh() call. Every output is checked with is_delaunay_mesh().
@@ -116,12 +117,14 @@ struct Config
 };
 
 const Config configs[NUM_CONFIGS] = {
-    {"geometry + stack", DM::Split_rule::GEOMETRY_AWARE, DM::Processing_order::STACK},
-    {"geometry + queue", DM::Split_rule::GEOMETRY_AWARE, DM::Processing_order::QUEUE},
-    {"Dyer + stack", DM::Split_rule::DYER, DM::Processing_order::STACK},
-    {"Dyer + queue", DM::Split_rule::DYER, DM::Processing_order::QUEUE},
-    {"Epeck, geometry + stack", DM::Split_rule::GEOMETRY_AWARE, DM::Processing_order::STACK},
-    {"Polyhedron_3, geometry + stack", DM::Split_rule::GEOMETRY_AWARE, DM::Processing_order::STACK}};
+    {"adaptive (default)", DM::Split_rule::ADAPTIVE, DM::Processing_order::STACK},
+    {"geometry-aware (paper)", DM::Split_rule::GEOMETRY_AWARE, DM::Processing_order::STACK},
+    {"Dyer", DM::Split_rule::DYER, DM::Processing_order::STACK},
+    {"midpoint", DM::Split_rule::MIDPOINT, DM::Processing_order::STACK},
+    {"Epeck, adaptive", DM::Split_rule::ADAPTIVE, DM::Processing_order::STACK},
+    {"Polyhedron_3, adaptive", DM::Split_rule::ADAPTIVE, DM::Processing_order::STACK}};
+// The slots keep their historical names: GEOMETRY_STACK is the default rule (adaptive),
+// GEOMETRY_QUEUE the paper's rule, DYER_QUEUE the midpoint rule, all with the stack order.
 
 enum Status { NOT_RUN = 0, OK, EXCEPTION, CRASH, TIMEOUT };
 
@@ -453,7 +456,7 @@ void write_report(std::ostream& out, const std::vector<Mesh_result>& results, in
   // --- geometry rule vs Dyer rule
   {
     Table t;
-    t.header = {"mesh", "geometry / Dyer splits (stack)", "geometry / Dyer splits (queue)"};
+    t.header = {"mesh", "default / Dyer splits", "paper's rule / Dyer splits"};
     for(const Mesh_result& r : results) {
       if(!r.loaded)
         continue;
@@ -462,9 +465,9 @@ void write_report(std::ostream& out, const std::vector<Mesh_result>& results, in
           return std::string("–");
         return percent(safe_ratio(double(r.m[g].splits), double(r.m[d].splits)));
       };
-      t.rows.push_back({r.name, cell(GEOMETRY_STACK, DYER_STACK), cell(GEOMETRY_QUEUE, DYER_QUEUE)});
+      t.rows.push_back({r.name, cell(GEOMETRY_STACK, DYER_STACK), cell(GEOMETRY_QUEUE, DYER_STACK)});
     }
-    out << "## Geometry-aware rule against the Dyer rule\n\n";
+    out << "## Default and paper's rule against the Dyer rule\n\n";
     t.print(out);
   }
 
@@ -485,7 +488,7 @@ void write_report(std::ostream& out, const std::vector<Mesh_result>& results, in
                         p.ok() ? ms(p.median_seconds) : failed_cell(p),
                         a.ok() && p.ok() ? ratio(safe_ratio(p.median_seconds, a.median_seconds)) : "–"});
     }
-    out << "## Kernels and mesh types (geometry rule + stack)\n\n";
+    out << "## Kernels and mesh types (default rule + stack)\n\n";
     out << "Surface_mesh<Epeck> and Polyhedron_3<Epick> refine a copy (copy_face_graph) of the loaded "
            "Surface_mesh<Epick>, made before the timed call.\n\n";
     t.print(out);
@@ -502,7 +505,7 @@ void write_report(std::ostream& out, const std::vector<Mesh_result>& results, in
       t.rows.push_back({r.name, ms(r.copy_seconds), a.ok() ? ms(a.median_seconds) : failed_cell(a),
                         a.ok() ? ratio(safe_ratio(a.median_seconds, r.copy_seconds)) : "–"});
     }
-    out << "## Refinement against copying the mesh (geometry rule + stack, Surface_mesh<Epick>)\n\n";
+    out << "## Refinement against copying the mesh (default rule + stack, Surface_mesh<Epick>)\n\n";
     out << "The copy is `CGAL::copy_face_graph()` into a fresh Surface_mesh<Epick> (median of " << repeat
         << " runs).\n\n";
     t.print(out);
@@ -590,7 +593,7 @@ void write_report(std::ostream& out, const std::vector<Mesh_result>& results, in
     out << "Split targets over " << (sizeof(target_meshes) / sizeof(target_meshes[0])) << " meshes (";
     for(std::size_t i = 0; i < sizeof(target_meshes) / sizeof(target_meshes[0]); ++i)
       out << (i ? ", " : "") << target_meshes[i];
-    out << "), default configuration (geometry rule + stack):\n\n";
+    out << "), default configuration (default rule + stack):\n\n";
     if(!missing.empty()) {
       out << "- (not measured: ";
       for(std::size_t i = 0; i < missing.size(); ++i)
@@ -605,7 +608,7 @@ void write_report(std::ostream& out, const std::vector<Mesh_result>& results, in
       out << (i ? ", " : "") << per_mesh_spn[i];
     out << "). For reference: the paper reports about 2.3, a public port 1.7–4.9.\n";
     const double overall = safe_ratio(double(geo_splits), double(dyer_splits));
-    out << "2. Geometry rule ≤ " << percent(target_geometry_over_dyer) << " of the Dyer rule's splits: "
+    out << "2. Default rule ≤ " << percent(target_geometry_over_dyer) << " of the Dyer rule's splits: "
         << verdict_if(gd_complete, overall <= target_geometry_over_dyer) << " — overall " << percent(overall) << " ("
         << geo_splits << " / " << dyer_splits << " splits, stack order), met on " << gd_met << " of " << n_gd
         << " meshes (per mesh: ";
@@ -642,7 +645,7 @@ void write_report(std::ostream& out, const std::vector<Mesh_result>& results, in
       return s.empty() ? std::string("none") : s;
     };
     const double rc_med = median(rc), ee_med = median(ee);
-    out << "\nTime targets over all " << rc.size() << " measured meshes (geometry rule + stack):\n\n";
+    out << "\nTime targets over all " << rc.size() << " measured meshes (default rule + stack):\n\n";
     out << "3. Refine (Surface_mesh<Epick>) ≤ " << ratio(target_refine_over_copy) << "× the copy: median "
         << verdict_if(!rc.empty(), rc_med <= target_refine_over_copy) << " (" << ratio(rc_med)
         << "×); per mesh " << verdict_if(!rc.empty(), rc_missed.empty()) << ", met on "

@@ -41,6 +41,7 @@
 #include <exception>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
@@ -81,7 +82,7 @@ namespace PMP = CGAL::Polygon_mesh_processing;
 const char* const reproduce_command =
     "cmake -S . -B build -DCMAKE_BUILD_TYPE=Release && "
     "cmake --build build -j2 --target split_ratio_benchmark && "
-    "./build/bin/split_ratio_benchmark --out split_ratio.md --png benchmark/fig/split_ratio.png";
+    "./build/bin/split_ratio_benchmark --compare --out split_ratio.md --png benchmark/fig/split_ratio.png";
 
 // Plain data, so that a child process can send it through a pipe.
 struct Result
@@ -104,8 +105,26 @@ struct Entry
 {
   std::string file;
   std::string skip_reason; // empty: measured
-  Result r;
+  Result r;                  // the rule of --rule (default: the default rule)
+  std::vector<Result> by_rule; // with --compare: one per rule of `compared_rules`
 };
+
+// --compare: every rule on every mesh; the first is the default.
+const std::pair<DM::Split_rule, const char*> compared_rules[] = {{DM::Split_rule::ADAPTIVE, "adaptive (default)"},
+                                                                  {DM::Split_rule::GEOMETRY_AWARE, "geometry-aware"},
+                                                                  {DM::Split_rule::DYER, "Dyer"},
+                                                                  {DM::Split_rule::MIDPOINT, "midpoint"}};
+const std::size_t n_compared = sizeof(compared_rules) / sizeof(compared_rules[0]);
+
+bool parse_rule(const std::string& name, DM::Split_rule& rule)
+{
+  if(name == "adaptive") rule = DM::Split_rule::ADAPTIVE;
+  else if(name == "geometry") rule = DM::Split_rule::GEOMETRY_AWARE;
+  else if(name == "dyer") rule = DM::Split_rule::DYER;
+  else if(name == "midpoint") rule = DM::Split_rule::MIDPOINT;
+  else return false;
+  return true;
+}
 
 std::string stem_of(const std::string& file) { return file.substr(0, file.find_last_of('.')); }
 std::string extension_of(const std::string& file)
@@ -158,7 +177,9 @@ std::string load(const std::string& path, Mesh& mesh)
   return std::string();
 }
 
-Result measure(const Mesh& input, std::size_t max_splits_per_vertex)
+DM::Processing_order order = DM::Processing_order::STACK; // --order
+
+Result measure(const Mesh& input, std::size_t max_splits_per_vertex, DM::Split_rule rule)
 {
   Result r;
   try {
@@ -171,7 +192,8 @@ Result measure(const Mesh& input, std::size_t max_splits_per_vertex)
         ++r.border_edges;
     const double start = now_seconds();
     const DM::Refinement_statistics s =
-        DM::refine_to_delaunay_mesh(tm, DMP::maximum_number_of_splits(max_splits_per_vertex * r.vertices + 1000));
+        DM::refine_to_delaunay_mesh(tm, DMP::maximum_number_of_splits(max_splits_per_vertex * r.vertices + 1000,
+                                                                       DMP::split_rule(rule, DMP::processing_order(order))));
     r.seconds = now_seconds() - start;
     r.nld_flippable = s.nld_before.flippable;
     r.nld_non_flippable = s.nld_before.non_flippable;
@@ -297,7 +319,7 @@ void write_report(std::ostream& out, const std::vector<Entry>& entries, const Li
   out << "Every file of `" << data_dir << "` (" << all << " files: .off, and .ply/.stl whose stem has no .off) "
       << "is read as a polygon soup; the " << (measured + failed)
       << " that are manifold triangle meshes (closed or with boundary, isolated vertices removed) are refined with "
-         "the default parameters (geometry-aware rule, stack order, Surface_mesh<Epick>), each in a forked child "
+         "the default parameters (unless --rule says otherwise: adaptive rule, stack order, Surface_mesh<Epick>), each in a forked child "
          "(time-out "
       << timeout << " s, split limit " << k << " × V + 1000). " << n_skipped << " files are skipped:\n\n";
   for(const auto& s : skipped) {
@@ -374,6 +396,74 @@ void write_report(std::ostream& out, const std::vector<Entry>& entries, const Li
   }
 }
 
+// --compare: total splits of each rule over the meshes on which every rule ran, and per mesh the
+// default rule's splits over the best of the others.
+void write_comparison(std::ostream& out, const std::vector<Entry>& entries)
+{
+  std::vector<std::size_t> total(n_compared, 0);
+  std::size_t n_all = 0, n_within = 0;
+  double worst = 0.;
+  std::string worst_mesh;
+  std::vector<std::string> not_all;
+  Table t;
+  t.header = {"mesh", "V"};
+  for(const auto& r : compared_rules)
+    t.header.push_back(r.second);
+  t.header.push_back("default / best other");
+  t.header.push_back("default time (ms)");
+  for(const Entry& e : entries) {
+    if(!e.skip_reason.empty() || e.by_rule.size() != n_compared)
+      continue;
+    bool all_ok = true;
+    for(const Result& r : e.by_rule)
+      all_ok = all_ok && r.ok() && r.delaunay && r.nld_after == 0;
+    std::vector<std::string> row = {"`" + stem_of(e.file) + "`", count(e.by_rule[0].vertices)};
+    for(const Result& r : e.by_rule)
+      row.push_back(r.ok() ? count(r.splits) : std::string(CH::status_word(r.status)));
+    if(!all_ok) {
+      not_all.push_back(stem_of(e.file));
+      row.push_back("–");
+      row.push_back(e.by_rule[0].ok() ? ms(e.by_rule[0].seconds) : "–");
+      t.rows.push_back(row);
+      continue;
+    }
+    ++n_all;
+    std::size_t best_other = (std::numeric_limits<std::size_t>::max)();
+    for(std::size_t i = 0; i < n_compared; ++i) {
+      total[i] += e.by_rule[i].splits;
+      if(i > 0)
+        best_other = (std::min)(best_other, e.by_rule[i].splits);
+    }
+    const double q = best_other == 0 ? (e.by_rule[0].splits == 0 ? 1. : std::numeric_limits<double>::infinity())
+                                     : double(e.by_rule[0].splits) / double(best_other);
+    if(q <= 1.05)
+      ++n_within;
+    if(q > worst) {
+      worst = q;
+      worst_mesh = stem_of(e.file);
+    }
+    row.push_back(fmt("%.3f", q));
+    row.push_back(ms(e.by_rule[0].seconds));
+    t.rows.push_back(row);
+  }
+  out << "### The split rules side by side\n\n";
+  out << "Total splits over the " << n_all << " meshes on which every rule ran (Surface_mesh<Epick>, stack order):\n\n";
+  for(std::size_t i = 0; i < n_compared; ++i)
+    out << "- " << compared_rules[i].second << ": **" << count(total[i]) << "**"
+        << (i > 0 ? " (default / this: " + fmt("%.3f", safe_ratio(double(total[0]), double(total[i]))) + ")" : "")
+        << "\n";
+  out << "\nThe default is within 1.05× the best of the other rules on " << n_within << " of " << n_all
+      << " meshes; the worst ratio is " << fmt("%.3f", worst) << " (`" << worst_mesh << "`).";
+  if(!not_all.empty()) {
+    out << " Not every rule ran on:";
+    for(const std::string& m : not_all)
+      out << " `" << m << "`";
+    out << ".";
+  }
+  out << "\n\n";
+  t.print(out);
+}
+
 void usage(const char* argv0)
 {
   std::cerr << "usage: " << argv0
@@ -386,7 +476,11 @@ void usage(const char* argv0)
                DELAUNAY_MESH_BENCHMARK_BINARY_DIR "/split_ratio.dat)\n"
                "  --timeout SEC     give up on one mesh after SEC seconds (default 300, 0: never)\n"
                "  --max-splits-per-vertex K  split limit K x V + 1000 per mesh (default 500)\n"
-               "  --no-fork         refine in this process (a crash ends the benchmark)\n";
+               "  --no-fork         refine in this process (a crash ends the benchmark)\n"
+               "  --rule NAME       adaptive (default), geometry, dyer or midpoint\n"
+               "  --order ORDER     stack (default) or queue\n"
+               "  --compare         also run every rule on every mesh and compare their splits\n"
+               "  --only NAMES      only the meshes whose file name contains one of the comma-separated NAMES\n";
 }
 
 } // namespace
@@ -399,6 +493,9 @@ int main(int argc, char** argv)
   int timeout = 300;
   std::size_t k = 500;
   bool use_fork = true;
+  bool compare = false;
+  DM::Split_rule rule = DM::Split_rule::ADAPTIVE;
+  std::vector<std::string> only;
   std::string command_line = "split_ratio_benchmark";
   for(int i = 1; i < argc; ++i)
     command_line += std::string(" ") + argv[i];
@@ -425,6 +522,21 @@ int main(int argc, char** argv)
       k = std::size_t(std::atol(value().c_str()));
     else if(a == "--no-fork")
       use_fork = false;
+    else if(a == "--order")
+      order = value() == "queue" ? DM::Processing_order::QUEUE : DM::Processing_order::STACK;
+    else if(a == "--compare")
+      compare = true;
+    else if(a == "--rule") {
+      if(!parse_rule(value(), rule)) {
+        usage(argv[0]);
+        return 1;
+      }
+    } else if(a == "--only") {
+      std::stringstream ss(value());
+      std::string item;
+      while(std::getline(ss, item, ','))
+        only.push_back(item);
+    }
     else if(a == "-h" || a == "--help") {
       usage(argv[0]);
       return 0;
@@ -466,6 +578,8 @@ int main(int argc, char** argv)
   const double wall_start = now_seconds();
   std::vector<Entry> entries;
   for(const std::string& f : files) {
+    if(!only.empty() && std::none_of(only.begin(), only.end(), [&](const std::string& o) { return f.find(o) != std::string::npos; }))
+      continue;
     Entry e;
     e.file = f;
     Mesh mesh;
@@ -476,7 +590,17 @@ int main(int argc, char** argv)
       continue;
     }
     std::cerr << f << " (" << mesh.number_of_vertices() << " V): " << std::flush;
-    e.r = CH::run<Result>([&]() { return measure(mesh, k); }, use_fork, timeout);
+    e.r = CH::run<Result>([&]() { return measure(mesh, k, rule); }, use_fork, timeout);
+    if(compare) {
+      for(std::size_t i = 0; i < n_compared; ++i) {
+        if(compared_rules[i].first == rule)
+          e.by_rule.push_back(e.r);
+        else
+          e.by_rule.push_back(CH::run<Result>([&]() { return measure(mesh, k, compared_rules[i].first); }, use_fork, timeout));
+        std::cerr << (i ? " / " : "[") << (e.by_rule.back().ok() ? std::to_string(e.by_rule.back().splits) : "fail");
+      }
+      std::cerr << "] ";
+    }
     if(!e.r.ok()) {
       Result partial = e.r;
       count_input(mesh, partial);
@@ -510,6 +634,8 @@ int main(int argc, char** argv)
   std::ostringstream report;
   write_report(report, entries, fit, fit_interior, power, command_line, date, load_before, load_average(),
                now_seconds() - wall_start, data_dir, png_path, timeout, k);
+  if(compare)
+    write_comparison(report, entries);
   std::cout << report.str();
   if(!out_path.empty()) {
     std::ofstream out(out_path);

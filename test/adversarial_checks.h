@@ -347,12 +347,54 @@ void high_valence(const std::string& tag)
   }
 }
 
-/// Resource safety: the same zigzag rim out of the plane (a double cone of valence 1200, height
-/// 0.05) makes the splits cascade without end (measured: beyond 100,000 splits with both kernels,
-/// or until no double parameter is left; 60 sectors need 378). The cap stops it with
-/// Split_limit_exceeded, and the refinement is rolled back: the input comes back exactly, and the
-/// memory used is bounded by the cap (each split adds 1 vertex, 3 edges, 2 faces and one journal
-/// entry of constant size), never by the cascade.
+/// Termination: a zigzag rim out of the plane (a double cone of valence 120, height 0.05) makes the
+/// splits of the paper's rule cascade (beyond 25,000 splits); the default rule finishes: about
+/// 15,000 splits with a visitor (the local rule alone), about 1,800 without (its last resort). On the same cone of valence 1200 the default rule does not finish yet (beyond
+/// 240,000 splits): there the cap stops it and the input comes back exactly (issue 9, open).
+template <class Mesh>
+void cascade_finishes(const std::string& tag)
+{
+  {
+    // with a visitor (refine_and_check's): the local rule alone, one run
+    Mesh tm = build_mesh<Mesh>(double_cone(120, 0.05, 0.01));
+    const auto st = refine_and_check(tm, tag + " zigzag double cone, 120 sectors, default rule",
+                                     DMP::maximum_number_of_splits(50000));
+    INFO(tag << " zigzag double cone, 120 sectors, local rule: " << st.splits << " splits");
+    CHECK(st.splits < 20000);
+  }
+  {
+    // without: the last resort (the run cascades) finds a much smaller Delaunay mesh
+    Mesh tm = build_mesh<Mesh>(double_cone(120, 0.05, 0.01));
+    const Snapshot<Mesh> s = take_snapshot(tm);
+    const auto st = DM::refine_to_delaunay_mesh(tm, DMP::maximum_number_of_splits(50000));
+    INFO(tag << " zigzag double cone, 120 sectors, last resort: " << st.splits << " splits");
+    CHECK(st.splits < 5000);
+    CHECK(DM::is_delaunay_mesh(tm));
+    CHECK(exact_delaunay_report(tm).nld() == 0);
+    check_surface_kept(tm, s, tag + " zigzag double cone, 120 sectors, last resort");
+  }
+  {
+    Mesh tm = build_mesh<Mesh>(double_cone(1200, 0.05, 0.01));
+    const Surface_state<Mesh> before(tm);
+    bool capped = false;
+    try {
+      DM::refine_to_delaunay_mesh(tm, DMP::maximum_number_of_splits(3000));
+    } catch(const DM::Split_limit_exceeded&) {
+      capped = true;
+    } catch(const DM::Precision_limit_reached&) {
+      capped = true;
+    }
+    if(!capped)
+      CHECK(DM::is_delaunay_mesh(tm));
+    else
+      CHECK(Surface_state<Mesh>(tm) == before);
+  }
+}
+
+/// Resource safety: the paper's rule (GEOMETRY_AWARE, kept as it is) still cascades on that cone.
+/// The cap stops it with Split_limit_exceeded, and the refinement is rolled back: the input comes
+/// back exactly, and the memory used is bounded by the cap (each split adds 1 vertex, 3 edges,
+/// 2 faces and one journal entry of constant size), never by the cascade.
 template <class Mesh>
 void split_cap_on_an_exploding_mesh(const std::string& tag)
 {
@@ -361,12 +403,14 @@ void split_cap_on_an_exploding_mesh(const std::string& tag)
   const std::size_t cap = 3000;
   bool capped = false;
   try {
-    DM::refine_to_delaunay_mesh(tm, DMP::maximum_number_of_splits(cap));
+    DM::refine_to_delaunay_mesh(tm, DMP::maximum_number_of_splits(cap, DMP::split_rule(DM::Split_rule::GEOMETRY_AWARE)));
   } catch(const DM::Split_limit_exceeded& e) {
     capped = true;
     CHECK(e.limit() == cap);
+  } catch(const DM::Precision_limit_reached&) {
+    capped = true; // Epick: the cascade can run out of double parameters first; rolled back too
   }
-  INFO(tag << " zigzag double cone, cap " << cap);
+  INFO(tag << " zigzag double cone, GEOMETRY_AWARE, cap " << cap);
   CHECK(capped);
   CHECK(Surface_state<Mesh>(tm) == before);
   CHECK(topology(tm).vertices == 1202);

@@ -354,19 +354,48 @@ DM::Refinement_statistics refine_and_check(Mesh& tm, const std::string& what)
   return refine_and_check(tm, what, DMP::default_values());
 }
 
-/// Runs the four combinations of split rule and processing order on copies of `tm`.
+/// Runs every combination of split rule and processing order on copies of `tm`.
 template <class Mesh>
 void refine_all_variants(const Mesh& tm, const std::string& what)
 {
-  const DM::Split_rule rules[2] = {DM::Split_rule::GEOMETRY_AWARE, DM::Split_rule::DYER};
+  const std::pair<DM::Split_rule, const char*> rules[4] = {{DM::Split_rule::ADAPTIVE, " ADAPTIVE"},
+                                                           {DM::Split_rule::GEOMETRY_AWARE, " GEOMETRY_AWARE"},
+                                                           {DM::Split_rule::DYER, " DYER"},
+                                                           {DM::Split_rule::MIDPOINT, " MIDPOINT"}};
   const DM::Processing_order orders[2] = {DM::Processing_order::STACK, DM::Processing_order::QUEUE};
-  for(auto rule : rules)
+  for(const auto& rule : rules)
     for(auto order : orders) {
       Mesh copy = tm;
-      const std::string name = what + (rule == DM::Split_rule::DYER ? " DYER" : " GEOMETRY_AWARE") +
-                               (order == DM::Processing_order::QUEUE ? " QUEUE" : " STACK");
-      refine_and_check(copy, name, DMP::split_rule(rule, DMP::processing_order(order)));
+      const std::string name = what + rule.second + (order == DM::Processing_order::QUEUE ? " QUEUE" : " STACK");
+      refine_and_check(copy, name, DMP::split_rule(rule.first, DMP::processing_order(order)));
     }
+}
+
+/// An anisotropic torus (400 x 8 vertices, radii 3 and 1: triangles of aspect ratio about 12 on the
+/// outer equator, 25 on the inner one): the default rule finishes on both kernels, without a rounding
+/// failure, Delaunay, input vertices kept. Measured with a visitor (the local rule alone): about
+/// 10 V splits on either kernel — more than the 4 V that issue 9 asks for; the bound below is a
+/// regression bound.
+template <class Mesh>
+void anisotropic_torus(const std::string& tag)
+{
+  Mesh tm = build_mesh<Mesh>(torus(400, 8, 3., 1.));
+  const std::size_t V = topology(tm).vertices;
+  const auto st = refine_and_check(tm, tag + " anisotropic torus 400x8");
+  INFO(tag << " anisotropic torus: " << st.splits << " splits on " << V << " vertices");
+  CHECK(st.splits <= 12 * V);
+  CHECK(topology(tm).euler() == 0);
+}
+
+/// A CAD mesh (long thin fans): the default rule finishes, Delaunay, input vertices kept, with at
+/// most `max_splits` splits (a regression bound, measured with Epick plus a margin).
+template <class Mesh>
+void cad_mesh(const std::string& file, const std::string& tag, std::size_t max_splits)
+{
+  Mesh tm = load_mesh<Mesh>(file);
+  const auto st = refine_and_check(tm, tag + " " + file);
+  INFO(tag << " " << file << ": " << st.splits << " splits");
+  CHECK(st.splits <= max_splits);
 }
 
 // ------------------------------------------------------------------------------------------------

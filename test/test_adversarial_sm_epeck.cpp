@@ -22,4 +22,5 @@ TEST_CASE("adversarial SM/Epeck: 180 components", "[adversarial][sm][epeck]") { 
 TEST_CASE("adversarial SM/Epeck: genus 6", "[adversarial][sm][epeck]") { A::high_genus<Mesh>(TAG); }
 TEST_CASE("adversarial SM/Epeck: already Delaunay, nothing changes", "[adversarial][sm][epeck]") { A::already_delaunay<Mesh>(TAG); }
 TEST_CASE("adversarial SM/Epeck: planar everywhere, flips only", "[adversarial][sm][epeck]") { A::planar_everywhere<Mesh>(TAG); }
-TEST_CASE("adversarial SM/Epeck: the split cap stops a cascade, input restored", "[adversarial][split-limit][sm][epeck]") { A::split_cap_on_an_exploding_mesh<Mesh>(TAG); }
+TEST_CASE("adversarial SM/Epeck: a zigzag double cone (120 sectors) finishes with the default rule", "[adversarial][termination][sm][epeck]") { A::cascade_finishes<Mesh>(TAG); }
+TEST_CASE("adversarial SM/Epeck: the split cap stops the paper's rule on a cascade, input restored", "[adversarial][split-limit][sm][epeck]") { A::split_cap_on_an_exploding_mesh<Mesh>(TAG); }

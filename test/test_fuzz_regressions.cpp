@@ -13,8 +13,9 @@
 //  - crash-pillow-flip-blocked-by-other-sheet.off: two coplanar sheets sharing their vertices
 //    (a doubled triangle): a flip inside one sheet would duplicate an edge of the other: a clear
 //    std::runtime_error (it was a std::logic_error) and the input restored;
-//  - slow-needle-epeck-split-cascade.off: a 4-vertex needle pair on which Epeck's splits do not
-//    end (>= 50,000 splits) while Epick needs 71: the split cap stops it, input restored;
+//  - slow-needle-epeck-split-cascade.off: a 4-vertex needle pair on which the paper's rule with
+//    Epeck does not end (>= 50,000 splits) while Epick needs 71: the default rule ends on both
+//    kernels; with the paper's rule the split cap stops it, input restored;
 //  - the CGAL reader issues (crash-cgal-*, oom-cgal-*, ubsan-cgal-*) of the tool's reader, see
 //    fuzz/README.md; the ones the tool does not handle yet are [!mayfail].
 // Then the tool's reader and writer beyond the fuzz findings: ASCII OFF, OBJ and PLY read as
@@ -168,22 +169,30 @@ TEST_CASE("fuzz: a doubled triangle (a two-face pillow) is rejected before any c
   }
 }
 
-TEST_CASE("fuzz: a needle pair that Epeck cannot finish hits the split cap, input restored (resource safety)",
-          "[fuzz][regression][split-limit]")
+TEST_CASE("fuzz: a needle pair on which the paper's rule runs away finishes with the default rule (both kernels)",
+          "[fuzz][regression][termination]")
 {
   typedef CGAL::Surface_mesh<dmt::Epeck::Point_3> EMesh;
   typedef CGAL::Surface_mesh<dmt::Epick::Point_3> IMesh;
-  // Epick: rounded split points end the cascade
   IMesh itm = read_off<dmt::Epick>("slow-needle-epeck-split-cascade.off");
-  const auto st = dmt::refine_and_check(itm, "SM/Epick needle pair");
-  CHECK(st.splits < 1000);
-  // Epeck: the cap stops it; the input comes back exactly, and memory is bounded by the cap
+  const auto ist = dmt::refine_and_check(itm, "SM/Epick needle pair");
+  CHECK(ist.splits < 1000);
+  // Epeck: the default rule ends (bounded off-pool splits per input edge); the cap is a safety net
+  EMesh tm = read_off<dmt::Epeck>("slow-needle-epeck-split-cascade.off");
+  const auto st = dmt::refine_and_check(tm, "SM/Epeck needle pair", DMP::maximum_number_of_splits(50000));
+  CHECK(st.splits < 50000);
+}
+
+TEST_CASE("fuzz: the paper's rule on that needle pair hits the split cap with Epeck, input restored (resource safety)",
+          "[fuzz][regression][split-limit]")
+{
+  typedef CGAL::Surface_mesh<dmt::Epeck::Point_3> EMesh;
   EMesh tm = read_off<dmt::Epeck>("slow-needle-epeck-split-cascade.off");
   const dmt::Surface_state<EMesh> before(tm);
   const std::size_t cap = 3000;
   bool thrown = false;
   try {
-    DM::refine_to_delaunay_mesh(tm, DMP::maximum_number_of_splits(cap));
+    DM::refine_to_delaunay_mesh(tm, DMP::maximum_number_of_splits(cap, DMP::split_rule(DM::Split_rule::GEOMETRY_AWARE)));
   } catch(const DM::Split_limit_exceeded& e) {
     thrown = true;
     CHECK(e.limit() == cap);

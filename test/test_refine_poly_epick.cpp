@@ -32,6 +32,8 @@ TEST_CASE("Polyhedron/Epick elephant-with-holes", "[refine][real][boundary][poly
   dmt::real_mesh<Poly>("elephant-with-holes.off", TAG);
 }
 TEST_CASE("Polyhedron/Epick hand-built cases", "[refine][hand-built][poly][epick]") { dmt::hand_built_all<Poly>(TAG); }
+TEST_CASE("Polyhedron/Epick anisotropic torus, default rule", "[refine][anisotropic][poly][epick]") { dmt::anisotropic_torus<Poly>(TAG); }
+TEST_CASE("Polyhedron/Epick CAD mesh blade, default rule", "[refine][real][cad][poly][epick]") { dmt::cad_mesh<Poly>("blade.off", TAG, 400); }
 TEST_CASE("Polyhedron/Epick variants on the toy model", "[refine][variants][poly][epick]")
 {
   dmt::refine_all_variants(dmt::build_mesh<Poly>(dmt::toy_model()), TAG + " toy");

@@ -36,6 +36,8 @@ TEST_CASE("SM/Epeck DYER and QUEUE", "[refine][variants][sm][epeck]")
   dmt::refine_and_check(copy, TAG + " elephant-with-holes QUEUE", DMP::processing_order(DM::Processing_order::QUEUE));
 }
 TEST_CASE("SM/Epeck hand-built cases", "[refine][hand-built][sm][epeck]") { dmt::hand_built_all<Mesh>(TAG); }
+TEST_CASE("SM/Epeck anisotropic torus, default rule", "[refine][anisotropic][sm][epeck]") { dmt::anisotropic_torus<Mesh>(TAG); }
+TEST_CASE("SM/Epeck CAD mesh blade, default rule", "[refine][real][cad][sm][epeck]") { dmt::cad_mesh<Mesh>("blade.off", TAG, 400); }
 TEST_CASE("SM/Epeck split cap", "[refine][split-limit][sm][epeck]")
 {
   dmt::check_split_limit(dmt::build_mesh<Mesh>(dmt::obtuse_strip(5, 0.25, 0.125)), TAG + " strip");

@@ -23,16 +23,28 @@ namespace Delaunay_mesh {
 /// \cgalExample{examples/refine_with_named_parameters.cpp}
 enum class Split_rule
 {
+  /// The default. Each split weighs a few candidate points of the sub-edge — its middle, the point
+  /// of \f$ I_s \f$ nearest to it, distances that make an isosceles triangle at a vertex, and
+  /// distances \f$ 2^k \f$ from the ends of the input edge (Dyer's rings) — by a look-ahead: how
+  /// many of the six edges the split makes or changes would be NLD afterwards, and how unbalanced
+  /// the halves are. After a bounded number of splits outside the candidate pools on one input
+  /// edge, only the pools' candidates (eq. 1-2 of Liu et al. 2015) are used there, which bounds the
+  /// work (see \ref Delaunay_mesh_termination "Termination").
+  ADAPTIVE,
   /// Liu et al. 2015, Algorithm 2: unfold the butterfly of the edge, intersect the interval
   /// \f$ I_0 \f$ (both halves Delaunay) with as many of \f$ I_1 \dots I_4 \f$ (neighbour edges stay
   /// Delaunay) as possible, giving \f$ I_s \f$, and split at the candidate sample of the input edge
   /// nearest to a target inside \f$ I_s \f$: a distance that makes an isosceles triangle at a
   /// vertex if one fits, else the point of \f$ I_s \f$ nearest the middle of \f$ I_0 \f$. When no
-  /// candidate lies in \f$ I_s \f$, the target itself is used.
+  /// candidate lies in \f$ I_s \f$, the target itself is used (termination is then not bounded by
+  /// the pools: `parameters::maximum_number_of_splits()`).
   GEOMETRY_AWARE,
   /// Dyer, Zhang, Möller 2007: split at distance \f$ 2^k \f$ (the power of two nearest half the
   /// edge length) from an endpoint that is an input vertex; at the midpoint if neither is.
-  DYER
+  DYER,
+  /// The middle of the sub-edge if it lies in \f$ I_s \f$, else the end of \f$ I_s \f$ nearest to
+  /// it (for comparison; bounded like `ADAPTIVE`).
+  MIDPOINT
 };
 
 /// \ingroup PkgDelaunayMeshRef
@@ -135,7 +147,7 @@ using namespace CGAL::parameters;
 
 /// \ingroup PkgDelaunayMeshRef
 /// `split_rule(Split_rule r [, np])`: the split rule of `refine_to_delaunay_mesh()` (default
-/// `Split_rule::GEOMETRY_AWARE`).
+/// `Split_rule::ADAPTIVE`).
 CGAL_DELAUNAY_MESH_NAMED_PARAMETER(split_rule)
 /// \ingroup PkgDelaunayMeshRef
 /// `processing_order(Processing_order o [, np])`: the order of the work list of

@@ -21,8 +21,12 @@
 
 #include <boost/graph/graph_traits.hpp>
 
+#include <algorithm>
 #include <cstddef>
+#include <exception>
 #include <limits>
+#include <type_traits>
+#include <utility>
 
 namespace CGAL {
 namespace Delaunay_mesh {
@@ -69,6 +73,93 @@ void validate_input_mesh(const TriangleMesh& tm, const NamedParameters& np = par
   internal::check_input_mesh(tm, G::vertex_point_map(tm, np), G::traits(np));
 }
 
+namespace internal {
+
+/// The last resort of `Split_rule::ADAPTIVE` (see \ref Delaunay_mesh_split_rules): the local rule
+/// runs first. When its splits cascade — more than `cascade_splits_per_nld_edge` splits per NLD edge
+/// of the input to split, a thing of CAD meshes with long thin fans, never of the organic meshes
+/// measured — or when it stops at the rounding limit of an inexact kernel, the mesh is given back
+/// (undo journal) and two other runs are tried, each capped at one split fewer than the best so far:
+/// the adaptive rule protecting small angles at input vertices by Dyer points, and Dyer's rule.
+/// The smallest result is kept (re-run if it was not the last one made). Only with the default
+/// visitor: a visitor of the caller's sees exactly one run, that of the local rule.
+constexpr double cascade_splits_per_nld_edge = 8.;
+
+template <class Refinement, class TriangleMesh, class VPM, class Traits, class Visitor, class OriginMap>
+Refinement_statistics adaptive_portfolio(TriangleMesh& tm, VPM vpm, const Traits& traits, Visitor visitor,
+                                         OriginMap origin_map, const Refinement_options& user)
+{
+  CGAL::Real_timer timer;
+  timer.start();
+  Refinement_options local = user;
+  local.keep_journal = true;
+  std::exception_ptr local_failure;
+  Refinement_statistics best;
+  bool have_best = false;
+  {
+    Refinement first(tm, vpm, traits, visitor, origin_map, local);
+    try {
+      best = first.run();
+      have_best = true;
+    } catch(const Precision_limit_reached&) {
+      local_failure = std::current_exception(); // rolled back; the others may do without it
+    }
+    // A visitor of the caller's sees exactly one run: no last resort then.
+    if(have_best && !std::is_same<Visitor, Default_refinement_visitor>::value)
+      return best;
+    if(!have_best && !std::is_same<Visitor, Default_refinement_visitor>::value)
+      std::rethrow_exception(local_failure);
+    if(have_best) {
+      const double to_split = double(best.nld_before.non_flippable + best.nld_before.boundary);
+      if(double(best.splits) <= cascade_splits_per_nld_edge * to_split)
+        return best; // the journal goes with `first`
+      first.undo();
+    }
+  }
+  // The trials: {protect_angle, rule}; 10 degrees of protection.
+  const std::pair<double, Split_rule> trials[2] = {{10. * 3.14159265358979323846 / 180., Split_rule::ADAPTIVE},
+                                                   {0., Split_rule::DYER}};
+  int best_trial = -1; // -1: the local rule
+  bool best_is_in_the_mesh = false;
+  for(int i = 0; i < 2; ++i) {
+    Refinement_options o = user;
+    o.rule = trials[i].second;
+    o.protect_angle = trials[i].first;
+    o.keep_journal = true;
+    if(have_best)
+      o.maximum_number_of_splits = (std::min)(o.maximum_number_of_splits, best.splits == 0 ? 0 : best.splits - 1);
+    Refinement trial(tm, vpm, traits, visitor, origin_map, o);
+    try {
+      const Refinement_statistics st = trial.run();
+      best = st;
+      have_best = true;
+      best_trial = i;
+      if(i == 1) {
+        best_is_in_the_mesh = true; // the last one: keep it
+        break;
+      }
+      trial.undo();
+    } catch(const Split_limit_exceeded&) { // no better than the best so far, or the user's cap
+    } catch(const Precision_limit_reached&) {
+    }
+  }
+  if(!have_best)
+    std::rethrow_exception(local_failure);
+  if(!best_is_in_the_mesh) {
+    Refinement_options o = user;
+    if(best_trial >= 0) {
+      o.rule = trials[best_trial].second;
+      o.protect_angle = trials[best_trial].first;
+    }
+    Refinement final_run(tm, vpm, traits, visitor, origin_map, o);
+    best = final_run.run();
+  }
+  best.seconds = timer.time();
+  return best;
+}
+
+} // namespace internal
+
 /// \ingroup PkgDelaunayMeshRef
 /// Turns the triangle mesh `tm` into a Delaunay mesh with exactly the same surface: every interior
 /// edge gets opposite angles summing to at most pi and every boundary edge an opposite angle of at
@@ -90,10 +181,17 @@ void validate_input_mesh(const TriangleMesh& tm, const NamedParameters& np = par
 /// the new points are rounded: the output is then Delaunay, exactly, on the rounded coordinates it
 /// stores, and lies within rounding of the input surface.
 ///
-/// The loop ends when no NLD edge is left; each split is drawn from the paper's finite candidate
-/// pools whenever one of them fits the chosen interval. Where none fits, the split rule falls back
-/// to an exact target point, so termination is observed (every triangle mesh of libcgal-demo), not
-/// proven: `parameters::maximum_number_of_splits()` bounds the work when that matters.
+/// The split rule is `Split_rule::ADAPTIVE` unless `split_rule` says otherwise: candidate points of
+/// the edge weighed by an exact look-ahead (how many of the six edges the split makes or changes would
+/// be NLD), with a last resort on meshes where the splits cascade (two more runs, the smallest result
+/// kept; see \ref Delaunay_mesh_split_rules "Split rules").
+///
+/// Termination (\ref Delaunay_mesh_termination "Termination"): with `ADAPTIVE` and `MIDPOINT`, after
+/// 8 splits of one input edge at points outside its candidate pool (eq. 1-2), that edge is split only
+/// at pool candidates, each usable once, while a sub-edge to split holds one; this bounds the splits
+/// by the paper's bound plus 9 per input edge. Past that (a sub-edge with no candidate left), Dyer's
+/// power-of-two rule is used, outside the bound; `GEOMETRY_AWARE` is not bounded.
+/// `parameters::maximum_number_of_splits()` is the safety net in every case.
 ///
 /// \tparam TriangleMesh a model of `MutableFaceGraph`
 /// \tparam NamedParameters a sequence of named parameters
@@ -120,7 +218,7 @@ void validate_input_mesh(const TriangleMesh& tm, const NamedParameters& np = par
 ///   \cgalParamNBegin{split_rule}
 ///     \cgalParamDescription{where a non-flippable NLD edge is split (`Delaunay_mesh::parameters::split_rule()`)}
 ///     \cgalParamType{`Split_rule`}
-///     \cgalParamDefault{`Split_rule::GEOMETRY_AWARE`}
+///     \cgalParamDefault{`Split_rule::ADAPTIVE`}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{processing_order}
 ///     \cgalParamDescription{the order of the work list (`Delaunay_mesh::parameters::processing_order()`)}
@@ -216,16 +314,20 @@ Refinement_statistics refine_to_delaunay_mesh(TriangleMesh& tm,
   auto origin_map = choose_parameter<No_origin_map>(get_parameter(np, internal_np::vertex_origin_map));
 
   internal::Refinement_options options;
-  options.rule = choose_parameter(get_parameter(np, internal_np::split_rule), Split_rule::GEOMETRY_AWARE);
+  options.rule = choose_parameter(get_parameter(np, internal_np::split_rule), Split_rule::ADAPTIVE);
   options.order = choose_parameter(get_parameter(np, internal_np::processing_order), Processing_order::STACK);
   options.maximum_number_of_splits =
       choose_parameter(get_parameter(np, internal_np::maximum_number_of_splits),
                        (std::numeric_limits<std::size_t>::max)());
   options.round_split_points = choose_parameter(get_parameter(np, internal_np::round_split_points), false);
 
-  internal::Delaunay_refinement<TriangleMesh, Vertex_point_map, Traits, decltype(visitor), decltype(origin_map)>
-      refinement(tm, vpm, traits, visitor, origin_map, options);
-  return refinement.run();
+  typedef internal::Delaunay_refinement<TriangleMesh, Vertex_point_map, Traits, decltype(visitor), decltype(origin_map)>
+      Refinement;
+  if(options.rule != Split_rule::ADAPTIVE) {
+    Refinement refinement(tm, vpm, traits, visitor, origin_map, options);
+    return refinement.run();
+  }
+  return internal::adaptive_portfolio<Refinement>(tm, vpm, traits, visitor, origin_map, options);
 }
 
 } // namespace Delaunay_mesh

@@ -45,6 +45,7 @@
 #include <cmath>
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <iomanip>
 #include <limits>
 #include <sstream>
@@ -58,10 +59,12 @@ namespace internal {
 
 struct Refinement_options
 {
-  Split_rule rule = Split_rule::GEOMETRY_AWARE;
+  Split_rule rule = Split_rule::ADAPTIVE;
   Processing_order order = Processing_order::STACK;
   std::size_t maximum_number_of_splits = (std::numeric_limits<std::size_t>::max)();
   bool round_split_points = false; // store the nearest double point to each exact split point
+  double protect_angle = 0.;       // Adaptive_split_rule::protect_angle
+  bool keep_journal = false;       // after success, keep the undo journal for undo()
 };
 
 template <class TriangleMesh, class VertexPointMap, class Traits, class Visitor, class OriginMap>
@@ -94,6 +97,8 @@ class Delaunay_refinement
   {
     vertex_descriptor source, target;
     Candidate_samples::Edge_pool pool;
+    double length = 0.;      // in the units of xyz()
+    int off_pool_splits = 0; // splits on this edge at points not in the pool
   };
 
   typedef typename boost::property_map<TriangleMesh, CGAL::dynamic_vertex_property_t<Vertex_data> >::type Vertex_data_map;
@@ -137,8 +142,10 @@ public:
       roll_back(); // the split cap, the rounding limits of inexact kernels, or the visitor's own
       throw;
     }
-    journal_.clear();
-    journal_.shrink_to_fit();
+    if(!options_.keep_journal) {
+      journal_.clear();
+      journal_.shrink_to_fit();
+    }
     visitor_.on_progress(stats_.splits, 0);
 
     for(const edge_descriptor e : edges(tm_))
@@ -147,6 +154,9 @@ public:
     stats_.seconds = timer.time();
     return stats_;
   }
+
+  /// After a successful run() with `keep_journal`: gives the mesh back as it came in.
+  void undo() { roll_back(); }
 
 private:
   // Step 3: the work list.
@@ -322,8 +332,10 @@ private:
                                                           (l2[(i + 1) % 3] * l2[(i + 2) % 3])));
     }
     candidates_ = Candidate_samples(l_min, std::asin(sin_theta_min));
-    for(std::size_t k = 0; k < input_edges_.size(); ++k)
+    for(std::size_t k = 0; k < input_edges_.size(); ++k) {
       input_edges_[k].pool = candidates_.pool(lengths[k]);
+      input_edges_[k].length = lengths[k];
+    }
 
     // Planar regions (face ids are in region_ right now).
     const std::size_t n_regions = compute_planar_regions(tm_, vpm_, traits_, region_, region_);
@@ -526,20 +538,118 @@ private:
                                : " (the kernel constructs split points in double)";
   }
 
+  /// The rules' one entry point: the split profile of the sub-edge of `h` on input edge `e_in`
+  /// handed to the rule `options_.rule`.
+  Split_decision choose_split(halfedge_descriptor h, std::int32_t e_in)
+  {
+    const Input_edge& ie = input_edges_[e_in];
+    const vertex_descriptor a = source(h, tm_), b = target(h, tm_);
+    const Butterfly w = unfold(h);
+    const std::function<int(double)> look_ahead = [this, h, e_in](double t) { return exact_look_ahead(h, e_in, t); };
+    Split_profile profile{w, parameter_on(a, e_in), parameter_on(b, e_in), is_input_vertex(a),
+                          is_input_vertex(b), ie.length, ie.pool, ie.off_pool_splits};
+    profile.exact_look_ahead = &look_ahead;
+    switch(options_.rule) {
+      case Split_rule::GEOMETRY_AWARE: return Geometry_aware_split_rule()(profile);
+      case Split_rule::DYER: return Dyer_split_rule()(profile);
+      case Split_rule::MIDPOINT: return Midpoint_split_rule()(profile);
+      case Split_rule::ADAPTIVE:
+      default: {
+        Adaptive_split_rule rule;
+        rule.protect_angle = options_.protect_angle;
+        return rule(profile);
+      }
+    }
+  }
+
+  /// The exact look-ahead of a split of the edge of `h` at parameter `t` of input edge `e_in`: how
+  /// many of the two halves and the four wings would be NLD, by the traits' exact predicates on the
+  /// point that `split_point()` would store; 100 if that point would make a degenerate triangle
+  /// (possible only with rounded points).
+  int exact_look_ahead(halfedge_descriptor h, std::int32_t e_in, double t) const
+  {
+    const Point_3 p = split_point(input_edges_[e_in], t);
+    const auto cot_sum = traits_.cotangent_sum_sign_3_object();
+    const auto cot = traits_.cotangent_sign_3_object();
+    const auto collinear = traits_.collinear_3_object();
+    const Point_3& pa = get(vpm_, source(h, tm_));
+    const Point_3& pb = get(vpm_, target(h, tm_));
+    int n = 0;
+    const halfedge_descriptor sides[2] = {h, opposite(h, tm_)};
+    const Point_3* apex[2] = {nullptr, nullptr};
+    for(int i = 0; i < 2; ++i)
+      if(!is_border(sides[i], tm_)) {
+        apex[i] = &get(vpm_, target(next(sides[i], tm_), tm_));
+        if(collinear(pa, p, *apex[i]) || collinear(p, pb, *apex[i]))
+          return 100;
+      }
+    // the halves (a, p) and (p, b)
+    for(int half = 0; half < 2; ++half) {
+      const Point_3& u = half == 0 ? pa : p;
+      const Point_3& v = half == 0 ? p : pb;
+      const CGAL::Sign sg = (apex[0] && apex[1]) ? cot_sum(u, v, *apex[0], *apex[1])
+                                                 : cot(u, v, apex[0] ? *apex[0] : *apex[1]);
+      if(sg == CGAL::NEGATIVE)
+        ++n;
+    }
+    // the wings: the other two edges of each triangle at h, seen from p and from across
+    for(int i = 0; i < 2; ++i) {
+      if(!apex[i])
+        continue;
+      for(const halfedge_descriptor g : {next(sides[i], tm_), prev(sides[i], tm_)}) {
+        const Point_3& u = get(vpm_, source(g, tm_));
+        const Point_3& v = get(vpm_, target(g, tm_));
+        const halfedge_descriptor go = opposite(g, tm_);
+        const CGAL::Sign sg = is_border(go, tm_) ? cot(u, v, p)
+                                                 : cot_sum(u, v, p, get(vpm_, target(next(go, tm_), tm_)));
+        if(sg == CGAL::NEGATIVE)
+          ++n;
+      }
+    }
+    return n;
+  }
+
+  /// The termination guard of the bounded rules (all but GEOMETRY_AWARE, kept as the paper's rule
+  /// is, and DYER, which has its own proof): once `maximum_off_pool_splits` splits of input edge e
+  /// have used points outside its pool C_e, every further split of e takes the candidate of C_e
+  /// inside the sub-edge nearest to the rule's choice. A candidate strictly inside a sub-edge has
+  /// never been used, so e then takes at most n_e + 1 more splits at pool points.
+  static constexpr int maximum_off_pool_splits = 8;
+
+  bool is_bounded_rule() const
+  {
+    return options_.rule != Split_rule::GEOMETRY_AWARE && options_.rule != Split_rule::DYER;
+  }
+
   void split(halfedge_descriptor h)
   {
     const std::int32_t e_in = get(edge_data_, edge(h, tm_)).input_edge;
     if(e_in < 0)
       throw_unsplittable_edge_in_planar_region(h);
 
-    const vertex_descriptor a = source(h, tm_), b = target(h, tm_);
-    const double t_a = parameter_on(a, e_in), t_b = parameter_on(b, e_in);
-    Split_decision decision;
-    if(options_.rule == Split_rule::GEOMETRY_AWARE) {
-      decision = Geometry_aware_split_rule()(unfold(h), t_a, t_b, input_edges_[e_in].pool);
-    } else {
-      const double L = std::sqrt(squared_distance_3d(xyz(a), xyz(b)));
-      decision = Dyer_split_rule()(L, is_input_vertex(a), is_input_vertex(b), t_a, t_b);
+    Split_decision decision = choose_split(h, e_in);
+    Input_edge& ie = input_edges_[e_in];
+    if(is_bounded_rule() && !decision.on_pool) {
+      if(ie.off_pool_splits >= maximum_off_pool_splits) {
+        const double t_a = parameter_on(source(h, tm_), e_in), t_b = parameter_on(target(h, tm_), e_in);
+        bool inside = false;
+        double t = decision.t;
+        if(ie.pool.nearest((std::min)(t_a, t_b), (std::max)(t_a, t_b), (std::min)(t_a, t_b), (std::max)(t_a, t_b),
+                           decision.t, t, inside)) {
+          decision.t = t;
+          decision.on_pool = true;
+        } else {
+          // No candidate left: the sub-edge lies within rho_v of an end of e or between two
+          // neighbouring candidates. Dyer's rule: a power-of-two distance from an input vertex.
+          ++pool_exhausted_splits_;
+          const Butterfly w = unfold(h);
+          const Split_profile profile{w, t_a, t_b, is_input_vertex(source(h, tm_)), is_input_vertex(target(h, tm_)),
+                                      ie.length, ie.pool, ie.off_pool_splits};
+          decision = Dyer_split_rule()(profile);
+        }
+      }
+      if(!decision.on_pool)
+        ++ie.off_pool_splits;
     }
     if(!decision.in_interval)
       ++stats_.candidate_misses;
@@ -697,6 +807,7 @@ private:
   Face_int_map region_;
 
   double scale_ = 1.; // a power of two, see xyz()
+  std::size_t pool_exhausted_splits_ = 0; // splits past the guard with no candidate left in the sub-edge
   std::vector<Change> journal_;
   std::vector<Input_edge> input_edges_;
   std::vector<std::array<vertex_descriptor, 3> > region_reference_; // an input face of each region
