@@ -8,7 +8,8 @@ set(DELAUNAY_MESH_EXAMPLES
     check_delaunay
     simplify_progressive
     simplify_with_constraints
-    correspondence_map)
+    correspondence_map
+    voronoi_construction)
 
 foreach(name IN LISTS DELAUNAY_MESH_EXAMPLES)
   add_executable(${name} ${name}.cpp)
@@ -30,6 +31,10 @@ if(BUILD_TESTING)
   add_test(NAME example_correspondence_map_with_holes
            COMMAND correspondence_map ${DELAUNAY_MESH_DATA_DIR}/elephant-with-holes.off
                    ${CMAKE_CURRENT_BINARY_DIR}/elephant-with-holes_colored_dm.ply)
+  # The pictures of the geodesic Voronoi cells before and after Algorithm 1 (Figure 6).
+  add_test(NAME example_voronoi_construction_ply
+           COMMAND voronoi_construction ${DELAUNAY_MESH_DATA_DIR}/patch-23.off
+                   --ply ${CMAKE_CURRENT_BINARY_DIR}/patch-23_voronoi)
 endif()
 
 # The numerical payoff of a Delaunay mesh: the heat method's geodesic distances and harmonic maps

@@ -7,6 +7,7 @@
 #include "mesh_report.h"
 
 #include <CGAL/Delaunay_mesh/is_delaunay_mesh.h>
+#include <CGAL/Delaunay_mesh/refine_by_geodesic_voronoi.h>
 #include <CGAL/Delaunay_mesh/refine_to_delaunay_mesh.h>
 #include <CGAL/Delaunay_mesh/simplify_delaunay_mesh.h>
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
@@ -60,6 +61,12 @@ const char* const help_text =
     "                         doubles as they are made (half an ulp at most)\n"
     "  --rule geometry|dyer   split rule: Liu et al. 2015 (default) or Dyer et al. 2007\n"
     "  --order stack|queue    order of the work list of edges to split (default: stack)\n"
+    "  --construction edge-refinement|geodesic-voronoi|naive-sampling\n"
+    "                         Liu et al. 2015: Algorithm 2, splits of NLD edges (default);\n"
+    "                         Algorithm 1, samples until every geodesic Voronoi cell of the\n"
+    "                         vertices and samples is inside its 1-ring; Theorem 2, every\n"
+    "                         candidate sample of every edge (huge). --rule and --order are\n"
+    "                         options of edge-refinement only\n"
     "  --max-splits N         stop with exit code 3 once N splits are not enough\n"
     "  --stats FILE.json      write the refinement statistics to FILE.json\n"
     "  --colored-ply FILE.ply also write OUT with colours, for viewing: new vertices red; faces along\n"
@@ -171,6 +178,7 @@ struct Refine_options
 {
   std::string input, output, stats, colored_ply, kernel = "epick", rule = "geometry", order = "stack";
   std::size_t max_splits = (std::numeric_limits<std::size_t>::max)();
+  std::string construction = "edge-refinement"; // or geodesic-voronoi, naive-sampling
 };
 
 // The message of an `Invalid_input` thrown on a mesh read with `report`, with the file's numbering.
@@ -222,8 +230,10 @@ std::string seconds_string(double seconds)
 // With an exact kernel every split point is rounded to the nearest double point as it is made
 // (`round_split_points`), and every decision is taken on the rounded points: what gets written is
 // a Delaunay mesh as it is, each new vertex the rounding of a point exactly on its input edge.
+// --construction geodesic-voronoi or naive-sampling runs refine_to_delaunay_mesh_by_voronoi() instead
+// (with the same rounding, cap and visitor); its statistics then hold the construction's numbers.
 template <class Mesh>
-DM::Refinement_statistics refine_mesh(Mesh& mesh, const Refine_options& o, const dm_tool::Read_report& report,
+DM::Voronoi_refinement_statistics refine_mesh(Mesh& mesh, const Refine_options& o, const dm_tool::Read_report& report,
                                       std::shared_ptr<std::vector<dm_tool::Split_record> > record = nullptr)
 {
   dm_tool::Progress_visitor visitor;
@@ -237,9 +247,15 @@ DM::Refinement_statistics refine_mesh(Mesh& mesh, const Refine_options& o, const
                                                 DMP::split_rule(o.rule == "dyer" ? DM::Split_rule::DYER
                                                                                  : DM::Split_rule::GEOMETRY_AWARE))))
                       .visitor(visitor);
-  DM::Refinement_statistics s;
+  DM::Voronoi_refinement_statistics s;
   try {
-    s = DM::refine_to_delaunay_mesh(mesh, np);
+    if(o.construction == "edge-refinement")
+      static_cast<DM::Refinement_statistics&>(s) = DM::refine_to_delaunay_mesh(mesh, np);
+    else
+      s = DM::refine_to_delaunay_mesh_by_voronoi(
+          mesh, DMP::construction(o.construction == "naive-sampling" ? DM::Construction::NAIVE_SAMPLING
+                                                                     : DM::Construction::GEODESIC_VORONOI,
+                                  np));
   } catch(const DM::Invalid_input& e) {
     visitor.line->finish();
     throw input_error(o.input, e, report);
@@ -390,7 +406,7 @@ int refine(const Refine_options& o)
     input_nld = nld_edges(mesh);
     record = std::make_shared<std::vector<dm_tool::Split_record> >();
   }
-  const DM::Refinement_statistics s = refine_mesh(mesh, o, report, record);
+  const DM::Voronoi_refinement_statistics s = refine_mesh(mesh, o, report, record);
 
   std::vector<dm_tool::Double_point> points;
   dm_tool::Triangles triangles;
@@ -414,7 +430,8 @@ int refine(const Refine_options& o)
   if(!o.stats.empty())
     outputs.write(o.stats, [&](std::ofstream& os) {
       dm_tool::write_json(os, o.input, o.output, o.kernel, o.rule, o.order, report.file_vertices,
-                          report.isolated.size(), points.size(), s);
+                          report.isolated.size(), points.size(), s,
+                          o.construction == "edge-refinement" ? nullptr : &s, o.construction);
       return bool(os);
     });
   outputs.commit();
@@ -431,12 +448,19 @@ int refine(const Refine_options& o)
               << (o.kernel == "epeck" ? " (rounded to nearest: half an ulp per coordinate at most)"
                                       : " (constructed in double: 5 * 2^-53 * |coordinate| at most)")
               << "\n";
+  if(o.construction != "edge-refinement")
+    std::cout << "  " << o.construction << ": " << plural(s.samples, "sample") << " of "
+              << std::setprecision(3) << s.candidate_pool_size << std::setprecision(6) << " candidates, "
+              << plural(s.repair_splits, "repair split") << ", "
+              << "Voronoi cells outside their 1-ring: " << s.cells_outside << " ("
+              << seconds_string(s.sampling_seconds) << " of sampling)\n";
   return dm_tool::EXIT_OK;
 }
 
 int run_refine(int argc, char** argv)
 {
-  const Arguments a(argc, argv, {"--kernel", "--rule", "--order", "--stats", "--max-splits", "--colored-ply"});
+  const Arguments a(argc, argv, {"--kernel", "--rule", "--order", "--stats", "--max-splits", "--colored-ply",
+                                 "--construction"});
   if(a.positional.size() != 2)
     throw usage_error("refine needs an input and an output file");
   Refine_options o;
@@ -455,6 +479,12 @@ int run_refine(int argc, char** argv)
     throw usage_error("--rule must be geometry or dyer, not '" + o.rule + "'");
   if(o.order != "stack" && o.order != "queue")
     throw usage_error("--order must be stack or queue, not '" + o.order + "'");
+  o.construction = a.get("--construction", o.construction);
+  if(o.construction != "edge-refinement" && o.construction != "geodesic-voronoi" && o.construction != "naive-sampling")
+    throw usage_error("--construction must be edge-refinement, geodesic-voronoi or naive-sampling, not '" +
+                      o.construction + "'");
+  if(o.construction != "edge-refinement" && (a.options.count("--rule") || a.options.count("--order")))
+    throw usage_error("--rule and --order are options of --construction edge-refinement, not " + o.construction);
   if(a.options.count("--max-splits")) {
     const std::string n = a.get("--max-splits", "");
     char* end = nullptr;

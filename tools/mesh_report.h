@@ -6,6 +6,7 @@
 #ifndef DELAUNAY_MESH_TOOLS_MESH_REPORT_H
 #define DELAUNAY_MESH_TOOLS_MESH_REPORT_H
 
+#include <CGAL/Delaunay_mesh/refine_by_geodesic_voronoi.h>
 #include <CGAL/Delaunay_mesh/refinement_visitor.h>
 #include <CGAL/Delaunay_mesh/simplify_delaunay_mesh.h>
 
@@ -250,7 +251,9 @@ inline std::string json_string(const std::string& s)
 inline void write_json(std::ostream& os, const std::string& input, const std::string& output,
                        const std::string& kernel, const std::string& rule, const std::string& order,
                        std::size_t file_vertices, std::size_t isolated_vertices, std::size_t output_vertices,
-                       const CGAL::Delaunay_mesh::Refinement_statistics& s)
+                       const CGAL::Delaunay_mesh::Refinement_statistics& s,
+                       const CGAL::Delaunay_mesh::Voronoi_refinement_statistics* voronoi = nullptr,
+                       const std::string& construction = "edge-refinement")
 {
   const auto& b = s.nld_before;
   os << "{\n"
@@ -259,7 +262,15 @@ inline void write_json(std::ostream& os, const std::string& input, const std::st
      << "  \"kernel\": " << json_string(kernel) << ",\n"
      << "  \"split_rule\": " << json_string(rule) << ",\n"
      << "  \"processing_order\": " << json_string(order) << ",\n"
-     << "  \"file_vertices\": " << file_vertices << ",\n"
+     << "  \"construction\": " << json_string(construction) << ",\n";
+  if(voronoi)
+    os << "  \"samples\": " << voronoi->samples << ",\n"
+       << "  \"repair_splits\": " << voronoi->repair_splits << ",\n"
+       << "  \"candidate_pool_size\": " << voronoi->candidate_pool_size << ",\n"
+       << "  \"cells_examined\": " << voronoi->cells_examined << ",\n"
+       << "  \"cells_outside\": " << voronoi->cells_outside << ",\n"
+       << "  \"sampling_seconds\": " << voronoi->sampling_seconds << ",\n";
+  os << "  \"file_vertices\": " << file_vertices << ",\n"
      << "  \"isolated_vertices\": " << isolated_vertices << ",\n"
      << "  \"input_vertices\": " << s.input_vertices << ",\n"
      << "  \"input_edges\": " << s.input_edges << ",\n"

@@ -48,6 +48,7 @@ for h in --help -h help; do
   contains out.txt "Exit codes"
   contains out.txt "delaunay_mesh simplify IN OUT --vertices N"
   contains out.txt "--levels N1,N2"
+  contains out.txt "--construction edge-refinement|geodesic-voronoi|naive-sampling"
 done
 expect 1 "no command" -- "$tool"
 expect 1 "unknown command" -- "$tool" frobnicate x.off
@@ -373,6 +374,33 @@ for kernel in epick epeck; do
     done
   done
 done
+
+# --construction: the three constructions of Liu et al. 2015 on a small mesh with boundary, both kernels.
+for construction in edge-refinement geodesic-voronoi naive-sampling; do
+  for kernel in epick epeck; do
+    name="blob_${construction}_${kernel}.off"
+    expect 0 "refine --construction $construction --kernel $kernel" -- \
+      "$tool" refine "$data/blob.off" "$name" --construction "$construction" --kernel "$kernel" --stats "${name%.off}.json"
+    contains out.txt "^refined .*blob.off: 138 V -> .* V, .* 0 NLD left"
+    contains "${name%.off}.json" "\"construction\": \"$construction\""
+    if [[ $construction != edge-refinement ]]; then
+      contains out.txt "$construction: .* samples of .* candidates, 0 repair splits, Voronoi cells outside their 1-ring: 0"
+    fi
+    expect 0 "  it is a Delaunay mesh" -- "$tool" check "$name"
+    expect 0 "  its input vertices are bit-exact" -- "$same" "$data/blob.off" "$name"
+  done
+done
+expect 0 "refine blob.off without --construction" -- "$tool" refine "$data/blob.off" blob_default.off
+cmp -s blob_default.off blob_edge-refinement_epick.off || fail "--construction edge-refinement is not the default"
+expect 0 "refine --construction geodesic-voronoi with a boundary (elephant-with-holes)" -- \
+  "$tool" refine "$data/elephant-with-holes.off" holes_voronoi.off --construction geodesic-voronoi
+expect 0 "  it is a Delaunay mesh" -- "$tool" check holes_voronoi.off
+expect 0 "  its input vertices are bit-exact" -- "$same" "$data/elephant-with-holes.off" holes_voronoi.off
+expect 1 "bad --construction" -- "$tool" refine "$data/blob.off" x.off --construction voronoi
+contains err.txt "construction must be edge-refinement, geodesic-voronoi or naive-sampling"
+expect 1 "--rule with --construction geodesic-voronoi" -- "$tool" refine "$data/blob.off" x.off --construction geodesic-voronoi --rule dyer
+expect 3 "--construction naive-sampling over --max-splits" -- "$tool" refine "$data/blob.off" x.off --construction naive-sampling --max-splits 100
+[[ ! -e x.off ]] || fail "an output was written after a --construction error"
 
 # Through PLY and OBJ, every coordinate of the refined mesh (inserted ones too) survives: refining
 # an already Delaunay mesh changes nothing, so reading it back must give the OFF output exactly.

@@ -31,3 +31,15 @@ render "$WORK/cow_dm.ply" $FIG/cow_dm_zoom.png 480,400 17 $zoom
 render "$WORK/cow_dm_dyer.ply" $FIG/cow_dm_dyer_zoom.png 480,400 17 $zoom
 render "$WORK/armadillo_5000.ply" $FIG/armadillo_5000.png 480,600 24 --camera-azimuth-angle=180
 render "$WORK/armadillo_1000.ply" $FIG/armadillo_1000.png 480,600 24 --camera-azimuth-angle=180
+
+# The geodesic Voronoi cells before and after Algorithm 1 (the paper's Figure 6), on a flat patch
+# seen from its normal: the coloured PLYs of examples/voronoi_construction.cpp.
+g++ -O2 -std=c++17 -DNDEBUG -frounding-math -Iinclude -DDELAUNAY_MESH_DATA_DIR="\"$MESHES\"" \
+    examples/voronoi_construction.cpp -o "$WORK/voronoi_construction" -lgmp -lmpfr
+"$WORK/voronoi_construction" "$MESHES/patch-23.off" --ply "$WORK/voronoi" > /dev/null
+patch_view="--camera-position=50,-250,83.3 --camera-focal-point=50,50,83.3 --camera-view-up=0,0,1"
+for s in before after; do
+  xvfb-run -a f3d "$WORK/voronoi_$s.ply" --output=$FIG/voronoi_$s.png --resolution=800,290 --scalars=RGB \
+      --comp=-2 --cells --bg-color=1,1,1 --camera-view-angle=7.4 $patch_view > /dev/null 2>&1
+  echo "$FIG/voronoi_$s.png: $(wc -c < $FIG/voronoi_$s.png) bytes"
+done
