@@ -50,6 +50,7 @@ delaunay_mesh_add_test(test_refine_poly_epick)
 delaunay_mesh_add_test(test_refine_poly_epeck)
 delaunay_mesh_add_test(test_voronoi_sm_epick)
 delaunay_mesh_add_test(test_voronoi_poly_epeck)
+delaunay_mesh_add_test(test_refine_sm_sc_double)
 delaunay_mesh_add_test(test_rounding_sm_epeck)
 delaunay_mesh_add_test(test_rounding_poly_epick)
 delaunay_mesh_add_test(test_messages_sm_epick)
@@ -70,18 +71,23 @@ delaunay_mesh_add_test(test_fuzz_regressions LABEL sanitize)
 target_include_directories(test_fuzz_regressions PRIVATE ${PROJECT_SOURCE_DIR}/tools ${PROJECT_SOURCE_DIR}/fuzz)
 target_compile_definitions(test_fuzz_regressions PRIVATE DELAUNAY_MESH_FUZZ_DIR="${PROJECT_SOURCE_DIR}/fuzz")
 
-# Delaunay_mesh_traits_3<Simple_cartesian<double>> must not compile (static_assert of
-# internal/kernel_requirements.h); Simple_cartesian<Exact_rational> must. Syntax check only.
+# Delaunay_mesh_traits_3<Simple_cartesian<long double>> must not compile (static_assert of
+# internal/kernel_requirements.h), nor geom_traits(42); Simple_cartesian<Exact_rational> must.
+# Syntax check only.
 set(delaunay_mesh_syntax_check ${CMAKE_CXX_COMPILER} -std=c++17 -fsyntax-only -I${PROJECT_SOURCE_DIR}/include)
 foreach(dir ${CGAL_INCLUDE_DIRS} ${Boost_INCLUDE_DIRS}) # none on Debian: CGAL and Boost are in /usr/include
   if(NOT dir STREQUAL "/usr/include")
     list(APPEND delaunay_mesh_syntax_check -isystem ${dir})
   endif()
 endforeach()
-add_test(NAME compile_fail_simple_cartesian_double
-         COMMAND ${delaunay_mesh_syntax_check} ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/simple_cartesian_double.cpp)
-set_tests_properties(compile_fail_simple_cartesian_double PROPERTIES
+add_test(NAME compile_fail_simple_cartesian_long_double
+         COMMAND ${delaunay_mesh_syntax_check} ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/simple_cartesian_long_double.cpp)
+set_tests_properties(compile_fail_simple_cartesian_long_double PROPERTIES
   PASS_REGULAR_EXPRESSION "neither filtered predicates nor an exact number type" LABELS compile TIMEOUT 300)
+add_test(NAME compile_fail_geom_traits_not_a_kernel
+         COMMAND ${delaunay_mesh_syntax_check} ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/geom_traits_not_a_kernel.cpp)
+set_tests_properties(compile_fail_geom_traits_not_a_kernel PROPERTIES
+  PASS_REGULAR_EXPRESSION "must be a model of DelaunayMeshTraits_3" LABELS compile TIMEOUT 300)
 add_test(NAME compile_simple_cartesian_exact_rational
          COMMAND ${delaunay_mesh_syntax_check} ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/simple_cartesian_exact_rational.cpp)
 set_tests_properties(compile_simple_cartesian_exact_rational PROPERTIES LABELS compile TIMEOUT 300)

@@ -9,6 +9,10 @@
 #include <CGAL/Delaunay_mesh/internal/kernel_requirements.h>
 #include <CGAL/Delaunay_mesh/internal/predicates.h>
 
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
+#include <type_traits>
+
 namespace CGAL {
 namespace Delaunay_mesh {
 
@@ -24,13 +28,22 @@ namespace Delaunay_mesh {
 /// kernel of the point type of the vertex point map. Pass another model of `DelaunayMeshTraits_3`
 /// to change how the package decides "locally Delaunay", "coplanar" or where a split point lies.
 ///
+/// With a kernel whose predicates round but whose coordinates are doubles or floats
+/// (`Simple_cartesian<double>`, the point type of many \cgal examples and converters), every
+/// predicate is evaluated exactly on those coordinates, by
+/// `Exact_predicates_inexact_constructions_kernel` (the conversion of a double is exact); split
+/// points are constructed with `K`, in double. Any other kernel whose predicates round is rejected
+/// at compile time with a message.
+///
 /// \tparam K a \cgal kernel (a model of `Kernel`), e.g. `CGAL::Exact_predicates_inexact_constructions_kernel`
+/// \tparam double_coordinates_only internal: selects the converting variant for
+///         `Simple_cartesian<double>`-like kernels; leave it defaulted
 ///
 /// \cgalModels `DelaunayMeshTraits_3`
 ///
 /// \sa \ref Delaunay_mesh_kernels "Choosing a kernel" in the user manual
 /// \cgalExample{examples/refine_polyhedron_epeck.cpp}
-template <class K>
+template <class K, bool double_coordinates_only = internal::Has_double_coordinates_only<K>::value>
 class Delaunay_mesh_traits_3
 {
   static_assert(internal::Check_kernel_has_exact_predicates<K>::value, "");
@@ -119,6 +132,122 @@ public:
 private:
   K kernel_;
 };
+
+#ifndef DOXYGEN_RUNNING
+namespace internal {
+
+/// A functor of the Epick traits applied to points of a kernel with double (or float) coordinates,
+/// converted exactly.
+template <class F>
+struct Epick_converting_functor
+{
+  F f;
+  template <class P>
+  static CGAL::Epick::Point_3 convert(const P& p)
+  {
+    return CGAL::Epick::Point_3(double(p.x()), double(p.y()), double(p.z()));
+  }
+  template <class... P>
+  auto operator()(const P&... p) const -> decltype(f(convert(p)...))
+  {
+    return f(convert(p)...);
+  }
+};
+
+} // namespace internal
+
+/// The variant for kernels whose coordinates are doubles (or floats) and whose predicates round:
+/// predicates by Epick on the converted points, constructions by `K`.
+template <class K>
+class Delaunay_mesh_traits_3<K, true>
+{
+  typedef Delaunay_mesh_traits_3<CGAL::Epick> Epick_traits;
+  template <class F>
+  using Converting = internal::Epick_converting_functor<F>;
+
+public:
+  typedef K Kernel;
+  typedef typename K::FT FT;
+  typedef typename K::Point_3 Point_3;
+  typedef typename K::Vector_3 Vector_3;
+
+  typedef Converting<typename Epick_traits::Cotangent_sign_3> Cotangent_sign_3;
+  typedef Converting<typename Epick_traits::Cotangent_sum_sign_3> Cotangent_sum_sign_3;
+  typedef Converting<typename Epick_traits::Orientation_along_normal_3> Orientation_along_normal_3;
+  typedef Converting<typename Epick_traits::Normal_agreement_3> Normal_agreement_3;
+  typedef Converting<typename Epick_traits::Coplanar_3> Coplanar_3;
+  typedef Converting<typename Epick_traits::Coplanar_orientation_3> Coplanar_orientation_3;
+  typedef Converting<typename Epick_traits::Collinear_3> Collinear_3;
+
+  struct Construct_point_on_segment_3
+  {
+    Point_3 operator()(const Point_3& a, const Point_3& b, double t) const
+    {
+      const K k;
+      const Vector_3 ab = k.construct_vector_3_object()(a, b);
+      return k.construct_translated_point_3_object()(a, k.construct_scaled_vector_3_object()(ab, FT(t)));
+    }
+  };
+
+  Delaunay_mesh_traits_3() = default;
+  explicit Delaunay_mesh_traits_3(const K& k) : kernel_(k) {}
+
+  Cotangent_sign_3 cotangent_sign_3_object() const { return {epick_.cotangent_sign_3_object()}; }
+  Cotangent_sum_sign_3 cotangent_sum_sign_3_object() const { return {epick_.cotangent_sum_sign_3_object()}; }
+  Orientation_along_normal_3 orientation_along_normal_3_object() const
+  {
+    return {epick_.orientation_along_normal_3_object()};
+  }
+  Normal_agreement_3 normal_agreement_3_object() const { return {epick_.normal_agreement_3_object()}; }
+  Coplanar_3 coplanar_3_object() const { return {epick_.coplanar_3_object()}; }
+  Coplanar_orientation_3 coplanar_orientation_3_object() const { return {epick_.coplanar_orientation_3_object()}; }
+  Collinear_3 collinear_3_object() const { return {epick_.collinear_3_object()}; }
+  Construct_point_on_segment_3 construct_point_on_segment_3_object() const { return Construct_point_on_segment_3(); }
+
+  const K& kernel() const { return kernel_; }
+
+private:
+  K kernel_;
+  Epick_traits epick_;
+};
+#endif // DOXYGEN_RUNNING
+
+namespace internal {
+
+/// The traits the package uses for what was given as `geom_traits`: a model of
+/// `DelaunayMeshTraits_3` as it is, or a \cgal kernel, wrapped into `Delaunay_mesh_traits_3`.
+template <class T, class = void>
+struct Is_delaunay_mesh_traits : std::false_type
+{};
+template <class T>
+struct Is_delaunay_mesh_traits<T, std::void_t<typename T::Cotangent_sum_sign_3, typename T::Construct_point_on_segment_3> >
+  : std::true_type
+{};
+template <class T, class = void>
+struct Is_kernel : std::false_type
+{};
+template <class T>
+struct Is_kernel<T, std::void_t<typename T::Point_3, typename T::Construct_point_3, typename T::Coplanar_3> >
+  : std::true_type
+{};
+
+template <class T, bool traits = Is_delaunay_mesh_traits<T>::value, bool kernel = Is_kernel<T>::value>
+struct Traits_from_geom_traits
+{
+  static_assert(traits || kernel,
+                "Delaunay_mesh: the named parameter geom_traits must be a model of DelaunayMeshTraits_3 (such as "
+                "CGAL::Delaunay_mesh::Delaunay_mesh_traits_3<K>) or a CGAL kernel");
+  typedef T type;
+  static const T& make(const T& t) { return t; }
+};
+template <class T>
+struct Traits_from_geom_traits<T, false, true>
+{
+  typedef Delaunay_mesh_traits_3<T> type;
+  static type make(const T& k) { return type(k); }
+};
+
+} // namespace internal
 
 } // namespace Delaunay_mesh
 } // namespace CGAL

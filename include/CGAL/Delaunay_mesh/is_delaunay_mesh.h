@@ -65,7 +65,7 @@ struct NLD_edge_counts
 ///     \cgalParamDefault{`boost::get(CGAL::vertex_point, tm)`}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{geom_traits}
-///     \cgalParamDescription{an instance of a model of `DelaunayMeshTraits_3`}
+///     \cgalParamDescription{an instance of a model of `DelaunayMeshTraits_3`, or a \cgal kernel}
 ///     \cgalParamDefault{`Delaunay_mesh_traits_3<K>`, `K` the kernel of the point type}
 ///   \cgalParamNEnd
 /// \cgalNamedParamsEnd

@@ -10,7 +10,10 @@
 #include <CGAL/boost/graph/named_params_helper.h>
 
 #include <cstddef>
+#include <initializer_list>
+#include <iterator>
 #include <limits>
+#include <vector>
 
 namespace CGAL {
 namespace Delaunay_mesh {
@@ -108,61 +111,126 @@ enum levels_t { levels };
 enum construction_t { construction };
 } // namespace internal_np
 
-/// Named parameters of the package. Each function starts a chain, or extends the pack given as its
-/// second argument; \cgal's own members (`.vertex_point_map()`, `.geom_traits()`, `.visitor()`, ...)
-/// can be appended to any pack:
+/// Named parameters of the package, and the pack type that chains them with \cgal's own.
+///
+/// Every function of this namespace starts a pack of type `Named_parameters`, on which any
+/// package parameter and any of the \cgal parameters read by the package can be appended, in any
+/// order, with \cgal's spelling:
 /// \code
 /// namespace DMP = CGAL::Delaunay_mesh::parameters;
-/// auto np = DMP::processing_order(Processing_order::QUEUE,
-///                                 DMP::split_rule(Split_rule::DYER)).vertex_point_map(vpm);
+/// auto np = DMP::split_rule(Split_rule::DYER).processing_order(Processing_order::QUEUE).vertex_point_map(vpm);
+/// auto np2 = DMP::vertex_point_map(vpm).maximum_number_of_splits(1000).visitor(v);
 /// \endcode
-/// \cgal's own functions (`CGAL::parameters::vertex_point_map()`, `default_values()`, ...) are
-/// also reachable through this namespace.
-///
-/// Each package parameter `NAME` comes in two overloads: `NAME(value)` starts a pack, and
-/// `NAME(value, np)` adds the parameter to the pack `np` (either may be extended with \cgal's members).
+/// A `Named_parameters` is a `CGAL::Named_function_parameters`, so it can be passed wherever a
+/// \cgal pack is (to the package's functions and to \cgal's). A chain that starts from
+/// `CGAL::parameters::` has only \cgal's members (their list is closed in \cgal 5.5): start it
+/// here instead, or nest it, as each package parameter also comes as `NAME(value, np)`, which adds
+/// the parameter to any pack `np`:
+/// \code
+/// auto np3 = DMP::split_rule(Split_rule::DYER, CGAL::parameters::vertex_point_map(vpm).geom_traits(k));
+/// \endcode
+/// The other \cgal functions (`default_values()`, `stream_precision()`, ...) are reachable through
+/// this namespace too.
 ///
 /// \cgalExample{examples/refine_with_named_parameters.cpp}
 namespace parameters {
 
-// CGAL's own parameters (`vertex_point_map()`, `geom_traits()`, `default_values()`, the lookup
-// helpers...) are reachable through this namespace too.
+// CGAL's own parameters (`default_values()`, the lookup helpers...) are reachable through this
+// namespace too; the ones declared below hide CGAL's functions of the same names here (qualified
+// lookup finds a namespace's own declarations before those of its using-directives).
 using namespace CGAL::parameters;
 
-#define CGAL_DELAUNAY_MESH_NAMED_PARAMETER(NAME)                                                      \
-  template <typename T>                                                                             \
-  CGAL::Named_function_parameters<T, internal_np::NAME##_t> NAME(const T& value)                    \
+/// \ingroup PkgDelaunayMeshRef
+/// A pack of named parameters that can be extended by the package's parameters and by the \cgal
+/// parameters the package reads (`vertex_point_map`, `geom_traits`, `visitor`,
+/// `vertex_is_constrained_map`, `edge_is_constrained_map`), each member returning a
+/// `Named_parameters` again. It derives from `CGAL::Named_function_parameters<T, Tag, Base>`, so
+/// \cgal's lookup (`get_parameter()`, `choose_parameter()`) and \cgal's functions accept it.
+///
+/// \tparam T the type of the last parameter's value
+/// \tparam Tag the tag of the last parameter
+/// \tparam Base the rest of the pack
+template <typename T, typename Tag, typename Base = CGAL::internal_np::No_property>
+struct Named_parameters : public CGAL::Named_function_parameters<T, Tag, Base>
+{
+  /// the \cgal pack this is
+  typedef CGAL::Named_function_parameters<T, Tag, Base> Cgal_pack;
+  /// this type
+  typedef Named_parameters<T, Tag, Base> Self;
+
+  /// a pack of one parameter
+  explicit Named_parameters(const T& value) : Cgal_pack(value) {}
+  /// a parameter in front of the pack `base`
+  Named_parameters(const T& value, const Base& base) : Cgal_pack(value, base) {}
+
+#ifndef DOXYGEN_RUNNING
+#define CGAL_DELAUNAY_MESH_CHAIN(NAME, TAG)                                                           \
+  template <typename V>                                                                             \
+  Named_parameters<V, TAG, Self> NAME(const V& value) const                                         \
   {                                                                                                 \
-    return CGAL::Named_function_parameters<T, internal_np::NAME##_t>(value);                        \
+    return Named_parameters<V, TAG, Self>(value, *this);                                            \
+  }
+  CGAL_DELAUNAY_MESH_CHAIN(split_rule, internal_np::split_rule_t)
+  CGAL_DELAUNAY_MESH_CHAIN(processing_order, internal_np::processing_order_t)
+  CGAL_DELAUNAY_MESH_CHAIN(vertex_origin_map, internal_np::vertex_origin_map_t)
+  CGAL_DELAUNAY_MESH_CHAIN(maximum_number_of_splits, internal_np::maximum_number_of_splits_t)
+  CGAL_DELAUNAY_MESH_CHAIN(round_split_points, internal_np::round_split_points_t)
+  CGAL_DELAUNAY_MESH_CHAIN(target_number_of_vertices, internal_np::target_number_of_vertices_t)
+  CGAL_DELAUNAY_MESH_CHAIN(maximum_error, internal_np::maximum_error_t)
+  CGAL_DELAUNAY_MESH_CHAIN(construction, internal_np::construction_t)
+  CGAL_DELAUNAY_MESH_CHAIN(vertex_point_map, CGAL::internal_np::vertex_point_t)
+  CGAL_DELAUNAY_MESH_CHAIN(geom_traits, CGAL::internal_np::geom_traits_t)
+  CGAL_DELAUNAY_MESH_CHAIN(visitor, CGAL::internal_np::visitor_t)
+  CGAL_DELAUNAY_MESH_CHAIN(vertex_is_constrained_map, CGAL::internal_np::vertex_is_constrained_t)
+  CGAL_DELAUNAY_MESH_CHAIN(edge_is_constrained_map, CGAL::internal_np::edge_is_constrained_t)
+#undef CGAL_DELAUNAY_MESH_CHAIN
+  /// `levels(range)`: the vertex counts as a `std::vector<std::size_t>`, from any range of integers
+  template <typename Range>
+  Named_parameters<std::vector<std::size_t>, internal_np::levels_t, Self> levels(const Range& counts) const
+  {
+    return Named_parameters<std::vector<std::size_t>, internal_np::levels_t, Self>(
+        std::vector<std::size_t>(std::begin(counts), std::end(counts)), *this);
+  }
+  Named_parameters<std::vector<std::size_t>, internal_np::levels_t, Self>
+  levels(std::initializer_list<std::size_t> counts) const
+  {
+    return Named_parameters<std::vector<std::size_t>, internal_np::levels_t, Self>(std::vector<std::size_t>(counts),
+                                                                                  *this);
+  }
+#endif
+};
+
+#define CGAL_DELAUNAY_MESH_NAMED_PARAMETER(NAME, TAG)                                                 \
+  template <typename T>                                                                             \
+  Named_parameters<T, TAG> NAME(const T& value)                                                     \
+  {                                                                                                 \
+    return Named_parameters<T, TAG>(value);                                                         \
   }                                                                                                 \
   template <typename T, typename T2, typename Tag2, typename Base2>                                 \
-  CGAL::Named_function_parameters<T, internal_np::NAME##_t,                                         \
-                                  CGAL::Named_function_parameters<T2, Tag2, Base2> >                \
+  Named_parameters<T, TAG, CGAL::Named_function_parameters<T2, Tag2, Base2> >                       \
   NAME(const T& value, const CGAL::Named_function_parameters<T2, Tag2, Base2>& base)                \
   {                                                                                                 \
-    return CGAL::Named_function_parameters<T, internal_np::NAME##_t,                               \
-                                           CGAL::Named_function_parameters<T2, Tag2, Base2> >(      \
-        value, base);                                                                               \
+    return Named_parameters<T, TAG, CGAL::Named_function_parameters<T2, Tag2, Base2> >(value, base);  \
   }
 
 /// \ingroup PkgDelaunayMeshRef
 /// `split_rule(Split_rule r [, np])`: the split rule of `refine_to_delaunay_mesh()` (default
 /// `Split_rule::ADAPTIVE`).
-CGAL_DELAUNAY_MESH_NAMED_PARAMETER(split_rule)
+CGAL_DELAUNAY_MESH_NAMED_PARAMETER(split_rule, internal_np::split_rule_t)
 /// \ingroup PkgDelaunayMeshRef
 /// `processing_order(Processing_order o [, np])`: the order of the work list of
 /// `refine_to_delaunay_mesh()` (default `Processing_order::STACK`).
-CGAL_DELAUNAY_MESH_NAMED_PARAMETER(processing_order)
+CGAL_DELAUNAY_MESH_NAMED_PARAMETER(processing_order, internal_np::processing_order_t)
 /// \ingroup PkgDelaunayMeshRef
 /// `vertex_origin_map(map [, np])`: a writable vertex property map whose value type is
 /// `Split_vertex_origin<vertex_descriptor>`; `refine_to_delaunay_mesh()` writes in it the origin of
 /// every inserted vertex (and nothing for the input vertices).
-CGAL_DELAUNAY_MESH_NAMED_PARAMETER(vertex_origin_map)
+CGAL_DELAUNAY_MESH_NAMED_PARAMETER(vertex_origin_map, internal_np::vertex_origin_map_t)
 /// \ingroup PkgDelaunayMeshRef
 /// `maximum_number_of_splits(std::size_t n [, np])`: a cap on the number of splits of
 /// `refine_to_delaunay_mesh()`; the split that would exceed it throws `Split_limit_exceeded`
 /// instead (default: no cap).
-CGAL_DELAUNAY_MESH_NAMED_PARAMETER(maximum_number_of_splits)
+CGAL_DELAUNAY_MESH_NAMED_PARAMETER(maximum_number_of_splits, internal_np::maximum_number_of_splits_t)
 /// \ingroup PkgDelaunayMeshRef
 /// `round_split_points(bool b [, np])`: if `true`, `refine_to_delaunay_mesh()` stores for every
 /// inserted vertex the point with double coordinates nearest to its exact position on its input
@@ -170,28 +238,78 @@ CGAL_DELAUNAY_MESH_NAMED_PARAMETER(maximum_number_of_splits)
 /// stored; the result is a Delaunay mesh whose coordinates can be written to a file of doubles as
 /// they are (default `false`: the traits' `Construct_point_on_segment_3`, exact with an
 /// exact-constructions kernel).
-CGAL_DELAUNAY_MESH_NAMED_PARAMETER(round_split_points)
+CGAL_DELAUNAY_MESH_NAMED_PARAMETER(round_split_points, internal_np::round_split_points_t)
 
 /// \ingroup PkgDelaunayMeshRef
 /// `target_number_of_vertices(std::size_t n [, np])`: `simplify_delaunay_mesh()` stops at `n`
 /// vertices (4 <= `n` <= the vertices of the mesh; default 4, or the smallest of the `levels()`).
-CGAL_DELAUNAY_MESH_NAMED_PARAMETER(target_number_of_vertices)
+CGAL_DELAUNAY_MESH_NAMED_PARAMETER(target_number_of_vertices, internal_np::target_number_of_vertices_t)
 /// \ingroup PkgDelaunayMeshRef
 /// `maximum_error(double e [, np])`: `simplify_delaunay_mesh()` stops before a removal whose error
 /// (`Removal::error`: the quadric error, plus the Hausdorff term for a type-II removal) exceeds `e`
 /// (default: no bound).
-CGAL_DELAUNAY_MESH_NAMED_PARAMETER(maximum_error)
+CGAL_DELAUNAY_MESH_NAMED_PARAMETER(maximum_error, internal_np::maximum_error_t)
+
 /// \ingroup PkgDelaunayMeshRef
-/// `levels(std::vector<std::size_t> counts [, np])`: `simplify_delaunay_mesh()` calls the visitor's
-/// `on_level()` when the mesh reaches each of these vertex counts, in one pass (in any order; a
-/// count above the vertices of the input, or one the run does not reach, is skipped silently).
-CGAL_DELAUNAY_MESH_NAMED_PARAMETER(levels)
+/// `vertex_point_map(map [, np])`: \cgal's `vertex_point_map` parameter, starting a `Named_parameters`.
+CGAL_DELAUNAY_MESH_NAMED_PARAMETER(vertex_point_map, CGAL::internal_np::vertex_point_t)
+/// \ingroup PkgDelaunayMeshRef
+/// `geom_traits(traits [, np])`: \cgal's `geom_traits` parameter, starting a `Named_parameters`: a
+/// model of `DelaunayMeshTraits_3`, or a \cgal kernel, from which the package builds
+/// `Delaunay_mesh_traits_3<Kernel>`.
+CGAL_DELAUNAY_MESH_NAMED_PARAMETER(geom_traits, CGAL::internal_np::geom_traits_t)
+/// \ingroup PkgDelaunayMeshRef
+/// `visitor(v [, np])`: \cgal's `visitor` parameter, starting a `Named_parameters`.
+CGAL_DELAUNAY_MESH_NAMED_PARAMETER(visitor, CGAL::internal_np::visitor_t)
+/// \ingroup PkgDelaunayMeshRef
+/// `vertex_is_constrained_map(map [, np])`: \cgal's parameter, starting a `Named_parameters`.
+CGAL_DELAUNAY_MESH_NAMED_PARAMETER(vertex_is_constrained_map, CGAL::internal_np::vertex_is_constrained_t)
+/// \ingroup PkgDelaunayMeshRef
+/// `edge_is_constrained_map(map [, np])`: \cgal's parameter, starting a `Named_parameters`.
+CGAL_DELAUNAY_MESH_NAMED_PARAMETER(edge_is_constrained_map, CGAL::internal_np::edge_is_constrained_t)
 /// \ingroup PkgDelaunayMeshRef
 /// `construction(Construction c [, np])`: the construction of `refine_to_delaunay_mesh_by_voronoi()`
 /// (default `Construction::GEODESIC_VORONOI`).
-CGAL_DELAUNAY_MESH_NAMED_PARAMETER(construction)
+CGAL_DELAUNAY_MESH_NAMED_PARAMETER(construction, internal_np::construction_t)
 
 #undef CGAL_DELAUNAY_MESH_NAMED_PARAMETER
+
+/// \ingroup PkgDelaunayMeshRef
+/// `levels(counts [, np])`: `simplify_delaunay_mesh()` calls the visitor's `on_level()` when the
+/// mesh reaches each of these vertex counts, in one pass (in any order; a count above the vertices
+/// of the input, or one the run does not reach, is skipped silently). `counts` is a braced list
+/// (`levels({2000, 1000})`) or any range of integers, stored as a `std::vector<std::size_t>`.
+template <typename Range>
+Named_parameters<std::vector<std::size_t>, internal_np::levels_t> levels(const Range& counts)
+{
+  return Named_parameters<std::vector<std::size_t>, internal_np::levels_t>(
+      std::vector<std::size_t>(std::begin(counts), std::end(counts)));
+}
+/// \ingroup PkgDelaunayMeshRef
+/// `levels({n1, n2, ...})`
+inline Named_parameters<std::vector<std::size_t>, internal_np::levels_t> levels(std::initializer_list<std::size_t> counts)
+{
+  return Named_parameters<std::vector<std::size_t>, internal_np::levels_t>(std::vector<std::size_t>(counts));
+}
+/// \ingroup PkgDelaunayMeshRef
+/// `levels(counts, np)`: adds the levels to the pack `np`
+template <typename Range, typename T2, typename Tag2, typename Base2>
+Named_parameters<std::vector<std::size_t>, internal_np::levels_t, CGAL::Named_function_parameters<T2, Tag2, Base2> >
+levels(const Range& counts, const CGAL::Named_function_parameters<T2, Tag2, Base2>& base)
+{
+  return Named_parameters<std::vector<std::size_t>, internal_np::levels_t,
+                          CGAL::Named_function_parameters<T2, Tag2, Base2> >(
+      std::vector<std::size_t>(std::begin(counts), std::end(counts)), base);
+}
+/// \ingroup PkgDelaunayMeshRef
+/// `levels({n1, n2, ...}, np)`
+template <typename T2, typename Tag2, typename Base2>
+Named_parameters<std::vector<std::size_t>, internal_np::levels_t, CGAL::Named_function_parameters<T2, Tag2, Base2> >
+levels(std::initializer_list<std::size_t> counts, const CGAL::Named_function_parameters<T2, Tag2, Base2>& base)
+{
+  return Named_parameters<std::vector<std::size_t>, internal_np::levels_t,
+                          CGAL::Named_function_parameters<T2, Tag2, Base2> >(std::vector<std::size_t>(counts), base);
+}
 
 } // namespace parameters
 } // namespace Delaunay_mesh

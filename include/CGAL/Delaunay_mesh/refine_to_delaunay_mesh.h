@@ -56,7 +56,7 @@ namespace Delaunay_mesh {
 ///     \cgalParamDefault{`boost::get(CGAL::vertex_point, tm)`}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{geom_traits}
-///     \cgalParamDescription{an instance of a model of `DelaunayMeshTraits_3`}
+///     \cgalParamDescription{an instance of a model of `DelaunayMeshTraits_3`, or a \cgal kernel}
 ///     \cgalParamDefault{`Delaunay_mesh_traits_3<K>`, `K` the kernel of the point type}
 ///   \cgalParamNEnd
 /// \cgalNamedParamsEnd
@@ -205,9 +205,15 @@ Refinement_statistics adaptive_portfolio(TriangleMesh& tm, VPM vpm, const Traits
 ///     \cgalParamType{a class model of `ReadWritePropertyMap` with `boost::graph_traits<TriangleMesh>::%vertex_descriptor`
 ///                    as key type and `%Point_3` as value type}
 ///     \cgalParamDefault{`boost::get(CGAL::vertex_point, tm)`}
+///     \cgalParamExtra{the points of the inserted vertices are written into this map only: with
+///                     another map than the mesh's own, the mesh's own points of the new vertices are
+///                     left as the mesh default-constructs them (for a `Surface_mesh`, whatever its
+///                     `v:point` property holds, e.g. uninitialised values), so every later call on
+///                     `tm` must be given the same map}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{geom_traits}
-///     \cgalParamDescription{an instance of a model of `DelaunayMeshTraits_3`}
+///     \cgalParamDescription{an instance of a model of `DelaunayMeshTraits_3`, or a \cgal kernel (e.g.
+///                           `geom_traits(CGAL::Epick())`), from which `Delaunay_mesh_traits_3<Kernel>` is built}
 ///     \cgalParamDefault{`Delaunay_mesh_traits_3<K>`, `K` the kernel of the point type}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{visitor}

@@ -6,9 +6,10 @@
 // the stored coordinates; "is a Delaunay mesh" is a proven property only if those signs are exact.
 // A kernel gives exact signs if it filters its predicates (interval arithmetic with an exact
 // fallback: Epick, Epeck) or if its number type is exact (Simple_cartesian<Exact_rational>,
-// Simple_cartesian<Lazy_exact_nt<...>>). Simple_cartesian<double> or Cartesian<float> give
-// rounded signs: the refinement may stop on a mesh that is not Delaunay, or loop, so they are
-// rejected at compile time.
+// Simple_cartesian<Lazy_exact_nt<...>>). Simple_cartesian<double> and Simple_cartesian<float>
+// give rounded signs, but their coordinates are doubles: the traits then evaluate every predicate
+// with Epick on those doubles (exactly). Any other kernel with rounding predicates (e.g.
+// Simple_cartesian<long double>) is rejected at compile time.
 
 #ifndef CGAL_DELAUNAY_MESH_INTERNAL_KERNEL_REQUIREMENTS_H
 #define CGAL_DELAUNAY_MESH_INTERNAL_KERNEL_REQUIREMENTS_H
@@ -28,15 +29,26 @@ struct Has_exact_predicates
                                      bool(CGAL::Algebraic_structure_traits<typename K::FT>::Is_exact::value)>
 {};
 
+/// Whether `K` rounds its predicates but stores coordinates that convert exactly to doubles
+/// (`Simple_cartesian<double>`, `Simple_cartesian<float>`): the package then evaluates its
+/// predicates exactly on those doubles, with `Exact_predicates_inexact_constructions_kernel`.
+template <class K>
+struct Has_double_coordinates_only
+  : std::integral_constant<bool, !Has_exact_predicates<K>::value &&
+                                     (std::is_same<typename K::FT, double>::value ||
+                                      std::is_same<typename K::FT, float>::value)>
+{};
+
 /// Fails to compile, with the message below, for a kernel without exact predicates.
 template <class K>
 struct Check_kernel_has_exact_predicates
 {
   static_assert(Has_exact_predicates<K>::value,
                 "Delaunay_mesh_traits_3<K>: the kernel K has neither filtered predicates nor an exact number "
-                "type, so its predicates round (e.g. Simple_cartesian<double>) and the Delaunay property could "
-                "not be proven; use CGAL::Exact_predicates_inexact_constructions_kernel, "
-                "CGAL::Exact_predicates_exact_constructions_kernel, or a kernel on an exact number type");
+                "type, and its coordinates do not convert exactly to double (e.g. Simple_cartesian<long double>), "
+                "so the Delaunay property could not be proven; use CGAL::Exact_predicates_inexact_constructions_kernel, "
+                "CGAL::Exact_predicates_exact_constructions_kernel, a kernel on an exact number type, or "
+                "Simple_cartesian<double>");
   static constexpr bool value = true;
 };
 

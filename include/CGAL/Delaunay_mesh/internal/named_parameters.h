@@ -25,7 +25,10 @@ struct Mesh_geometry
   typedef typename CGAL::Kernel_traits<Point_3>::Kernel Kernel;
   typedef Delaunay_mesh_traits_3<Kernel> Default_traits;
   typedef typename CGAL::internal_np::Lookup_named_param_def<CGAL::internal_np::geom_traits_t, NP,
-                                                        Default_traits>::type Traits;
+                                                        Default_traits>::type Given_traits;
+  // geom_traits(Epick()) as PMP users write it: a kernel becomes Delaunay_mesh_traits_3<kernel>
+  typedef Traits_from_geom_traits<Given_traits> Traits_maker;
+  typedef typename Traits_maker::type Traits;
 
   static Vertex_point_map vertex_point_map(const TriangleMesh& tm, const NP& np)
   {
@@ -39,7 +42,7 @@ struct Mesh_geometry
   {
     using parameters::choose_parameter;
     using parameters::get_parameter;
-    return choose_parameter<Default_traits>(get_parameter(np, CGAL::internal_np::geom_traits));
+    return Traits_maker::make(choose_parameter<Default_traits>(get_parameter(np, CGAL::internal_np::geom_traits)));
   }
 };
 

@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <vector>
 #include <cstddef>
 #include <string>
@@ -133,8 +134,21 @@ void check_input_mesh(const TriangleMesh& tm, const VertexPointMap& vpm, const T
     for(typename GT::halfedge_descriptor g : CGAL::halfedges_around_face(h, tm))
       if(!is_border(opposite(g, tm), tm) && target(next(g, tm), tm) == target(next(opposite(g, tm), tm), tm))
         throw Invalid_input(Input_problem::DUPLICATE_FACE, i, "another face has the same three vertices");
-    if(collinear(get(vpm, source(h, tm)), get(vpm, target(h, tm)), get(vpm, target(next(h, tm), tm))))
-      throw Invalid_input(Input_problem::ZERO_AREA_FACE, i, "its three points are collinear");
+    const auto& pa = get(vpm, source(h, tm));
+    const auto& pb = get(vpm, target(h, tm));
+    const auto& pc = get(vpm, target(next(h, tm), tm));
+    if(collinear(pa, pb, pc)) {
+      // Say which points, so that garbage (e.g. the default point map of vertices that were given
+      // their points through another map) is recognisable.
+      std::ostringstream os;
+      os.precision(17);
+      os << "its three points (" << CGAL::to_double(pa.x()) << " " << CGAL::to_double(pa.y()) << " "
+         << CGAL::to_double(pa.z()) << "), (" << CGAL::to_double(pb.x()) << " " << CGAL::to_double(pb.y()) << " "
+         << CGAL::to_double(pb.z()) << "), (" << CGAL::to_double(pc.x()) << " " << CGAL::to_double(pc.y()) << " "
+         << CGAL::to_double(pc.z()) << ") are "
+         << ((pa == pb || pb == pc || pc == pa) ? "degenerate: two of them are equal" : "collinear");
+      throw Invalid_input(Input_problem::ZERO_AREA_FACE, i, os.str());
+    }
     ++i;
   }
 }
