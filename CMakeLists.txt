@@ -10,7 +10,8 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
-option(DELAUNAY_MESH_BUILD_EXAMPLES "Build the examples and the command-line tool" ON)
+option(DELAUNAY_MESH_BUILD_EXAMPLES "Build the examples" ON)
+option(DELAUNAY_MESH_BUILD_TOOLS "Build (and install) the command-line tool delaunay_mesh" ON)
 option(DELAUNAY_MESH_BUILD_TESTS "Build the tests" ON)
 option(DELAUNAY_MESH_BUILD_BENCHMARKS "Build the benchmarks" ON)
 # AddressSanitizer + UndefinedBehaviorSanitizer on everything built here (GCC or clang); the tests
@@ -50,6 +51,8 @@ endif()
 
 if(DELAUNAY_MESH_BUILD_EXAMPLES)
   add_subdirectory(examples)
+endif()
+if(DELAUNAY_MESH_BUILD_TOOLS)
   add_subdirectory(tools)
 endif()
 if(DELAUNAY_MESH_BUILD_TESTS AND BUILD_TESTING)
@@ -79,6 +82,9 @@ configure_package_config_file(cmake/Delaunay_meshConfig.cmake.in
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Delaunay_mesh)
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/Delaunay_meshConfigVersion.cmake
   COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+# The HTML manual, if it was built (`cmake --build build --target doc`): component doc.
+install(DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/doc/html/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/html
+        COMPONENT doc OPTIONAL)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/Delaunay_meshConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/Delaunay_meshConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Delaunay_mesh)

@@ -48,14 +48,21 @@ file(GLOB_RECURSE _dm_doc_inputs CONFIGURE_DEPENDS
 add_custom_target(doc
   COMMAND ${CMAKE_COMMAND} -E remove_directory ${CMAKE_CURRENT_BINARY_DIR}/html
   COMMAND ${DOXYGEN_EXECUTABLE} ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile
+  COMMAND ${CMAKE_COMMAND} -DHTML_DIR=${CMAKE_CURRENT_BINARY_DIR}/html -P ${CMAKE_CURRENT_SOURCE_DIR}/copy_mathjax.cmake
   COMMAND ${CMAKE_COMMAND} -E echo "Delaunay_mesh manual: ${CMAKE_CURRENT_BINARY_DIR}/html/index.html"
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
   DEPENDS ${_dm_doc_inputs}
   COMMENT "Generating the Delaunay_mesh documentation with Doxygen ${DOXYGEN_VERSION}"
   VERBATIM)
 
-# `ctest -R doc_without_warnings`: the same Doxygen run, failing on any warning.
+# `ctest -R doc_without_warnings`: the same Doxygen run, failing on any warning; then
+# `doc_offline`: the local MathJax copy, and no page that loads anything from the network.
 if(BUILD_TESTING)
   add_test(NAME doc_without_warnings COMMAND ${DOXYGEN_EXECUTABLE} ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile.ctest
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(doc_without_warnings PROPERTIES FIXTURES_SETUP doc_html)
+  add_test(NAME doc_offline
+           COMMAND ${CMAKE_COMMAND} -DHTML_DIR=${CMAKE_CURRENT_BINARY_DIR}/ctest/html
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/copy_mathjax.cmake)
+  set_tests_properties(doc_offline PROPERTIES FIXTURES_REQUIRED doc_html)
 endif()

@@ -91,3 +91,13 @@ set_tests_properties(compile_fail_geom_traits_not_a_kernel PROPERTIES
 add_test(NAME compile_simple_cartesian_exact_rational
          COMMAND ${delaunay_mesh_syntax_check} ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/simple_cartesian_exact_rational.cpp)
 set_tests_properties(compile_simple_cartesian_exact_rational PROPERTIES LABELS compile TIMEOUT 300)
+
+# A downstream CMake project against the *installed* package (find_package(Delaunay_mesh)): the
+# interface a CGAL user writes (chains of named parameters, geom_traits(kernel), levels({...}),
+# Simple_cartesian<double> meshes) and every code snippet of the README and the manual.
+add_test(NAME downstream_project
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/downstream
+                 -DMESH=${DELAUNAY_MESH_DATA_DIR}/elephant.off
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/downstream/run_downstream.cmake)
+set_tests_properties(downstream_project PROPERTIES TIMEOUT 900 LABELS downstream)

@@ -43,6 +43,7 @@ namespace Delaunay_mesh {
 ///
 /// \sa \ref Delaunay_mesh_kernels "Choosing a kernel" in the user manual
 /// \cgalExample{examples/refine_polyhedron_epeck.cpp}
+/// \cgalInclude{CGAL/Delaunay_mesh/Delaunay_mesh_traits_3.h}
 template <class K, bool double_coordinates_only = internal::Has_double_coordinates_only<K>::value>
 class Delaunay_mesh_traits_3
 {

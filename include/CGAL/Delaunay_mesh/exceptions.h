@@ -18,6 +18,7 @@ namespace Delaunay_mesh {
 /// What is wrong with an input mesh (`Invalid_input::problem()`).
 ///
 /// \sa `validate_input_mesh()`
+/// \cgalInclude{CGAL/Delaunay_mesh/exceptions.h}
 enum class Input_problem
 {
   EMPTY_MESH,                 ///< the mesh has no face
@@ -35,6 +36,7 @@ enum class Input_problem
 /// Returns a short English name of `p` (for instance `"non-manifold vertex"`).
 ///
 /// \sa `Invalid_input`
+/// \cgalInclude{CGAL/Delaunay_mesh/exceptions.h}
 inline const char* to_string(Input_problem p)
 {
   switch(p) {
@@ -61,6 +63,7 @@ inline const char* to_string(Input_problem p)
 /// Thrown by `validate_input_mesh()`, `refine_to_delaunay_mesh()` and `simplify_delaunay_mesh()`.
 ///
 /// \cgalExample{examples/check_delaunay.cpp}
+/// \cgalInclude{CGAL/Delaunay_mesh/exceptions.h}
 class Invalid_input : public std::invalid_argument
 {
 public:
@@ -113,6 +116,7 @@ private:
 /// input's vertices and surface, but not yet a Delaunay mesh.
 ///
 /// \cgalExample{examples/refine_with_named_parameters.cpp}
+/// \cgalInclude{CGAL/Delaunay_mesh/exceptions.h}
 class Split_limit_exceeded : public std::runtime_error
 {
 public:
@@ -140,6 +144,7 @@ private:
 /// as it came in.
 ///
 /// \cgalExample{examples/refine_with_named_parameters.cpp}
+/// \cgalInclude{CGAL/Delaunay_mesh/exceptions.h}
 class Precision_limit_reached : public std::runtime_error
 {
 public:

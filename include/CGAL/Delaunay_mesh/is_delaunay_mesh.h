@@ -23,6 +23,7 @@ namespace Delaunay_mesh {
 /// \ingroup PkgDelaunayMeshRef
 /// The class of an edge with respect to the local Delaunay condition (`classify_edge()`).
 /// `refine_to_delaunay_mesh()` flips the `FLIPPABLE_NLD` edges and splits the others.
+/// \cgalInclude{CGAL/Delaunay_mesh/is_delaunay_mesh.h}
 enum class Edge_class
 {
   LOCALLY_DELAUNAY,  ///< interior edge with alpha + beta <= pi, or boundary edge with alpha <= pi/2
@@ -34,6 +35,7 @@ enum class Edge_class
 /// \ingroup PkgDelaunayMeshRef
 /// Numbers of NLD edges of each class (`count_non_locally_delaunay_edges()`,
 /// `Refinement_statistics::nld_before`).
+/// \cgalInclude{CGAL/Delaunay_mesh/is_delaunay_mesh.h}
 struct NLD_edge_counts
 {
   std::size_t flippable = 0;     ///< edges of class `Edge_class::FLIPPABLE_NLD`
@@ -77,6 +79,7 @@ struct NLD_edge_counts
 ///
 /// \sa `classify_edge()`, `is_delaunay_mesh()`
 /// \cgalExample{examples/check_delaunay.cpp}
+/// \cgalInclude{CGAL/Delaunay_mesh/is_delaunay_mesh.h}
 template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
 bool is_locally_delaunay(typename boost::graph_traits<TriangleMesh>::edge_descriptor e,
                          const TriangleMesh& tm,
@@ -107,6 +110,7 @@ bool is_locally_delaunay(typename boost::graph_traits<TriangleMesh>::edge_descri
 /// <b>Complexity:</b> constant (at most four predicates).
 ///
 /// \cgalExample{examples/check_delaunay.cpp}
+/// \cgalInclude{CGAL/Delaunay_mesh/is_delaunay_mesh.h}
 template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
 Edge_class classify_edge(typename boost::graph_traits<TriangleMesh>::edge_descriptor e,
                          const TriangleMesh& tm,
@@ -139,6 +143,7 @@ Edge_class classify_edge(typename boost::graph_traits<TriangleMesh>::edge_descri
 /// <b>Complexity:</b> linear in the number of edges.
 ///
 /// \cgalExample{examples/check_delaunay.cpp}
+/// \cgalInclude{CGAL/Delaunay_mesh/is_delaunay_mesh.h}
 template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
 NLD_edge_counts count_non_locally_delaunay_edges(const TriangleMesh& tm,
                                                  const NamedParameters& np = parameters::default_values())
@@ -170,6 +175,7 @@ NLD_edge_counts count_non_locally_delaunay_edges(const TriangleMesh& tm,
 /// <b>Complexity:</b> linear in the number of edges.
 ///
 /// \cgalExample{examples/refine_surface_mesh.cpp}
+/// \cgalInclude{CGAL/Delaunay_mesh/is_delaunay_mesh.h}
 template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
 bool is_delaunay_mesh(const TriangleMesh& tm, const NamedParameters& np = parameters::default_values())
 {

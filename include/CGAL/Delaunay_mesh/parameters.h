@@ -24,6 +24,7 @@ namespace Delaunay_mesh {
 ///
 /// \sa \ref Delaunay_mesh_split_rules "Split rules" in the user manual
 /// \cgalExample{examples/refine_with_named_parameters.cpp}
+/// \cgalInclude{CGAL/Delaunay_mesh/parameters.h}
 enum class Split_rule
 {
   /// The default. Each split weighs a few candidate points of the sub-edge — its middle, the point
@@ -55,6 +56,7 @@ enum class Split_rule
 /// `processing_order` of `refine_to_delaunay_mesh()`).
 ///
 /// \cgalExample{examples/refine_with_named_parameters.cpp}
+/// \cgalInclude{CGAL/Delaunay_mesh/parameters.h}
 enum class Processing_order
 {
   STACK, ///< last in, first out (the paper's choice: fewer splits)
@@ -90,6 +92,7 @@ enum class Construction
 /// \tparam VertexDescriptor `boost::graph_traits<TriangleMesh>::%vertex_descriptor`
 ///
 /// \cgalExample{examples/refine_polyhedron_epeck.cpp}
+/// \cgalInclude{CGAL/Delaunay_mesh/parameters.h}
 template <typename VertexDescriptor>
 struct Split_vertex_origin
 {
@@ -150,6 +153,7 @@ using namespace CGAL::parameters;
 /// \tparam T the type of the last parameter's value
 /// \tparam Tag the tag of the last parameter
 /// \tparam Base the rest of the pack
+/// \cgalInclude{CGAL/Delaunay_mesh/parameters.h}
 template <typename T, typename Tag, typename Base = CGAL::internal_np::No_property>
 struct Named_parameters : public CGAL::Named_function_parameters<T, Tag, Base>
 {
@@ -216,20 +220,24 @@ struct Named_parameters : public CGAL::Named_function_parameters<T, Tag, Base>
 /// \ingroup PkgDelaunayMeshRef
 /// `split_rule(Split_rule r [, np])`: the split rule of `refine_to_delaunay_mesh()` (default
 /// `Split_rule::ADAPTIVE`).
+/// \cgalInclude{CGAL/Delaunay_mesh/parameters.h}
 CGAL_DELAUNAY_MESH_NAMED_PARAMETER(split_rule, internal_np::split_rule_t)
 /// \ingroup PkgDelaunayMeshRef
 /// `processing_order(Processing_order o [, np])`: the order of the work list of
 /// `refine_to_delaunay_mesh()` (default `Processing_order::STACK`).
+/// \cgalInclude{CGAL/Delaunay_mesh/parameters.h}
 CGAL_DELAUNAY_MESH_NAMED_PARAMETER(processing_order, internal_np::processing_order_t)
 /// \ingroup PkgDelaunayMeshRef
 /// `vertex_origin_map(map [, np])`: a writable vertex property map whose value type is
 /// `Split_vertex_origin<vertex_descriptor>`; `refine_to_delaunay_mesh()` writes in it the origin of
 /// every inserted vertex (and nothing for the input vertices).
+/// \cgalInclude{CGAL/Delaunay_mesh/parameters.h}
 CGAL_DELAUNAY_MESH_NAMED_PARAMETER(vertex_origin_map, internal_np::vertex_origin_map_t)
 /// \ingroup PkgDelaunayMeshRef
 /// `maximum_number_of_splits(std::size_t n [, np])`: a cap on the number of splits of
 /// `refine_to_delaunay_mesh()`; the split that would exceed it throws `Split_limit_exceeded`
 /// instead (default: no cap).
+/// \cgalInclude{CGAL/Delaunay_mesh/parameters.h}
 CGAL_DELAUNAY_MESH_NAMED_PARAMETER(maximum_number_of_splits, internal_np::maximum_number_of_splits_t)
 /// \ingroup PkgDelaunayMeshRef
 /// `round_split_points(bool b [, np])`: if `true`, `refine_to_delaunay_mesh()` stores for every
@@ -238,34 +246,42 @@ CGAL_DELAUNAY_MESH_NAMED_PARAMETER(maximum_number_of_splits, internal_np::maximu
 /// stored; the result is a Delaunay mesh whose coordinates can be written to a file of doubles as
 /// they are (default `false`: the traits' `Construct_point_on_segment_3`, exact with an
 /// exact-constructions kernel).
+/// \cgalInclude{CGAL/Delaunay_mesh/parameters.h}
 CGAL_DELAUNAY_MESH_NAMED_PARAMETER(round_split_points, internal_np::round_split_points_t)
 
 /// \ingroup PkgDelaunayMeshRef
 /// `target_number_of_vertices(std::size_t n [, np])`: `simplify_delaunay_mesh()` stops at `n`
 /// vertices (4 <= `n` <= the vertices of the mesh; default 4, or the smallest of the `levels()`).
+/// \cgalInclude{CGAL/Delaunay_mesh/parameters.h}
 CGAL_DELAUNAY_MESH_NAMED_PARAMETER(target_number_of_vertices, internal_np::target_number_of_vertices_t)
 /// \ingroup PkgDelaunayMeshRef
 /// `maximum_error(double e [, np])`: `simplify_delaunay_mesh()` stops before a removal whose error
 /// (`Removal::error`: the quadric error, plus the Hausdorff term for a type-II removal) exceeds `e`
 /// (default: no bound).
+/// \cgalInclude{CGAL/Delaunay_mesh/parameters.h}
 CGAL_DELAUNAY_MESH_NAMED_PARAMETER(maximum_error, internal_np::maximum_error_t)
 
 /// \ingroup PkgDelaunayMeshRef
 /// `vertex_point_map(map [, np])`: \cgal's `vertex_point_map` parameter, starting a `Named_parameters`.
+/// \cgalInclude{CGAL/Delaunay_mesh/parameters.h}
 CGAL_DELAUNAY_MESH_NAMED_PARAMETER(vertex_point_map, CGAL::internal_np::vertex_point_t)
 /// \ingroup PkgDelaunayMeshRef
 /// `geom_traits(traits [, np])`: \cgal's `geom_traits` parameter, starting a `Named_parameters`: a
 /// model of `DelaunayMeshTraits_3`, or a \cgal kernel, from which the package builds
 /// `Delaunay_mesh_traits_3<Kernel>`.
+/// \cgalInclude{CGAL/Delaunay_mesh/parameters.h}
 CGAL_DELAUNAY_MESH_NAMED_PARAMETER(geom_traits, CGAL::internal_np::geom_traits_t)
 /// \ingroup PkgDelaunayMeshRef
 /// `visitor(v [, np])`: \cgal's `visitor` parameter, starting a `Named_parameters`.
+/// \cgalInclude{CGAL/Delaunay_mesh/parameters.h}
 CGAL_DELAUNAY_MESH_NAMED_PARAMETER(visitor, CGAL::internal_np::visitor_t)
 /// \ingroup PkgDelaunayMeshRef
 /// `vertex_is_constrained_map(map [, np])`: \cgal's parameter, starting a `Named_parameters`.
+/// \cgalInclude{CGAL/Delaunay_mesh/parameters.h}
 CGAL_DELAUNAY_MESH_NAMED_PARAMETER(vertex_is_constrained_map, CGAL::internal_np::vertex_is_constrained_t)
 /// \ingroup PkgDelaunayMeshRef
 /// `edge_is_constrained_map(map [, np])`: \cgal's parameter, starting a `Named_parameters`.
+/// \cgalInclude{CGAL/Delaunay_mesh/parameters.h}
 CGAL_DELAUNAY_MESH_NAMED_PARAMETER(edge_is_constrained_map, CGAL::internal_np::edge_is_constrained_t)
 /// \ingroup PkgDelaunayMeshRef
 /// `construction(Construction c [, np])`: the construction of `refine_to_delaunay_mesh_by_voronoi()`
@@ -279,6 +295,7 @@ CGAL_DELAUNAY_MESH_NAMED_PARAMETER(construction, internal_np::construction_t)
 /// mesh reaches each of these vertex counts, in one pass (in any order; a count above the vertices
 /// of the input, or one the run does not reach, is skipped silently). `counts` is a braced list
 /// (`levels({2000, 1000})`) or any range of integers, stored as a `std::vector<std::size_t>`.
+/// \cgalInclude{CGAL/Delaunay_mesh/parameters.h}
 template <typename Range>
 Named_parameters<std::vector<std::size_t>, internal_np::levels_t> levels(const Range& counts)
 {
@@ -287,12 +304,14 @@ Named_parameters<std::vector<std::size_t>, internal_np::levels_t> levels(const R
 }
 /// \ingroup PkgDelaunayMeshRef
 /// `levels({n1, n2, ...})`
+/// \cgalInclude{CGAL/Delaunay_mesh/parameters.h}
 inline Named_parameters<std::vector<std::size_t>, internal_np::levels_t> levels(std::initializer_list<std::size_t> counts)
 {
   return Named_parameters<std::vector<std::size_t>, internal_np::levels_t>(std::vector<std::size_t>(counts));
 }
 /// \ingroup PkgDelaunayMeshRef
 /// `levels(counts, np)`: adds the levels to the pack `np`
+/// \cgalInclude{CGAL/Delaunay_mesh/parameters.h}
 template <typename Range, typename T2, typename Tag2, typename Base2>
 Named_parameters<std::vector<std::size_t>, internal_np::levels_t, CGAL::Named_function_parameters<T2, Tag2, Base2> >
 levels(const Range& counts, const CGAL::Named_function_parameters<T2, Tag2, Base2>& base)
@@ -303,6 +322,7 @@ levels(const Range& counts, const CGAL::Named_function_parameters<T2, Tag2, Base
 }
 /// \ingroup PkgDelaunayMeshRef
 /// `levels({n1, n2, ...}, np)`
+/// \cgalInclude{CGAL/Delaunay_mesh/parameters.h}
 template <typename T2, typename Tag2, typename Base2>
 Named_parameters<std::vector<std::size_t>, internal_np::levels_t, CGAL::Named_function_parameters<T2, Tag2, Base2> >
 levels(std::initializer_list<std::size_t> counts, const CGAL::Named_function_parameters<T2, Tag2, Base2>& base)

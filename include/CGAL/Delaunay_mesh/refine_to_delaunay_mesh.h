@@ -66,6 +66,7 @@ namespace Delaunay_mesh {
 /// <b>Complexity:</b> linear in the size of `tm`.
 ///
 /// \cgalExample{examples/check_delaunay.cpp}
+/// \cgalInclude{CGAL/Delaunay_mesh/refine_to_delaunay_mesh.h}
 template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
 void validate_input_mesh(const TriangleMesh& tm, const NamedParameters& np = parameters::default_values())
 {
@@ -301,6 +302,7 @@ Refinement_statistics adaptive_portfolio(TriangleMesh& tm, VPM vpm, const Traits
 ///
 /// \sa `validate_input_mesh()`, `is_delaunay_mesh()`, `simplify_delaunay_mesh()`
 /// \cgalExample{examples/refine_surface_mesh.cpp}
+/// \cgalInclude{CGAL/Delaunay_mesh/refine_to_delaunay_mesh.h}
 template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
 Refinement_statistics refine_to_delaunay_mesh(TriangleMesh& tm,
                                               const NamedParameters& np = parameters::default_values())

@@ -18,6 +18,7 @@ namespace Delaunay_mesh {
 /// What `refine_to_delaunay_mesh()` did (its return value).
 ///
 /// \cgalExample{examples/refine_surface_mesh.cpp}
+/// \cgalInclude{CGAL/Delaunay_mesh/refinement_visitor.h}
 struct Refinement_statistics
 {
   std::size_t input_vertices = 0;     ///< vertices of the input (isolated ones included)
@@ -47,6 +48,7 @@ struct Refinement_statistics
 /// \cgalModels `DelaunayRefinementVisitor`
 ///
 /// \cgalExample{examples/refine_with_named_parameters.cpp}
+/// \cgalInclude{CGAL/Delaunay_mesh/refinement_visitor.h}
 struct Default_refinement_visitor
 {
   /// called after the edge of `h` was flipped; `h` is the new edge

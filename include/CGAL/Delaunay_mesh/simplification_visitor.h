@@ -19,6 +19,7 @@ namespace Delaunay_mesh {
 /// `TARGET_REACHED` is not an error: the mesh is the Delaunay mesh reached so far.
 ///
 /// \cgalExample{examples/simplify_with_constraints.cpp}
+/// \cgalInclude{CGAL/Delaunay_mesh/simplification_visitor.h}
 enum class Simplification_stop
 {
   TARGET_REACHED,        ///< the mesh has the requested number of vertices
@@ -32,6 +33,7 @@ enum class Simplification_stop
 /// `type_I_removals + type_II_removals`.
 ///
 /// \cgalExample{examples/simplify_with_constraints.cpp}
+/// \cgalInclude{CGAL/Delaunay_mesh/simplification_visitor.h}
 struct Simplification_statistics
 {
   std::size_t input_vertices = 0;   ///< vertices of the input (isolated ones excluded)
@@ -52,6 +54,7 @@ struct Simplification_statistics
 /// record stays meaningful on any copy of that mesh.
 ///
 /// \cgalExample{examples/simplify_progressive.cpp}
+/// \cgalInclude{CGAL/Delaunay_mesh/simplification_visitor.h}
 struct Removal
 {
   std::size_t removed = 0;  ///< the vertex removed
@@ -68,6 +71,7 @@ struct Removal
 /// same input any intermediate level (each a Delaunay mesh). Fill it with a `Simplification_recorder`.
 ///
 /// \cgalExample{examples/simplify_progressive.cpp}
+/// \cgalInclude{CGAL/Delaunay_mesh/simplification_visitor.h}
 struct Simplification_sequence
 {
   std::vector<Removal> removals; ///< the removals, in the order they were made
@@ -80,6 +84,7 @@ struct Simplification_sequence
 /// \cgalModels `DelaunaySimplificationVisitor`
 ///
 /// \cgalExample{examples/simplify_progressive.cpp}
+/// \cgalInclude{CGAL/Delaunay_mesh/simplification_visitor.h}
 struct Default_simplification_visitor
 {
   /// called after each removal
@@ -99,6 +104,7 @@ struct Default_simplification_visitor
 /// \cgalModels `DelaunaySimplificationVisitor`
 ///
 /// \cgalExample{examples/simplify_progressive.cpp}
+/// \cgalInclude{CGAL/Delaunay_mesh/simplification_visitor.h}
 struct Simplification_recorder : public Default_simplification_visitor
 {
   Simplification_sequence* sequence; ///< where the removals are appended (not owned)

@@ -142,6 +142,7 @@ namespace Delaunay_mesh {
 /// \sa `refine_to_delaunay_mesh()` (to get a Delaunay mesh first), `replay_simplification()`
 /// \cgalExample{examples/simplify_progressive.cpp}
 /// \cgalExample{examples/simplify_with_constraints.cpp}
+/// \cgalInclude{CGAL/Delaunay_mesh/simplify_delaunay_mesh.h}
 template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
 Simplification_statistics simplify_delaunay_mesh(TriangleMesh& tm,
                                                  const NamedParameters& np = parameters::default_values())
@@ -226,6 +227,7 @@ Simplification_statistics simplify_delaunay_mesh(TriangleMesh& tm,
 /// vertices involved): linear in the size of `tm` for bounded degrees.
 ///
 /// \cgalExample{examples/simplify_progressive.cpp}
+/// \cgalInclude{CGAL/Delaunay_mesh/simplify_delaunay_mesh.h}
 template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
 std::size_t replay_simplification(TriangleMesh& tm, const Simplification_sequence& sequence,
                                   std::size_t target_vertices,
