@@ -26,6 +26,7 @@ namespace Delaunay_mesh {
 /// A generator whose geodesic Voronoi cell leaves its 1-ring (`voronoi_cells_outside_one_rings()`).
 ///
 /// \tparam VertexDescriptor `boost::graph_traits<TriangleMesh>::%vertex_descriptor`
+/// \cgalInclude{CGAL/Delaunay_mesh/geodesic_voronoi_condition.h}
 template <typename VertexDescriptor>
 struct Voronoi_cell_violation
 {
@@ -80,6 +81,7 @@ struct Voronoi_cell_violation
 /// <b>Complexity:</b> linear in the size of `tm` and `samples` for a bounded number of samples per edge.
 ///
 /// \sa `refine_to_delaunay_mesh_by_voronoi()`
+/// \cgalInclude{CGAL/Delaunay_mesh/geodesic_voronoi_condition.h}
 template <class TriangleMesh, class SampleRange, class NamedParameters = parameters::Default_named_parameters>
 std::vector<Voronoi_cell_violation<typename boost::graph_traits<TriangleMesh>::vertex_descriptor> >
 voronoi_cells_outside_one_rings(const TriangleMesh& tm, const SampleRange& samples,

@@ -68,6 +68,7 @@ enum class Processing_order
 /// the three constructions of Liu et al. 2015, Section 4.
 ///
 /// \sa \ref Delaunay_mesh_voronoi "Delaunay meshes from geodesic Voronoi diagrams" in the user manual
+/// \cgalInclude{CGAL/Delaunay_mesh/parameters.h}
 enum class Construction
 {
   /// Algorithm 1: samples taken from the candidate pools one by one, each where a Voronoi cell
@@ -286,6 +287,7 @@ CGAL_DELAUNAY_MESH_NAMED_PARAMETER(edge_is_constrained_map, CGAL::internal_np::e
 /// \ingroup PkgDelaunayMeshRef
 /// `construction(Construction c [, np])`: the construction of `refine_to_delaunay_mesh_by_voronoi()`
 /// (default `Construction::GEODESIC_VORONOI`).
+/// \cgalInclude{CGAL/Delaunay_mesh/parameters.h}
 CGAL_DELAUNAY_MESH_NAMED_PARAMETER(construction, internal_np::construction_t)
 
 #undef CGAL_DELAUNAY_MESH_NAMED_PARAMETER

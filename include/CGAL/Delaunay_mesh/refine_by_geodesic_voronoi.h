@@ -37,6 +37,7 @@ namespace Delaunay_mesh {
 /// (`splits` counts every inserted vertex, the construction's samples and the repair's splits),
 /// plus the construction's own numbers.
 ///
+/// \cgalInclude{CGAL/Delaunay_mesh/refine_by_geodesic_voronoi.h}
 struct Voronoi_refinement_statistics : public Refinement_statistics
 {
   Construction construction = Construction::GEODESIC_VORONOI; ///< the construction run
@@ -162,6 +163,7 @@ struct Voronoi_refinement_statistics : public Refinement_statistics
 /// \ref Delaunay_mesh_voronoi.
 ///
 /// \sa `refine_to_delaunay_mesh()`, `voronoi_cells_outside_one_rings()`, `is_delaunay_mesh()`
+/// \cgalInclude{CGAL/Delaunay_mesh/refine_by_geodesic_voronoi.h}
 template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
 Voronoi_refinement_statistics refine_to_delaunay_mesh_by_voronoi(TriangleMesh& tm,
                                                                  const NamedParameters& np = parameters::default_values())
