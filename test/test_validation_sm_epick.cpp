@@ -106,6 +106,36 @@ TEST_CASE("NaN and infinite coordinates", "[validation][sm][epick]")
   }
 }
 
+TEST_CASE("a zero-area face names its points: collinear, or two of them equal", "[validation][sm][epick]")
+{
+  // What a user sees after refining through another vertex point map and then calling again
+  // without it (issue 12, item 5): the message shows the points, so garbage is recognisable.
+  auto message_of = [](const Mesh& tm) {
+    try {
+      DM::validate_input_mesh(tm);
+    } catch(const DM::Invalid_input& e) {
+      CHECK(e.problem() == DM::Input_problem::ZERO_AREA_FACE);
+      return std::string(e.what());
+    }
+    FAIL_CHECK("no Invalid_input");
+    return std::string();
+  };
+  Mesh collinear;
+  collinear.add_face(collinear.add_vertex(Point(0, 0, 0)), collinear.add_vertex(Point(1, 3, 5)),
+                     collinear.add_vertex(Point(3, 9, 15)));
+  const std::string m1 = message_of(collinear);
+  INFO(m1);
+  CHECK(m1.find("(1 3 5)") != std::string::npos);
+  CHECK(m1.find("are collinear") != std::string::npos);
+  Mesh equal;
+  equal.add_face(equal.add_vertex(Point(1.6e93, 2.5e117, 0)), equal.add_vertex(Point(1.6e93, 2.5e117, 0)),
+                 equal.add_vertex(Point(1, 2, 3)));
+  const std::string m2 = message_of(equal);
+  INFO(m2);
+  CHECK(m2.find("1.6000000000000001e+93") != std::string::npos);
+  CHECK(m2.find("two of them are equal") != std::string::npos);
+}
+
 TEST_CASE("a zero-area face (three collinear points)", "[validation][sm][epick]")
 {
   Mesh tm;
