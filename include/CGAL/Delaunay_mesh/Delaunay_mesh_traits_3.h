@@ -176,6 +176,7 @@ public:
   typedef Converting<typename Epick_traits::Cotangent_sum_sign_3> Cotangent_sum_sign_3;
   typedef Converting<typename Epick_traits::Orientation_along_normal_3> Orientation_along_normal_3;
   typedef Converting<typename Epick_traits::Normal_agreement_3> Normal_agreement_3;
+  typedef Converting<typename Epick_traits::Is_folded_3> Is_folded_3;
   typedef Converting<typename Epick_traits::Coplanar_3> Coplanar_3;
   typedef Converting<typename Epick_traits::Coplanar_orientation_3> Coplanar_orientation_3;
   typedef Converting<typename Epick_traits::Collinear_3> Collinear_3;
@@ -200,6 +201,7 @@ public:
     return {epick_.orientation_along_normal_3_object()};
   }
   Normal_agreement_3 normal_agreement_3_object() const { return {epick_.normal_agreement_3_object()}; }
+  Is_folded_3 is_folded_3_object() const { return {epick_.is_folded_3_object()}; }
   Coplanar_3 coplanar_3_object() const { return {epick_.coplanar_3_object()}; }
   Coplanar_orientation_3 coplanar_orientation_3_object() const { return {epick_.coplanar_orientation_3_object()}; }
   Collinear_3 collinear_3_object() const { return {epick_.collinear_3_object()}; }
