@@ -40,7 +40,9 @@ std::string precision_limit_message(const Soup& soup, const std::string& what)
   const Surface_state<Mesh> before(tm);
   std::string message;
   try {
-    DM::refine_to_delaunay_mesh(tm, DMP::maximum_number_of_splits(200000));
+    // the paper's rule: its splits cascade here until no double parameter is left (the default
+    // rule bounds its off-pool splits and finishes on these cones)
+    DM::refine_to_delaunay_mesh(tm, DMP::maximum_number_of_splits(200000, DMP::split_rule(DM::Split_rule::GEOMETRY_AWARE)));
     FAIL_CHECK("no exception");
   } catch(const DM::Precision_limit_reached& e) {
     message = e.what();
