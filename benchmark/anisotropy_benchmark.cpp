@@ -300,7 +300,7 @@ void write_report(std::ostream& out, const Result (&results)[NUM_SHAPES][NUM_TAU
          "√τ times fewer vertices. *cylinder*: radius 1, height 6π, open (two boundary circles), τ exact; "
          "*torus*: radii 3 and 1, closed, τ measured on the circle of radius 3 (×4/3 on the outer equator, ×2/3 "
          "on the inner one). No perturbation: the curvature alone makes the squashed triangles' edges non-flippable. "
-         "Refinement with the default parameters (geometry-aware rule, stack order, Surface_mesh<Epick>), each in a "
+         "Refinement with the default parameters (the rule of --rule, adaptive by default, stack order, Surface_mesh<Epick>, or a copy in Surface_mesh<Epeck> with --kernel epeck), each in a "
          "forked child (time-out "
       << timeout << " s, split limit " << k << " × V + 1000); every output checked with `is_delaunay_mesh()`.\n\n";
   if(!png_path.empty())
