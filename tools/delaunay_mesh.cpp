@@ -59,7 +59,10 @@ const char* const help_text =
     "                         (within 5*2^-53*|coordinate| of their input edge);\n"
     "                         epeck: constructed exactly and rounded to the nearest\n"
     "                         doubles as they are made (half an ulp at most)\n"
-    "  --rule geometry|dyer   split rule: Liu et al. 2015 (default) or Dyer et al. 2007\n"
+    "  --rule geometry|dyer|adaptive|midpoint\n"
+    "                         split rule: Liu et al. 2015 (default), Dyer et al. 2007,\n"
+    "                         the library's default (look-ahead; its last resort needs\n"
+    "                         no visitor, so not here) or the midpoint in I_s\n"
     "  --order stack|queue    order of the work list of edges to split (default: stack)\n"
     "  --construction edge-refinement|geodesic-voronoi|naive-sampling\n"
     "                         Liu et al. 2015: Algorithm 2, splits of NLD edges (default);\n"
@@ -244,8 +247,10 @@ DM::Voronoi_refinement_statistics refine_mesh(Mesh& mesh, const Refine_options& 
                           o.max_splits,
                           DMP::processing_order(o.order == "queue" ? DM::Processing_order::QUEUE
                                                                     : DM::Processing_order::STACK,
-                                                DMP::split_rule(o.rule == "dyer" ? DM::Split_rule::DYER
-                                                                                 : DM::Split_rule::GEOMETRY_AWARE))))
+                                                DMP::split_rule(o.rule == "dyer"       ? DM::Split_rule::DYER
+                                                                : o.rule == "adaptive" ? DM::Split_rule::ADAPTIVE
+                                                                : o.rule == "midpoint" ? DM::Split_rule::MIDPOINT
+                                                                                       : DM::Split_rule::GEOMETRY_AWARE))))
                       .visitor(visitor);
   DM::Voronoi_refinement_statistics s;
   try {
@@ -475,8 +480,8 @@ int run_refine(int argc, char** argv)
     throw usage_error("--kernel must be epick or epeck, not '" + o.kernel + "'");
   if(!o.colored_ply.empty() && dm_tool::extension(o.colored_ply) != "ply")
     throw usage_error("--colored-ply needs a file ending in .ply, not '" + o.colored_ply + "'");
-  if(o.rule != "geometry" && o.rule != "dyer")
-    throw usage_error("--rule must be geometry or dyer, not '" + o.rule + "'");
+  if(o.rule != "geometry" && o.rule != "dyer" && o.rule != "adaptive" && o.rule != "midpoint")
+    throw usage_error("--rule must be geometry, dyer, adaptive or midpoint, not '" + o.rule + "'");
   if(o.order != "stack" && o.order != "queue")
     throw usage_error("--order must be stack or queue, not '" + o.order + "'");
   o.construction = a.get("--construction", o.construction);
