@@ -105,7 +105,9 @@ int main(int argc, char** argv)
   cap_triangle.add_face(cap_triangle.add_vertex(K::Point_3(0.1, 0.2, 0.3)), cap_triangle.add_vertex(K::Point_3(1.1, 0.7, 0.5)),
                         cap_triangle.add_vertex(K::Point_3(0.6, 0.45 + 1e-10, 0.4)));
   try {
-    DM::refine_to_delaunay_mesh(cap_triangle, DMP::maximum_number_of_splits(10000));
+    // the paper's rule: its split points run into the rounding of doubles here (the default
+    // adaptive rule keeps splitting instead, up to the cap)
+    DM::refine_to_delaunay_mesh(cap_triangle, DMP::split_rule(DM::Split_rule::GEOMETRY_AWARE).maximum_number_of_splits(10000));
     std::cout << "\nthe cap triangle: refined\n";
   } catch(const DM::Precision_limit_reached& e) {
     std::cout << "\nthe cap triangle: " << e.what() << "\n  the triangle is unchanged: "
