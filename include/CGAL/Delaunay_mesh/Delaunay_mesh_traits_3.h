@@ -16,6 +16,20 @@
 namespace CGAL {
 namespace Delaunay_mesh {
 
+namespace internal {
+/// `a + t (b - a)` with the kernel `K`'s own constructions, from the two end points only.
+template <class K>
+struct Point_on_segment_3
+{
+  typename K::Point_3 operator()(const typename K::Point_3& a, const typename K::Point_3& b, double t) const
+  {
+    const K k;
+    const typename K::Vector_3 ab = k.construct_vector_3_object()(a, b);
+    return k.construct_translated_point_3_object()(a, k.construct_scaled_vector_3_object()(ab, typename K::FT(t)));
+  }
+};
+} // namespace internal
+
 /// \ingroup PkgDelaunayMeshRef
 /// The default model of `DelaunayMeshTraits_3`, built on a \cgal kernel `K`.
 ///
@@ -87,15 +101,12 @@ public:
   /// `Point_3 operator()(a, b, t)`: the point `a + t (b - a)`. The result depends only on `a`, `b`
   /// and `t`, so a split point is always constructed from its input edge's end points (no chain of
   /// constructions: with a lazy exact kernel the expression DAG stays of constant depth).
-  struct Construct_point_on_segment_3
+  struct Construct_point_on_segment_3 : public internal::Point_on_segment_3<K>
   {
+#ifdef DOXYGEN_RUNNING
     /// returns `a + t (b - a)`
-    Point_3 operator()(const Point_3& a, const Point_3& b, double t) const
-    {
-      const K k;
-      const Vector_3 ab = k.construct_vector_3_object()(a, b);
-      return k.construct_translated_point_3_object()(a, k.construct_scaled_vector_3_object()(ab, FT(t)));
-    }
+    Point_3 operator()(const Point_3& a, const Point_3& b, double t) const;
+#endif
   };
 
   /// A default-constructed kernel.
@@ -181,15 +192,7 @@ public:
   typedef Converting<typename Epick_traits::Coplanar_orientation_3> Coplanar_orientation_3;
   typedef Converting<typename Epick_traits::Collinear_3> Collinear_3;
 
-  struct Construct_point_on_segment_3
-  {
-    Point_3 operator()(const Point_3& a, const Point_3& b, double t) const
-    {
-      const K k;
-      const Vector_3 ab = k.construct_vector_3_object()(a, b);
-      return k.construct_translated_point_3_object()(a, k.construct_scaled_vector_3_object()(ab, FT(t)));
-    }
-  };
+  typedef internal::Point_on_segment_3<K> Construct_point_on_segment_3;
 
   Delaunay_mesh_traits_3() = default;
   explicit Delaunay_mesh_traits_3(const K& k) : kernel_(k) {}
