@@ -2,8 +2,14 @@
 
 include(GNUInstallDirs)
 
+# The tool's own dependencies (the library needs neither): Boost.Program_options parses the
+# command line, nlohmann/json writes the --stats reports (Debian: libboost-program-options-dev,
+# nlohmann-json3-dev).
+find_package(Boost REQUIRED COMPONENTS program_options)
+find_package(nlohmann_json 3.2 REQUIRED)
+
 add_executable(delaunay_mesh delaunay_mesh.cpp)
-target_link_libraries(delaunay_mesh PRIVATE CGAL::Delaunay_mesh)
+target_link_libraries(delaunay_mesh PRIVATE CGAL::Delaunay_mesh Boost::program_options nlohmann_json::nlohmann_json)
 install(TARGETS delaunay_mesh RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 if(BUILD_TESTING)

@@ -14,6 +14,8 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 
+#include <boost/program_options.hpp>
+
 #include <algorithm>
 #include <array>
 #include <cctype>
@@ -140,7 +142,10 @@ void check_outputs(const std::vector<std::pair<std::string, std::string> >& outp
       dm_tool::Output_files::check_writable(output.second);
 }
 
-// The command line after the subcommand: positional arguments and "--name value" options.
+// The command line after the subcommand, tokenized by Boost.Program_options: the positional
+// arguments, and the options named in `known` (each "--name value" or "--name=value", at most
+// once, never abbreviated; there are no short options), by their full name ("--kernel"). The
+// values stay strings: each command checks its own and says what it expected.
 struct Arguments
 {
   std::vector<std::string> positional;
@@ -148,26 +153,31 @@ struct Arguments
 
   Arguments(int argc, char** argv, const std::vector<std::string>& known)
   {
-    for(int i = 2; i < argc; ++i) {
-      std::string arg = argv[i];
-      if(arg.size() < 2 || arg.compare(0, 2, "--") != 0) {
-        positional.push_back(arg);
-        continue;
-      }
-      std::string value;
-      const std::size_t equal = arg.find('=');
-      if(equal != std::string::npos) {
-        value = arg.substr(equal + 1);
-        arg.erase(equal);
-      } else if(i + 1 < argc) {
-        value = argv[++i];
-      } else {
-        throw usage_error("option " + arg + " needs a value");
-      }
-      if(std::find(known.begin(), known.end(), arg) == known.end())
-        throw usage_error("unknown option " + arg);
-      options[arg] = value;
+    namespace po = boost::program_options;
+    po::options_description all;
+    for(const std::string& name : known)
+      all.add_options()(name.substr(2).c_str(), po::value<std::string>());
+    all.add_options()("positional", po::value<std::vector<std::string> >(&positional));
+    po::positional_options_description in_order;
+    in_order.add("positional", -1);
+    const int style = po::command_line_style::unix_style & ~po::command_line_style::allow_guessing;
+    po::variables_map values;
+    try {
+      po::store(po::command_line_parser(std::vector<std::string>(argv + (std::min)(argc, 2), argv + argc))
+                    .options(all)
+                    .positional(in_order)
+                    .style(style)
+                    .run(),
+                values);
+      po::notify(values);
+    } catch(const po::unknown_option& e) {
+      throw usage_error("unknown option " + e.get_option_name());
+    } catch(const po::error& e) {
+      throw usage_error(e.what());
     }
+    for(const auto& value : values)
+      if(value.first != "positional")
+        options["--" + value.first] = value.second.as<std::string>();
   }
 
   std::string get(const std::string& name, const std::string& fallback) const

@@ -9,12 +9,18 @@
 #include <CGAL/Delaunay_mesh/refine_by_geodesic_voronoi.h>
 #include <CGAL/Delaunay_mesh/refinement_visitor.h>
 #include <CGAL/Delaunay_mesh/simplify_delaunay_mesh.h>
+#include <CGAL/Polygon_mesh_processing/border.h>
+#include <CGAL/Polygon_mesh_processing/connected_components.h>
+
+#include <boost/property_map/property_map.hpp>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstddef>
 #include <cstdio>
+#include <iterator>
 #include <limits>
 #include <memory>
 #include <ostream>
@@ -35,6 +41,8 @@ struct Mesh_summary
   double min_edge_length = std::numeric_limits<double>::infinity(), max_edge_length = 0.;
 };
 
+/// Boundary cycles and components by `PMP::extract_boundary_cycles()` and
+/// `PMP::connected_components()`.
 template <class Mesh>
 Mesh_summary summarize(const Mesh& mesh)
 {
@@ -48,37 +56,12 @@ Mesh_summary summarize(const Mesh& mesh)
     if(mesh.is_isolated(v))
       ++s.isolated_vertices;
 
-  // Boundary cycles: walk each border loop once.
-  std::vector<bool> seen(mesh.number_of_halfedges(), false);
-  for(const Halfedge h : halfedges(mesh)) {
-    if(!is_border(h, mesh) || seen[std::size_t(h)])
-      continue;
-    ++s.boundary_cycles;
-    for(Halfedge g = h; !seen[std::size_t(g)]; g = next(g, mesh))
-      seen[std::size_t(g)] = true;
-  }
-
-  // Connected components of faces, by a depth-first walk across edges.
-  std::vector<bool> reached(mesh.number_of_faces(), false);
-  std::vector<Face> stack;
-  for(const Face f : faces(mesh)) {
-    if(reached[std::size_t(f)])
-      continue;
-    ++s.components;
-    reached[std::size_t(f)] = true;
-    stack.push_back(f);
-    while(!stack.empty()) {
-      const Face g = stack.back();
-      stack.pop_back();
-      for(const Halfedge h : halfedges_around_face(halfedge(g, mesh), mesh)) {
-        const Face n = face(opposite(h, mesh), mesh);
-        if(n != Mesh::null_face() && !reached[std::size_t(n)]) {
-          reached[std::size_t(n)] = true;
-          stack.push_back(n);
-        }
-      }
-    }
-  }
+  std::vector<Halfedge> cycles;
+  CGAL::Polygon_mesh_processing::extract_boundary_cycles(mesh, std::back_inserter(cycles));
+  s.boundary_cycles = cycles.size();
+  std::vector<std::size_t> component(num_faces(mesh));
+  s.components = CGAL::Polygon_mesh_processing::connected_components(
+      mesh, boost::make_iterator_property_map(component.begin(), get(CGAL::face_index, mesh)));
 
   const double degrees = 180. / std::acos(-1.);
   for(const Face f : faces(mesh)) {
@@ -229,22 +212,6 @@ inline std::string describe(CGAL::Delaunay_mesh::Simplification_stop stop)
   return "unknown";
 }
 
-inline std::string json_string(const std::string& s)
-{
-  std::string out = "\"";
-  for(const char c : s) {
-    if(c == '"' || c == '\\')
-      out += std::string("\\") + c;
-    else if(static_cast<unsigned char>(c) < 0x20) {
-      char buffer[8];
-      std::snprintf(buffer, sizeof buffer, "\\u%04x", c);
-      out += buffer;
-    } else
-      out += c;
-  }
-  return out + "\"";
-}
-
 /// Writes the statistics of one `refine` run as a JSON object: the fields of
 /// `Refinement_statistics` (on the mesh without isolated vertices), plus the vertex counts of the
 /// input and output files.
@@ -256,72 +223,68 @@ inline void write_json(std::ostream& os, const std::string& input, const std::st
                        const std::string& construction = "edge-refinement")
 {
   const auto& b = s.nld_before;
-  os << "{\n"
-     << "  \"input\": " << json_string(input) << ",\n"
-     << "  \"output\": " << json_string(output) << ",\n"
-     << "  \"kernel\": " << json_string(kernel) << ",\n"
-     << "  \"split_rule\": " << json_string(rule) << ",\n"
-     << "  \"processing_order\": " << json_string(order) << ",\n"
-     << "  \"construction\": " << json_string(construction) << ",\n";
-  if(voronoi)
-    os << "  \"samples\": " << voronoi->samples << ",\n"
-       << "  \"repair_splits\": " << voronoi->repair_splits << ",\n"
-       << "  \"candidate_pool_size\": " << voronoi->candidate_pool_size << ",\n"
-       << "  \"cells_examined\": " << voronoi->cells_examined << ",\n"
-       << "  \"cells_outside\": " << voronoi->cells_outside << ",\n"
-       << "  \"sampling_seconds\": " << voronoi->sampling_seconds << ",\n";
-  os << "  \"file_vertices\": " << file_vertices << ",\n"
-     << "  \"isolated_vertices\": " << isolated_vertices << ",\n"
-     << "  \"input_vertices\": " << s.input_vertices << ",\n"
-     << "  \"input_edges\": " << s.input_edges << ",\n"
-     << "  \"nld_before\": {\"flippable\": " << b.flippable << ", \"non_flippable\": " << b.non_flippable
-     << ", \"boundary\": " << b.boundary << ", \"total\": " << b.total() << "},\n"
-     << "  \"flips\": " << s.flips << ",\n"
-     << "  \"splits\": " << s.splits << ",\n"
-     << "  \"boundary_splits\": " << s.boundary_splits << ",\n"
-     << "  \"candidate_misses\": " << s.candidate_misses << ",\n"
-     << "  \"nld_after\": " << s.nld_after << ",\n"
-     << "  \"largest_split_point_deviation\": " << s.largest_split_point_deviation << ",\n"
-     << "  \"largest_relative_split_point_deviation\": " << s.largest_relative_split_point_deviation << ",\n"
-     << "  \"output_vertices\": " << output_vertices << ",\n"
-     << "  \"seconds\": " << s.seconds << "\n"
-     << "}\n";
+  nlohmann::ordered_json j;
+  j["input"] = input;
+  j["output"] = output;
+  j["kernel"] = kernel;
+  j["split_rule"] = rule;
+  j["processing_order"] = order;
+  j["construction"] = construction;
+  if(voronoi) {
+    j["samples"] = voronoi->samples;
+    j["repair_splits"] = voronoi->repair_splits;
+    j["candidate_pool_size"] = voronoi->candidate_pool_size;
+    j["cells_examined"] = voronoi->cells_examined;
+    j["cells_outside"] = voronoi->cells_outside;
+    j["sampling_seconds"] = voronoi->sampling_seconds;
+  }
+  j["file_vertices"] = file_vertices;
+  j["isolated_vertices"] = isolated_vertices;
+  j["input_vertices"] = s.input_vertices;
+  j["input_edges"] = s.input_edges;
+  j["nld_before"] = {{"flippable", b.flippable}, {"non_flippable", b.non_flippable}, {"boundary", b.boundary},
+                     {"total", b.total()}};
+  j["flips"] = s.flips;
+  j["splits"] = s.splits;
+  j["boundary_splits"] = s.boundary_splits;
+  j["candidate_misses"] = s.candidate_misses;
+  j["nld_after"] = s.nld_after;
+  j["largest_split_point_deviation"] = s.largest_split_point_deviation;
+  j["largest_relative_split_point_deviation"] = s.largest_relative_split_point_deviation;
+  j["output_vertices"] = output_vertices;
+  j["seconds"] = s.seconds;
+  os << j.dump(2) << "\n";
 }
 
 /// Writes the statistics of one `simplify` run as a JSON object: the fields of
 /// `Simplification_statistics`, plus the refinement done first (0 splits if IN was a Delaunay
-/// mesh) and the level files written.
+/// mesh) and the level files written. An unbounded `maximum_error` is written as null.
 inline void write_simplification_json(std::ostream& os, const std::string& input, const std::string& output,
                                       const std::string& kernel, std::size_t file_vertices, bool refined_first,
                                       std::size_t refinement_splits, std::size_t target, double maximum_error,
                                       const std::vector<std::pair<std::size_t, std::string> >& levels,
                                       const CGAL::Delaunay_mesh::Simplification_statistics& s)
 {
-  os << "{\n"
-     << "  \"input\": " << json_string(input) << ",\n"
-     << "  \"output\": " << json_string(output) << ",\n"
-     << "  \"kernel\": " << json_string(kernel) << ",\n"
-     << "  \"file_vertices\": " << file_vertices << ",\n"
-     << "  \"refined_first\": " << (refined_first ? "true" : "false") << ",\n"
-     << "  \"refinement_splits\": " << refinement_splits << ",\n"
-     << "  \"target_vertices\": " << target << ",\n"
-     << "  \"maximum_error\": ";
-  if(std::isfinite(maximum_error))
-    os << maximum_error;
-  else
-    os << "null";
-  os << ",\n  \"levels\": [";
-  for(std::size_t i = 0; i < levels.size(); ++i)
-    os << (i ? ", " : "") << "{\"vertices\": " << levels[i].first << ", \"file\": " << json_string(levels[i].second) << "}";
-  os << "],\n"
-     << "  \"input_vertices\": " << s.input_vertices << ",\n"
-     << "  \"output_vertices\": " << s.output_vertices << ",\n"
-     << "  \"type_I_removals\": " << s.type_I_removals << ",\n"
-     << "  \"type_II_removals\": " << s.type_II_removals << ",\n"
-     << "  \"final_error\": " << s.final_error << ",\n"
-     << "  \"stop\": " << json_string(describe(s.stop)) << ",\n"
-     << "  \"seconds\": " << s.seconds << "\n"
-     << "}\n";
+  nlohmann::ordered_json j;
+  j["input"] = input;
+  j["output"] = output;
+  j["kernel"] = kernel;
+  j["file_vertices"] = file_vertices;
+  j["refined_first"] = refined_first;
+  j["refinement_splits"] = refinement_splits;
+  j["target_vertices"] = target;
+  j["maximum_error"] = std::isfinite(maximum_error) ? nlohmann::ordered_json(maximum_error) : nlohmann::ordered_json();
+  j["levels"] = nlohmann::ordered_json::array();
+  for(const auto& level : levels)
+    j["levels"].push_back({{"vertices", level.first}, {"file", level.second}});
+  j["input_vertices"] = s.input_vertices;
+  j["output_vertices"] = s.output_vertices;
+  j["type_I_removals"] = s.type_I_removals;
+  j["type_II_removals"] = s.type_II_removals;
+  j["final_error"] = s.final_error;
+  j["stop"] = describe(s.stop);
+  j["seconds"] = s.seconds;
+  os << j.dump(2) << "\n";
 }
 
 } // namespace dm_tool
