@@ -70,6 +70,9 @@ delaunay_mesh_add_test(test_adversarial_sm_epeck)
 delaunay_mesh_add_test(test_fuzz_regressions LABEL sanitize)
 target_include_directories(test_fuzz_regressions PRIVATE ${PROJECT_SOURCE_DIR}/tools ${PROJECT_SOURCE_DIR}/fuzz)
 target_compile_definitions(test_fuzz_regressions PRIVATE DELAUNAY_MESH_FUZZ_DIR="${PROJECT_SOURCE_DIR}/fuzz")
+# The command-line tool's PLY reader (tools/ply_reader.h), which replaces CGAL 5.5.1's.
+delaunay_mesh_add_test(test_ply_reader LABEL sanitize)
+target_include_directories(test_ply_reader PRIVATE ${PROJECT_SOURCE_DIR}/tools)
 
 # Delaunay_mesh_traits_3<Simple_cartesian<long double>> must not compile (static_assert of
 # internal/kernel_requirements.h), nor geom_traits(42); Simple_cartesian<Exact_rational> must.

@@ -15,6 +15,8 @@
 
 #include "simplify_checks.h"
 
+#include <CGAL/Random.h>
+
 #include <cmath>
 #include <map>
 #include <set>
@@ -64,11 +66,8 @@ inline Soup cap_bipyramid(double eps)
 inline Soup nearly_coplanar_grid(int k, unsigned seed)
 {
   Soup s;
-  unsigned state = seed;
-  auto next_bit = [&state]() {
-    state = state * 1103515245u + 12345u;
-    return (state >> 16) & 1u;
-  };
+  CGAL::Random random(seed);
+  auto next_bit = [&random]() { return random.get_bool(); };
   auto id = [k](int i, int j) { return std::size_t(i * (k + 1) + j); };
   for(int i = 0; i <= k; ++i)
     for(int j = 0; j <= k; ++j) {
@@ -125,11 +124,8 @@ inline Soup planar_fan(int n)
 inline Soup planar_jittered_grid(int k, unsigned seed)
 {
   Soup s;
-  unsigned state = seed;
-  auto rnd = [&state](int m) {
-    state = state * 1103515245u + 12345u;
-    return int((state >> 16) % unsigned(m));
-  };
+  CGAL::Random random(seed);
+  auto rnd = [&random](int m) { return random.get_int(0, m); }; // in [0, m)
   auto id = [k](int i, int j) { return std::size_t(i * (k + 1) + j); };
   for(int i = 0; i <= k; ++i)
     for(int j = 0; j <= k; ++j) {
