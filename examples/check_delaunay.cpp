@@ -6,6 +6,7 @@
 #include <CGAL/Delaunay_mesh/exceptions.h>
 #include <CGAL/Delaunay_mesh/is_delaunay_mesh.h>
 #include <CGAL/Delaunay_mesh/refine_to_delaunay_mesh.h>
+#include <CGAL/Delaunay_mesh/validate_input_mesh.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/Surface_mesh.h>

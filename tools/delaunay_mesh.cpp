@@ -10,6 +10,7 @@
 #include <CGAL/Delaunay_mesh/refine_by_geodesic_voronoi.h>
 #include <CGAL/Delaunay_mesh/refine_to_delaunay_mesh.h>
 #include <CGAL/Delaunay_mesh/simplify_delaunay_mesh.h>
+#include <CGAL/Delaunay_mesh/validate_input_mesh.h>
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
