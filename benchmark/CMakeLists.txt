@@ -6,6 +6,10 @@
 #
 # One translation unit (Surface_mesh<Epick>, Surface_mesh<Epeck>, Polyhedron_3<Epick>).
 
+# Every benchmark parses its command line with Boost.Program_options (benchmark_support.h).
+find_package(Boost REQUIRED COMPONENTS program_options)
+link_libraries(Boost::program_options)
+
 add_executable(refine_benchmark refine_benchmark.cpp)
 target_link_libraries(refine_benchmark PRIVATE CGAL::Delaunay_mesh)
 target_compile_definitions(refine_benchmark PRIVATE

@@ -20,6 +20,10 @@
 
 #include <cstdlib>
 #include <cstring>
+#include <iostream>
+
+#include <boost/program_options.hpp>
+
 #include <sched.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -397,6 +401,85 @@ inline bool run_gnuplot(const std::string& script_path)
 }
 
 } // namespace report
+} // namespace dm_bench
+
+// ------------------------------------------------------------------------------------------------
+// The command line of a benchmark program, by Boost.Program_options: the options they share
+// (--data DIR, --out FILE.md, --timeout SEC, --no-fork, --help) and each program's own, added with
+// `own()` before `parse()`.
+
+namespace dm_bench {
+
+class Command_line
+{
+public:
+  std::string data_dir, out_path;
+  int timeout;
+  bool use_fork = true;
+  std::string text; ///< "program --the --arguments", as the report quotes it
+
+  Command_line(const std::string& program, const std::string& default_data_dir, int default_timeout)
+      : data_dir(default_data_dir), timeout(default_timeout), text(program), options_("Options")
+  {
+    namespace po = boost::program_options;
+    options_.add_options()("help,h", "print this help")(
+        "data", po::value<std::string>(&data_dir)->value_name("DIR"),
+        ("directory of the libcgal-demo meshes (default " + default_data_dir + ")").c_str())(
+        "out", po::value<std::string>(&out_path)->value_name("FILE.md"), "also write the markdown report to FILE.md")(
+        "timeout", po::value<int>(&timeout)->value_name("SEC"),
+        ("give up on one measurement after SEC seconds (default " + std::to_string(default_timeout) + ", 0: never)")
+            .c_str())("no-fork", "measure in this process (a crash ends the benchmark)");
+  }
+
+  /// The program's own options: `own()("name", po::value<T>(&x), "what")...`.
+  boost::program_options::options_description_easy_init own() { return options_.add_options(); }
+
+  /// Accept positional arguments (into `positional`), shown in the usage as `what`.
+  void accept_positional(const std::string& what) { positional_usage_ = " " + what; }
+  std::vector<std::string> positional;
+
+  /// Whether an option without value (a switch) was given.
+  bool has(const std::string& name) const { return values_.count(name) != 0; }
+
+  /// Parses `argv`; prints the usage and exits (0 for --help, 1 on an error) unless it is valid.
+  void parse(int argc, char** argv)
+  {
+    namespace po = boost::program_options;
+    for(int i = 1; i < argc; ++i)
+      text += std::string(" ") + argv[i];
+    po::options_description all;
+    all.add(options_);
+    po::positional_options_description in_order;
+    if(!positional_usage_.empty()) {
+      all.add_options()("positional", po::value<std::vector<std::string> >(&positional));
+      in_order.add("positional", -1);
+    }
+    try {
+      po::store(po::command_line_parser(argc, argv)
+                    .options(all)
+                    .positional(in_order)
+                    .style(po::command_line_style::unix_style & ~po::command_line_style::allow_guessing)
+                    .run(),
+                values_);
+      po::notify(values_);
+    } catch(const po::error& e) {
+      std::cerr << argv[0] << ": " << e.what() << "\nusage: " << argv[0] << " [options]" << positional_usage_ << "\n"
+                << options_;
+      std::exit(1);
+    }
+    if(has("help")) {
+      std::cout << "usage: " << argv[0] << " [options]" << positional_usage_ << "\n" << options_;
+      std::exit(0);
+    }
+    use_fork = !has("no-fork");
+  }
+
+private:
+  boost::program_options::options_description options_;
+  boost::program_options::variables_map values_;
+  std::string positional_usage_;
+};
+
 } // namespace dm_bench
 
 #endif // DELAUNAY_MESH_BENCHMARK_SUPPORT_H

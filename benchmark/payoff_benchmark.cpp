@@ -122,25 +122,7 @@ const char* const method_names[NUM_METHODS] = {"input", "IDT", "DM"};
 // The sweep: t = h_input^2 * 2^k, k = -4..3; time_factors[SAME_T] = 1
 const double time_factors[NUM_TIMES] = {1. / 16., 1. / 8., 1. / 4., 1. / 2., 1., 2., 4., 8.};
 
-enum Status { NOT_RUN = 0, OK, EXCEPTION, CRASH, TIMEOUT };
-
-template <std::size_t N>
-void set_message(char (&buffer)[N], const std::string& text)
-{
-  std::snprintf(buffer, N, "%s", text.c_str());
-}
-
-const char* status_word(int status)
-{
-  switch(status) {
-    case NOT_RUN: return "not run";
-    case OK: return "ok";
-    case EXCEPTION: return "EXCEPTION";
-    case CRASH: return "CRASH";
-    case TIMEOUT: return "TIMEOUT";
-  }
-  return "?";
-}
+using namespace dm_bench::child; // Status, set_message(), status_word(), run(): the forked child per mesh
 
 // ------------------------------------------------------------------------------------------------
 // Errors against the exact distances
@@ -173,8 +155,15 @@ Errors relative_errors(const std::vector<double>& d, const std::vector<double>& 
 }
 
 // ------------------------------------------------------------------------------------------------
-// A re-implementation of CGAL's heat method with the time step as a parameter, on an intrinsic
-// triangle mesh (connectivity + one length per edge).
+// A RE-IMPLEMENTATION OF CGAL's HEAT METHOD, for one reason: CGAL's Heat_method_3 fixes the time
+// step t to the squared mean edge length of the mesh it runs on, and takes no parameter for it.
+// The DM has many short edges, so CGAL's t differs between the input and the DM and the table
+// above compares two effects at once. This copy of the same discretisation (cotangent Laplacian
+// from edge lengths, lumped mass, per-face gradient, cotangent divergence, CGAL's 1e-8
+// regularisation) takes t as a parameter; it is checked against CGAL at CGAL's own t on every
+// mesh (the report's "agrees with CGAL" column) before its sweep over t is trusted. It works on an
+// intrinsic triangle mesh (connectivity + one length per edge), so that the IDT column uses it
+// too. It is benchmark code, not part of the package.
 
 struct Intrinsic_mesh
 {
@@ -613,74 +602,6 @@ Disk_mesh_result run_disk_mesh(const Mesh& input)
 }
 
 // ------------------------------------------------------------------------------------------------
-// Isolation: runs `job` in a child process and returns its plain-data result through a pipe.
-
-template <class Result, class Job>
-Result isolated(const Job& job, bool use_fork, int timeout_seconds)
-{
-  if(!use_fork)
-    return job();
-  int fds[2];
-  Result failed;
-  failed.status = EXCEPTION;
-  if(pipe(fds) != 0) {
-    set_message(failed.message, "pipe() failed");
-    return failed;
-  }
-  std::cout.flush();
-  std::cerr.flush();
-  const pid_t pid = fork();
-  if(pid < 0) {
-    close(fds[0]);
-    close(fds[1]);
-    set_message(failed.message, "fork() failed");
-    return failed;
-  }
-  if(pid == 0) {
-    close(fds[0]);
-    signal(SIGALRM, SIG_DFL);
-    if(timeout_seconds > 0)
-      alarm(static_cast<unsigned>(timeout_seconds));
-    const Result r = job();
-    const char* p = reinterpret_cast<const char*>(&r);
-    std::size_t left = sizeof(r);
-    while(left > 0) {
-      const ssize_t k = write(fds[1], p, left);
-      if(k <= 0)
-        _exit(2);
-      p += k;
-      left -= static_cast<std::size_t>(k);
-    }
-    close(fds[1]);
-    _exit(0);
-  }
-  close(fds[1]);
-  Result r;
-  char* p = reinterpret_cast<char*>(&r);
-  std::size_t got = 0;
-  while(got < sizeof(r)) {
-    const ssize_t k = read(fds[0], p + got, sizeof(r) - got);
-    if(k <= 0)
-      break;
-    got += static_cast<std::size_t>(k);
-  }
-  close(fds[0]);
-  int wstatus = 0;
-  waitpid(pid, &wstatus, 0);
-  if(got == sizeof(r) && WIFEXITED(wstatus) && WEXITSTATUS(wstatus) == 0)
-    return r;
-  if(WIFSIGNALED(wstatus) && WTERMSIG(wstatus) == SIGALRM) {
-    failed.status = TIMEOUT;
-    set_message(failed.message, "no result within " + std::to_string(timeout_seconds) + " s");
-  } else {
-    failed.status = CRASH;
-    set_message(failed.message, WIFSIGNALED(wstatus) ? std::string("killed by signal ") + strsignal(WTERMSIG(wstatus))
-                                                     : "child exited with status " + std::to_string(WEXITSTATUS(wstatus)));
-  }
-  return failed;
-}
-
-// ------------------------------------------------------------------------------------------------
 // The report
 
 std::string pct(double x) { return fmt(x >= 0.1 ? "%.2f" : "%.3f", 100. * x) + " %"; }
@@ -978,16 +899,6 @@ void write_report(std::ostream& out, const std::vector<Named_heat>& heat, const 
   }
 }
 
-void usage(const char* argv0)
-{
-  std::cerr << "usage: " << argv0 << " [--data DIR] [--out FILE.md] [--sources N] [--timeout SEC] [--no-fork]\n"
-               "  --data DIR     directory of the libcgal-demo meshes (default " DELAUNAY_MESH_DATA_DIR ")\n"
-               "  --out FILE.md  also write the markdown fragment to FILE.md\n"
-               "  --sources N    source vertices per mesh for the heat method (default 10, at most 16)\n"
-               "  --timeout SEC  give up on one mesh after SEC seconds (default 300, 0: never)\n"
-               "  --no-fork      run every mesh in this process\n";
-}
-
 bool load(const std::string& path, Mesh& mesh, std::string& error)
 {
   if(!CGAL::IO::read_polygon_mesh(path, mesh))
@@ -1034,39 +945,14 @@ Mesh half_mesh(const Mesh& m)
 
 int main(int argc, char** argv)
 {
-  std::string data_dir = DELAUNAY_MESH_DATA_DIR, out_path;
-  int n_sources = 10, timeout = 300;
-  bool use_fork = true;
-  std::string command_line = "payoff_benchmark";
-  for(int i = 1; i < argc; ++i)
-    command_line += std::string(" ") + argv[i];
-  for(int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&]() -> std::string {
-      if(i + 1 >= argc) {
-        usage(argv[0]);
-        std::exit(1);
-      }
-      return argv[++i];
-    };
-    if(a == "--data")
-      data_dir = value();
-    else if(a == "--out")
-      out_path = value();
-    else if(a == "--sources")
-      n_sources = std::atoi(value().c_str());
-    else if(a == "--timeout")
-      timeout = std::atoi(value().c_str());
-    else if(a == "--no-fork")
-      use_fork = false;
-    else if(a == "-h" || a == "--help") {
-      usage(argv[0]);
-      return 0;
-    } else {
-      usage(argv[0]);
-      return 1;
-    }
-  }
+  Command_line command("payoff_benchmark", DELAUNAY_MESH_DATA_DIR, 300);
+  int n_sources = 10;
+  command.own()("sources", boost::program_options::value<int>(&n_sources)->value_name("N"),
+                "source vertices per mesh for the heat method (default 10, at most 16)");
+  command.parse(argc, argv);
+  const std::string &data_dir = command.data_dir, &out_path = command.out_path, &command_line = command.text;
+  const int timeout = command.timeout;
+  const bool use_fork = command.use_fork;
   if(n_sources < 1 || n_sources > MAX_SOURCES) {
     std::cerr << "--sources must be between 1 and " << MAX_SOURCES << "\n";
     return 1;
@@ -1084,7 +970,7 @@ int main(int argc, char** argv)
     if(load(data_dir + "/" + name + ".off", mesh, nh.load_error)) {
       std::cerr << "heat method: " << name << " (" << mesh.number_of_vertices() << " V) ..." << std::flush;
       const double start = now_seconds();
-      nh.r = isolated<Heat_mesh_result>([&]() { return run_heat_mesh(mesh, n_sources); }, use_fork, timeout);
+      nh.r = run<Heat_mesh_result>([&]() { return run_heat_mesh(mesh, n_sources); }, use_fork, timeout);
       std::cerr << " " << (nh.r.ok() ? "" : std::string(status_word(nh.r.status)) + " " + nh.r.message + " ")
                 << fmt("%.1f", now_seconds() - start) << " s\n";
     } else
@@ -1103,7 +989,7 @@ int main(int argc, char** argv)
         mesh = half_mesh(mesh);
       std::cerr << "harmonic map: " << name << " (" << mesh.number_of_vertices() << " V) ..." << std::flush;
       const double start = now_seconds();
-      nd.r = isolated<Disk_mesh_result>([&]() { return run_disk_mesh(mesh); }, use_fork, timeout);
+      nd.r = run<Disk_mesh_result>([&]() { return run_disk_mesh(mesh); }, use_fork, timeout);
       std::cerr << " " << (nd.r.ok() ? "" : std::string(status_word(nd.r.status)) + " " + nd.r.message + " ")
                 << fmt("%.1f", now_seconds() - start) << " s\n";
     } else

@@ -599,89 +599,42 @@ void write_report(std::ostream& out, const std::vector<Size_result>& rs, const s
   }
 }
 
-void usage(const char* argv0)
-{
-  std::cerr << "usage: " << argv0
-            << " [--data DIR] [--base NAME] [--sizes N1,N2,...] [--out FILE.md] [--png FILE.png]"
-               " [--plot-data FILE.dat] [--timeout SEC] [--simplify-fraction F] [--no-simplify] [--no-idt]"
-               " [--idt-memory-limit MIB] [--no-fork]\n"
-               "  --data DIR        directory of the meshes (default " DELAUNAY_MESH_DATA_DIR ")\n"
-               "  --base NAME       the mesh subdivided (DIR/NAME.off, default elephant)\n"
-               "  --sizes N1,...    target vertex counts (default 100000,500000,1000000,2000000)\n"
-               "  --out FILE.md     also write the markdown fragment to FILE.md\n"
-               "  --png FILE.png    draw time and memory against the size with gnuplot\n"
-               "  --plot-data FILE  the data and the gnuplot script (default "
-               DELAUNAY_MESH_BENCHMARK_BINARY_DIR "/scale.dat)\n"
-               "  --timeout SEC     give up on one phase of one size after SEC seconds (default 1200, 0: never)\n"
-               "  --simplify-fraction F  simplify to F x input vertices (default 0.1)\n"
-               "  --no-simplify, --no-idt  skip these phases\n"
-               "  --idt-memory-limit MIB  address-space limit of the Heat_method_3 child (default 8192, 0: none)\n"
-               "  --no-fork         run every phase in this process\n";
-}
-
 } // namespace
 
 int main(int argc, char** argv)
 {
-  std::string data_dir = DELAUNAY_MESH_DATA_DIR, base_name = "elephant";
-  std::string out_path, png_path;
+  namespace po = boost::program_options;
+  Command_line command("scale_benchmark", DELAUNAY_MESH_DATA_DIR, 1200);
+  std::string base_name = "elephant", png_path, sizes = "100000,500000,1000000,2000000";
   std::string plot_data_path = std::string(DELAUNAY_MESH_BENCHMARK_BINARY_DIR) + "/scale.dat";
-  std::vector<std::size_t> targets = {100000, 500000, 1000000, 2000000};
-  int timeout = 1200;
   double fraction = 0.1, idt_limit = 8192., amplitude = 0.01;
-  bool use_fork = true, with_simplify = true;
+  command.own()("base", po::value<std::string>(&base_name)->value_name("NAME"),
+                "the mesh subdivided (DIR/NAME.off, default elephant)")(
+      "sizes", po::value<std::string>(&sizes)->value_name("N1,N2,..."),
+      "target vertex counts (default 100000,500000,1000000,2000000)")(
+      "png", po::value<std::string>(&png_path)->value_name("FILE.png"),
+      "draw time and memory against the size with gnuplot")(
+      "plot-data", po::value<std::string>(&plot_data_path)->value_name("FILE"),
+      "the data and the gnuplot script (default " DELAUNAY_MESH_BENCHMARK_BINARY_DIR "/scale.dat)")(
+      "simplify-fraction", po::value<double>(&fraction)->value_name("F"), "simplify to F x input vertices (default 0.1)")(
+      "no-simplify", "skip the simplification phase")("no-idt", "skip the Heat_method_3 (intrinsic Delaunay) phase")(
+      "idt-memory-limit", po::value<double>(&idt_limit)->value_name("MIB"),
+      "address-space limit of the Heat_method_3 child (default 8192, 0: none)");
+  command.parse(argc, argv);
+  const std::string &data_dir = command.data_dir, &out_path = command.out_path, &command_line = command.text;
+  const int timeout = command.timeout;
+  const bool use_fork = command.use_fork, with_simplify = !command.has("no-simplify");
 #ifdef DELAUNAY_MESH_WITH_EIGEN
-  bool with_idt = true;
+  bool with_idt = !command.has("no-idt");
 #else
   bool with_idt = false;
 #endif
-  std::string command_line = "scale_benchmark";
-  for(int i = 1; i < argc; ++i)
-    command_line += std::string(" ") + argv[i];
-  for(int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&]() -> std::string {
-      if(i + 1 >= argc) {
-        usage(argv[0]);
-        std::exit(1);
-      }
-      return argv[++i];
-    };
-    if(a == "--data")
-      data_dir = value();
-    else if(a == "--base")
-      base_name = value();
-    else if(a == "--sizes") {
-      targets.clear();
-      std::stringstream ss(value());
-      std::string item;
-      while(std::getline(ss, item, ','))
-        targets.push_back(std::size_t(std::atoll(item.c_str())));
-    } else if(a == "--out")
-      out_path = value();
-    else if(a == "--png")
-      png_path = value();
-    else if(a == "--plot-data")
-      plot_data_path = value();
-    else if(a == "--timeout")
-      timeout = std::atoi(value().c_str());
-    else if(a == "--simplify-fraction")
-      fraction = std::atof(value().c_str());
-    else if(a == "--no-simplify")
-      with_simplify = false;
-    else if(a == "--no-idt")
-      with_idt = false;
-    else if(a == "--idt-memory-limit")
-      idt_limit = std::atof(value().c_str());
-    else if(a == "--no-fork")
-      use_fork = false;
-    else if(a == "-h" || a == "--help") {
-      usage(argv[0]);
-      return 0;
-    } else {
-      usage(argv[0]);
-      return 1;
-    }
+  std::vector<std::size_t> targets;
+  {
+    std::stringstream ss(sizes);
+    std::string item;
+    while(std::getline(ss, item, ','))
+      targets.push_back(std::size_t(std::atoll(item.c_str())));
   }
 #ifndef DELAUNAY_MESH_WITH_EIGEN
   if(with_idt)

@@ -114,24 +114,18 @@ std::string cell(const Result& r, double value)
 
 int main(int argc, char** argv)
 {
-  std::string out_path;
-  std::size_t naive_cap = 20000000;
-  int timeout = 900;
-  bool use_fork = true;
-  std::vector<std::string> names;
-  for(int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if(a == "--out" && i + 1 < argc)
-      out_path = argv[++i];
-    else if(a == "--naive-cap" && i + 1 < argc)
-      naive_cap = std::size_t(std::atof(argv[++i]));
-    else if(a == "--timeout" && i + 1 < argc)
-      timeout = std::atoi(argv[++i]);
-    else if(a == "--no-fork")
-      use_fork = false;
-    else
-      names.push_back(a);
-  }
+  namespace po = boost::program_options;
+  Command_line command("voronoi_benchmark", DELAUNAY_MESH_DATA_DIR, 900);
+  double naive_cap_value = 20000000.;
+  command.own()("naive-cap", po::value<double>(&naive_cap_value)->value_name("N"),
+                "the split cap of Theorem 2 (every candidate sample; default 2e7): beyond it, the row says so");
+  command.accept_positional("[MESH ...]");
+  command.parse(argc, argv);
+  const std::string& out_path = command.out_path;
+  const std::size_t naive_cap = std::size_t(naive_cap_value);
+  const int timeout = command.timeout;
+  const bool use_fork = command.use_fork;
+  std::vector<std::string> names = command.positional;
   if(names.empty())
     names.assign(std::begin(default_meshes), std::end(default_meshes));
   const double t0 = now_seconds();
@@ -145,7 +139,7 @@ int main(int argc, char** argv)
   std::vector<double> growth_n, growth_t;
   for(const std::string& name : names) {
     Mesh input;
-    if(!CGAL::IO::read_polygon_mesh(std::string(DELAUNAY_MESH_DATA_DIR) + "/" + name + ".off", input)) {
+    if(!CGAL::IO::read_polygon_mesh(command.data_dir + "/" + name + ".off", input)) {
       std::cerr << "cannot read " << name << "\n";
       continue;
     }
