@@ -117,14 +117,15 @@ struct Config
 };
 
 const Config configs[NUM_CONFIGS] = {
-    {"adaptive (default)", DM::Split_rule::ADAPTIVE, DM::Processing_order::STACK},
+    {"adaptive (default)", DM::Split_rule::ADAPTIVE, DM::Processing_order::PRIORITY},
     {"geometry-aware (paper)", DM::Split_rule::GEOMETRY_AWARE, DM::Processing_order::STACK},
     {"Dyer", DM::Split_rule::DYER, DM::Processing_order::STACK},
     {"midpoint", DM::Split_rule::MIDPOINT, DM::Processing_order::STACK},
-    {"Epeck, adaptive", DM::Split_rule::ADAPTIVE, DM::Processing_order::STACK},
-    {"Polyhedron_3, adaptive", DM::Split_rule::ADAPTIVE, DM::Processing_order::STACK}};
-// The slots keep their historical names: GEOMETRY_STACK is the default rule (adaptive),
-// GEOMETRY_QUEUE the paper's rule, DYER_QUEUE the midpoint rule, all with the stack order.
+    {"Epeck, adaptive", DM::Split_rule::ADAPTIVE, DM::Processing_order::PRIORITY},
+    {"Polyhedron_3, adaptive", DM::Split_rule::ADAPTIVE, DM::Processing_order::PRIORITY}};
+// The slots keep their historical names: GEOMETRY_STACK is the default rule (adaptive, with its
+// default order, PRIORITY), GEOMETRY_QUEUE the paper's rule, DYER_QUEUE the midpoint rule, these
+// with their default order, the stack.
 
 enum Status { NOT_RUN = 0, OK, EXCEPTION, CRASH, TIMEOUT };
 

@@ -177,6 +177,7 @@ std::string load(const std::string& path, Mesh& mesh)
   return std::string();
 }
 
+bool order_given = false;                                 // --order; else each rule's default order
 DM::Processing_order order = DM::Processing_order::STACK; // --order
 
 Result measure(const Mesh& input, std::size_t max_splits_per_vertex, DM::Split_rule rule)
@@ -191,9 +192,9 @@ Result measure(const Mesh& input, std::size_t max_splits_per_vertex, DM::Split_r
       if(tm.is_border(e))
         ++r.border_edges;
     const double start = now_seconds();
-    const DM::Refinement_statistics s =
-        DM::refine_to_delaunay_mesh(tm, DMP::maximum_number_of_splits(max_splits_per_vertex * r.vertices + 1000,
-                                                                       DMP::split_rule(rule, DMP::processing_order(order))));
+    const auto np = DMP::maximum_number_of_splits(max_splits_per_vertex * r.vertices + 1000, DMP::split_rule(rule));
+    const DM::Refinement_statistics s = order_given ? DM::refine_to_delaunay_mesh(tm, DMP::processing_order(order, np))
+                                                    : DM::refine_to_delaunay_mesh(tm, np);
     r.seconds = now_seconds() - start;
     r.nld_flippable = s.nld_before.flippable;
     r.nld_non_flippable = s.nld_before.non_flippable;
@@ -319,7 +320,7 @@ void write_report(std::ostream& out, const std::vector<Entry>& entries, const Li
   out << "Every file of `" << data_dir << "` (" << all << " files: .off, and .ply/.stl whose stem has no .off) "
       << "is read as a polygon soup; the " << (measured + failed)
       << " that are manifold triangle meshes (closed or with boundary, isolated vertices removed) are refined with "
-         "the default parameters (unless --rule says otherwise: adaptive rule, stack order, Surface_mesh<Epick>), each in a forked child "
+         "the default parameters (unless --rule or --order says otherwise: adaptive rule with its priority order, the other rules with the stack order, Surface_mesh<Epick>), each in a forked child "
          "(time-out "
       << timeout << " s, split limit " << k << " × V + 1000). " << n_skipped << " files are skipped:\n\n";
   for(const auto& s : skipped) {
@@ -447,7 +448,7 @@ void write_comparison(std::ostream& out, const std::vector<Entry>& entries)
     t.rows.push_back(row);
   }
   out << "### The split rules side by side\n\n";
-  out << "Total splits over the " << n_all << " meshes on which every rule ran (Surface_mesh<Epick>, stack order):\n\n";
+  out << "Total splits over the " << n_all << " meshes on which every rule ran (Surface_mesh<Epick>, each rule with its default order: adaptive priority, the others stack):\n\n";
   for(std::size_t i = 0; i < n_compared; ++i)
     out << "- " << compared_rules[i].second << ": **" << count(total[i]) << "**"
         << (i > 0 ? " (default / this: " + fmt("%.3f", safe_ratio(double(total[0]), double(total[i]))) + ")" : "")
@@ -478,7 +479,7 @@ void usage(const char* argv0)
                "  --max-splits-per-vertex K  split limit K x V + 1000 per mesh (default 500)\n"
                "  --no-fork         refine in this process (a crash ends the benchmark)\n"
                "  --rule NAME       adaptive (default), geometry, dyer or midpoint\n"
-               "  --order ORDER     stack (default) or queue\n"
+               "  --order ORDER     stack, queue or priority (default: each rule's default, priority for adaptive, stack for the others)\n"
                "  --compare         also run every rule on every mesh and compare their splits\n"
                "  --only NAMES      only the meshes whose file name contains one of the comma-separated NAMES\n";
 }
@@ -523,7 +524,17 @@ int main(int argc, char** argv)
     else if(a == "--no-fork")
       use_fork = false;
     else if(a == "--order")
-      order = value() == "queue" ? DM::Processing_order::QUEUE : DM::Processing_order::STACK;
+    {
+      const std::string o = value();
+      order_given = true;
+      if(o == "queue") order = DM::Processing_order::QUEUE;
+      else if(o == "stack") order = DM::Processing_order::STACK;
+      else if(o == "priority") order = DM::Processing_order::PRIORITY;
+      else {
+        usage(argv[0]);
+        return 2;
+      }
+    }
     else if(a == "--compare")
       compare = true;
     else if(a == "--rule") {

@@ -59,8 +59,13 @@ enum class Split_rule
 /// \cgalInclude{CGAL/Delaunay_mesh/parameters.h}
 enum class Processing_order
 {
-  STACK, ///< last in, first out (the paper's choice: fewer splits)
-  QUEUE  ///< first in, first out (for comparison)
+  STACK, ///< last in, first out (the paper's choice; the default of all rules but `Split_rule::ADAPTIVE`)
+  QUEUE, ///< first in, first out (for comparison)
+  /// the NLD edge with the largest \f$ -(\cot\alpha + \cot\beta)\,|e|^4 \f$ first (\f$ -\cot\alpha \f$
+  /// for a boundary edge), as measured when it enters the work list: long edges whose opposite angles
+  /// exceed \f$ \pi \f$ the most are split before the short ones their neighbours' splits make (the
+  /// default of `Split_rule::ADAPTIVE`; see \ref Delaunay_mesh_split_rules)
+  PRIORITY
 };
 
 /// \ingroup PkgDelaunayMeshRef
@@ -225,7 +230,8 @@ struct Named_parameters : public CGAL::Named_function_parameters<T, Tag, Base>
 CGAL_DELAUNAY_MESH_NAMED_PARAMETER(split_rule, internal_np::split_rule_t)
 /// \ingroup PkgDelaunayMeshRef
 /// `processing_order(Processing_order o [, np])`: the order of the work list of
-/// `refine_to_delaunay_mesh()` (default `Processing_order::STACK`).
+/// `refine_to_delaunay_mesh()` (default `Processing_order::PRIORITY` with `Split_rule::ADAPTIVE`,
+/// `Processing_order::STACK` with the other rules).
 /// \cgalInclude{CGAL/Delaunay_mesh/parameters.h}
 CGAL_DELAUNAY_MESH_NAMED_PARAMETER(processing_order, internal_np::processing_order_t)
 /// \ingroup PkgDelaunayMeshRef

@@ -188,7 +188,7 @@ Refinement_statistics adaptive_portfolio(TriangleMesh& tm, VPM vpm, const Traits
 ///   \cgalParamNBegin{processing_order}
 ///     \cgalParamDescription{the order of the work list (`Delaunay_mesh::parameters::processing_order()`)}
 ///     \cgalParamType{`Processing_order`}
-///     \cgalParamDefault{`Processing_order::STACK`}
+///     \cgalParamDefault{`Processing_order::PRIORITY` with `Split_rule::ADAPTIVE`, else `Processing_order::STACK`}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{vertex_origin_map}
 ///     \cgalParamDescription{receives the input edge and parameter of every inserted vertex
@@ -281,7 +281,9 @@ Refinement_statistics refine_to_delaunay_mesh(TriangleMesh& tm,
 
   internal::Refinement_options options;
   options.rule = choose_parameter(get_parameter(np, internal_np::split_rule), Split_rule::ADAPTIVE);
-  options.order = choose_parameter(get_parameter(np, internal_np::processing_order), Processing_order::STACK);
+  options.order = choose_parameter(get_parameter(np, internal_np::processing_order),
+                                   options.rule == Split_rule::ADAPTIVE ? Processing_order::PRIORITY
+                                                                        : Processing_order::STACK);
   options.maximum_number_of_splits =
       choose_parameter(get_parameter(np, internal_np::maximum_number_of_splits),
                        (std::numeric_limits<std::size_t>::max)());

@@ -51,6 +51,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -60,7 +61,7 @@ namespace internal {
 struct Refinement_options
 {
   Split_rule rule = Split_rule::ADAPTIVE;
-  Processing_order order = Processing_order::STACK;
+  Processing_order order = Processing_order::PRIORITY;
   std::size_t maximum_number_of_splits = (std::numeric_limits<std::size_t>::max)();
   bool round_split_points = false; // store the nearest double point to each exact split point
   double protect_angle = 0.;       // Adaptive_split_rule::protect_angle
@@ -165,7 +166,12 @@ private:
     std::size_t iterations = 0;
     while(!work_.empty()) {
       edge_descriptor e;
-      if(options_.order == Processing_order::STACK) {
+      if(options_.order == Processing_order::PRIORITY) {
+        std::pop_heap(priority_work_.begin(), priority_work_.end(), lower_priority);
+        e = priority_work_.back().second;
+        priority_work_.pop_back();
+        work_.pop_back(); // work_ only counts the edges then
+      } else if(options_.order == Processing_order::STACK) {
         e = work_.back();
         work_.pop_back();
       } else {
@@ -384,7 +390,42 @@ private:
     if(!get(edge_data_, e).queued) {
       set_queued(e, true);
       work_.push_back(e);
+      if(options_.order == Processing_order::PRIORITY) {
+        priority_work_.emplace_back(split_priority(h), e);
+        std::push_heap(priority_work_.begin(), priority_work_.end(), lower_priority);
+      }
     }
+  }
+
+  /// The heap order on the keys alone (edge descriptors need not be ordered).
+  static bool lower_priority(const std::pair<double, edge_descriptor>& x, const std::pair<double, edge_descriptor>& y)
+  {
+    return x.first < y.first;
+  }
+
+  /// The key of `Processing_order::PRIORITY`: -(cot alpha + cot beta) |e|^4 of the NLD edge of `h`
+  /// (one cotangent on the boundary), in double precision: it only orders the work list. Measured
+  /// on the 116 libcgal-demo triangle meshes with the adaptive rule, this order needs 10 % fewer
+  /// splits than the stack (|e| alone: 13 % fewer on 28 of them, but up to 1.4x more on others;
+  /// the violation alone: 9 %).
+  double split_priority(halfedge_descriptor h) const
+  {
+    const std::array<double, 3> a = xyz(source(h, tm_)), b = xyz(target(h, tm_));
+    double cot_sum = 0.;
+    for(const halfedge_descriptor side : {h, opposite(h, tm_)}) {
+      if(is_border(side, tm_))
+        continue;
+      const std::array<double, 3> c = xyz(target(next(side, tm_), tm_));
+      const double ux = a[0] - c[0], uy = a[1] - c[1], uz = a[2] - c[2];
+      const double vx = b[0] - c[0], vy = b[1] - c[1], vz = b[2] - c[2];
+      const double cx = uy * vz - uz * vy, cy = uz * vx - ux * vz, cz = ux * vy - uy * vx;
+      const double cross = std::sqrt(cx * cx + cy * cy + cz * cz);
+      if(!(cross > 0.))
+        return std::numeric_limits<double>::infinity(); // a flat angle: as NLD as it gets
+      cot_sum += (ux * vx + uy * vy + uz * vz) / cross;
+    }
+    const double l2 = squared_distance_3d(a, b);
+    return -cot_sum * l2 * l2;
   }
 
   /// Lawson's flips inside the planar regions, from the edges in `flips_`.
@@ -545,10 +586,13 @@ private:
     const Input_edge& ie = input_edges_[e_in];
     const vertex_descriptor a = source(h, tm_), b = target(h, tm_);
     const Butterfly w = unfold(h);
-    const std::function<int(double)> look_ahead = [this, h, e_in](double t) { return exact_look_ahead(h, e_in, t); };
+    const std::function<bool(double)> degenerate = [this, h, e_in](double t) {
+      return split_makes_degenerate_triangle(h, e_in, t);
+    };
     Split_profile profile{w, parameter_on(a, e_in), parameter_on(b, e_in), is_input_vertex(a),
                           is_input_vertex(b), ie.length, ie.pool, ie.off_pool_splits};
-    profile.exact_look_ahead = &look_ahead;
+    if(stores_rounded_points())
+      profile.makes_degenerate_triangle = &degenerate;
     switch(options_.rule) {
       case Split_rule::GEOMETRY_AWARE: return Geometry_aware_split_rule()(profile);
       case Split_rule::DYER: return Dyer_split_rule()(profile);
@@ -562,51 +606,22 @@ private:
     }
   }
 
-  /// The exact look-ahead of a split of the edge of `h` at parameter `t` of input edge `e_in`: how
-  /// many of the two halves and the four wings would be NLD, by the traits' exact predicates on the
-  /// point that `split_point()` would store; 100 if that point would make a degenerate triangle
-  /// (possible only with rounded points).
-  int exact_look_ahead(halfedge_descriptor h, std::int32_t e_in, double t) const
+  /// Whether the point `split_point()` would store for parameter `t` of input edge `e_in` is
+  /// collinear with an end of the edge of `h` and an apex (a zero-area triangle; possible only with
+  /// rounded points), by the traits' exact predicate.
+  bool split_makes_degenerate_triangle(halfedge_descriptor h, std::int32_t e_in, double t) const
   {
     const Point_3 p = split_point(input_edges_[e_in], t);
-    const auto cot_sum = traits_.cotangent_sum_sign_3_object();
-    const auto cot = traits_.cotangent_sign_3_object();
     const auto collinear = traits_.collinear_3_object();
     const Point_3& pa = get(vpm_, source(h, tm_));
     const Point_3& pb = get(vpm_, target(h, tm_));
-    int n = 0;
-    const halfedge_descriptor sides[2] = {h, opposite(h, tm_)};
-    const Point_3* apex[2] = {nullptr, nullptr};
-    for(int i = 0; i < 2; ++i)
-      if(!is_border(sides[i], tm_)) {
-        apex[i] = &get(vpm_, target(next(sides[i], tm_), tm_));
-        if(collinear(pa, p, *apex[i]) || collinear(p, pb, *apex[i]))
-          return 100;
+    for(const halfedge_descriptor side : {h, opposite(h, tm_)})
+      if(!is_border(side, tm_)) {
+        const Point_3& apex = get(vpm_, target(next(side, tm_), tm_));
+        if(collinear(pa, p, apex) || collinear(p, pb, apex))
+          return true;
       }
-    // the halves (a, p) and (p, b)
-    for(int half = 0; half < 2; ++half) {
-      const Point_3& u = half == 0 ? pa : p;
-      const Point_3& v = half == 0 ? p : pb;
-      const CGAL::Sign sg = (apex[0] && apex[1]) ? cot_sum(u, v, *apex[0], *apex[1])
-                                                 : cot(u, v, apex[0] ? *apex[0] : *apex[1]);
-      if(sg == CGAL::NEGATIVE)
-        ++n;
-    }
-    // the wings: the other two edges of each triangle at h, seen from p and from across
-    for(int i = 0; i < 2; ++i) {
-      if(!apex[i])
-        continue;
-      for(const halfedge_descriptor g : {next(sides[i], tm_), prev(sides[i], tm_)}) {
-        const Point_3& u = get(vpm_, source(g, tm_));
-        const Point_3& v = get(vpm_, target(g, tm_));
-        const halfedge_descriptor go = opposite(g, tm_);
-        const CGAL::Sign sg = is_border(go, tm_) ? cot(u, v, p)
-                                                 : cot_sum(u, v, p, get(vpm_, target(next(go, tm_), tm_)));
-        if(sg == CGAL::NEGATIVE)
-          ++n;
-      }
-    }
-    return n;
+    return false;
   }
 
   /// The termination guard of the bounded rules (all but GEOMETRY_AWARE, kept as the paper's rule
@@ -813,6 +828,7 @@ private:
   std::vector<std::array<vertex_descriptor, 3> > region_reference_; // an input face of each region
   Candidate_samples candidates_;
   std::deque<edge_descriptor> work_; // S
+  std::vector<std::pair<double, edge_descriptor> > priority_work_; // S as a heap, for Processing_order::PRIORITY
   std::vector<edge_descriptor> flips_;
   Refinement_statistics stats_;
 };

@@ -46,11 +46,10 @@ struct Split_profile
   double l_e;                               ///< length of e, in the butterfly's units
   const Candidate_samples::Edge_pool& pool; ///< C_e
   int off_pool_splits;                      ///< splits made so far on e at points not in C_e
-  /// The exact look-ahead, if the driver offers one: for a parameter t on e, how many of the six
-  /// edges a split at the point stored for t would make or change are NLD, by the traits' exact
-  /// predicates on the points that would be stored (a large number if that point would make a
-  /// degenerate triangle).
-  const std::function<int(double)>* exact_look_ahead = nullptr;
+  /// If the driver stores rounded points: for a parameter t on e, whether the point stored for t
+  /// would be collinear with a, c or with b, d (a zero-area triangle), by the traits' exact
+  /// predicates on that point. Null when points are stored exactly (never degenerate then).
+  const std::function<bool(double)>* makes_degenerate_triangle = nullptr;
 
   double L() const { return butterfly.L; }
   /// The parameter on e of the point at distance x from a.
@@ -232,10 +231,13 @@ inline int nld_edges_after_split(const Butterfly& w, double x)
 ///    a common input vertex then land on common circles around it, and the triangles between two
 ///    circles are isosceles trapezoids, cocircular, thus locally Delaunay.
 /// The score of x is the number of the six edges the split makes or changes that would be NLD
-/// afterwards — by the driver's exact look-ahead on the point that would be stored when the profile
-/// offers one, else in the unfolded plane (`nld_edges_after_split()`) — plus
-/// 0.4 (0.5 - min(x, L - x) / L): the fewest NLD edges first, then the most balanced halves.
-/// Candidates closer than 2 % of L to an end are not considered. With `protect_angle` > 0 (the
+/// afterwards, judged in the unfolded plane (`nld_edges_after_split()`), plus
+/// 0.4 (0.5 - min(x, L - x) / L): the fewest NLD edges first, then the most balanced halves. The
+/// best-scored candidate whose stored point makes no zero-area triangle is taken (the profile's
+/// exact test, with rounded points). Candidates closer than 2 % of L to an end are not considered.
+/// (Until 2026-12-17 the count used the traits' exact predicates on the stored point for every
+/// candidate: on the 116 libcgal-demo triangle meshes this chose the same points but for rounding
+/// near ties, with 0.05 % more splits in total, and took about half of the refinement's time.) With `protect_angle` > 0 (the
 /// driver's last resort, never the first run), the Dyer points of a sub-edge at an input vertex
 /// whose angle is smaller get 3 off their score.
 ///
@@ -305,19 +307,25 @@ struct Adaptive_split_rule
         add((std::exp2(kk) - d_a) / (d_b - d_a) * L, dyer_bonus); // d_a -> 0, d_b -> L
     }
 
-    double best_x = 0.5 * L;
-    double best_score = std::numeric_limits<double>::infinity();
+    std::array<double, 16> score{};
+    std::array<int, 16> rank{};
     for(int i = 0; i < n; ++i) {
       const double x = c[std::size_t(i)];
       const double balance = (std::min)(x, L - x) / L; // (0, 0.5]
-      const int nld = p.exact_look_ahead ? (*p.exact_look_ahead)(parameter_between(p.t_a, p.t_b, x / L))
-                                         : nld_edges_after_split(w, x);
-      const double score = double(nld) + 0.4 * (0.5 - balance) - bonus[std::size_t(i)];
-      if(score < best_score) {
-        best_score = score;
-        best_x = x;
-      }
+      score[std::size_t(i)] = double(nld_edges_after_split(w, x)) + 0.4 * (0.5 - balance) - bonus[std::size_t(i)];
+      rank[std::size_t(i)] = i;
     }
+    std::stable_sort(rank.begin(), rank.begin() + n,
+                     [&score](int i, int j) { return score[std::size_t(i)] < score[std::size_t(j)]; });
+    double best_x = n > 0 ? c[std::size_t(rank[0])] : 0.5 * L;
+    if(p.makes_degenerate_triangle)
+      for(int k = 0; k < n; ++k) {
+        const double x = c[std::size_t(rank[std::size_t(k)])];
+        if(!(*p.makes_degenerate_triangle)(parameter_between(p.t_a, p.t_b, x / L))) {
+          best_x = x;
+          break;
+        }
+      }
     Split_decision d;
     d.t = parameter_between(p.t_a, p.t_b, best_x / L);
     d.in_interval = I.feasible && best_x >= I.lo && best_x <= I.hi;
