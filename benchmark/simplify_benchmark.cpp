@@ -15,6 +15,8 @@
 //         derived from the vertex count with Euler's formula; the meshes are closed);
 //     (c) the naive route: the same GH collapse on the original input, then
 //         refine_to_delaunay_mesh(), which adds vertices back (the overshoot over the target);
+//     (d) the tuned naive route: (c) with the GH target N' searched until the refined mesh has at
+//         most `target` vertices and at least 99 % of it (run_tuned_naive());
 //   - for the error curve: one levels() pass of ours over 8 vertex counts and 8 separate GH runs
 //     on copies of D to the same counts.
 // Every time is the median of --repeat runs, each on a fresh copy, timing only the simplification
@@ -136,11 +138,17 @@ struct Method_result
   bool deterministic = true;   // the same output vertex count in every run
   // ours only
   int stop = 0;
-  std::size_t type_I = 0, type_II = 0;
+  std::size_t type_I = 0, type_II = 0, relocations = 0;
   double final_error = 0.;
   // naive only: the GH output before the refinement
   std::size_t gh_vertices = 0;
   double gh_seconds = 0.;
+  // tuned naive only: the GH target N' it settled on, the GH + refinement runs it took, the time of
+  // all of them (the search) and whether the result is within 1 % of the target
+  std::size_t n_prime = 0;
+  int runs = 0;
+  double search_seconds = 0.;
+  bool within = false;
 
   bool ok() const { return status == OK; }
 };
@@ -164,6 +172,8 @@ struct Mesh_result
   double D_seconds = 0., D_hausdorff = -1.;
   std::size_t targets[NUM_TARGETS] = {0};
   Method_result ours[NUM_TARGETS], gh[NUM_TARGETS], naive[NUM_TARGETS];
+  Method_result tuned[NUM_TARGETS]; // the tuned naive route
+  Method_result ours_opt[NUM_TARGETS]; // ours with Placement::OPTIMAL
   Method_result gh_endpoint[NUM_TARGETS]; // GH onto the better end point (once: distances only)
   // error curves
   std::size_t level_counts[NUM_LEVELS] = {0};
@@ -350,7 +360,8 @@ void finish(Method_result& r, Mesh& out, const Reference& ref)
   ref.evaluate(out, r.hausdorff, r.mean_distance);
 }
 
-Method_result run_ours(const Mesh& D, std::size_t target, int repeat, const Reference& ref)
+Method_result run_ours(const Mesh& D, std::size_t target, int repeat, const Reference& ref,
+                       DM::Placement placement = DM::Placement::HALF_EDGE)
 {
   Method_result r;
   std::vector<double> times;
@@ -359,7 +370,8 @@ Method_result run_ours(const Mesh& D, std::size_t target, int repeat, const Refe
     for(int i = 0; i < repeat; ++i) {
       Mesh m = copy_of(D);
       const double start = now_seconds();
-      const DM::Simplification_statistics s = DM::simplify_delaunay_mesh(m, DMP::target_number_of_vertices(target));
+      const DM::Simplification_statistics s =
+          DM::simplify_delaunay_mesh(m, DMP::target_number_of_vertices(target).placement(placement));
       times.push_back(now_seconds() - start);
       if(i == 0) {
         r.stop = static_cast<int>(s.stop);
@@ -367,6 +379,7 @@ Method_result run_ours(const Mesh& D, std::size_t target, int repeat, const Refe
         r.type_II = s.type_II_removals;
         r.final_error = s.final_error;
         r.vertices = s.output_vertices;
+        r.relocations = s.relocations;
       } else if(s.output_vertices != r.vertices || s.type_I_removals != r.type_I ||
                 s.type_II_removals != r.type_II) {
         r.deterministic = false;
@@ -451,6 +464,111 @@ Method_result run_naive(const Mesh& input, std::size_t target, int repeat, const
   return r;
 }
 
+// The tuned naive route: GH on the input to N', then refine_to_delaunay_mesh(), with N' searched until
+// the refined mesh has at most `target` vertices and at least 99 % of it. The refined size f(N') grows
+// with N' but not strictly (nor always monotonically), so the search keeps a bracket lo < hi with
+// f(lo) <= target < f(hi), guesses by interpolation (N' * target / f(N') from the last run, falling
+// back to the middle of the bracket), and ends at the first N' within the 1 % band, or when the
+// bracket closes (then the best N' met, the largest f <= target, is the result: `within` false).
+// Every run is timed (GH + collect_garbage + refinement, on a fresh copy; the copy is not timed):
+// their sum is `search_seconds`; the final N' is then re-run `repeat` times for `median_seconds`.
+Method_result run_tuned_naive(const Mesh& input, std::size_t target, int repeat, const Reference& ref)
+{
+  Method_result r;
+  try {
+    const auto route = [&](std::size_t n_prime, double& seconds) {
+      Mesh m = copy_of(input);
+      const double start = now_seconds();
+      gh_collapse(m, n_prime);
+      m.collect_garbage();
+      DM::refine_to_delaunay_mesh(m);
+      seconds = now_seconds() - start;
+      return m;
+    };
+    const std::size_t low_band = (target * 99 + 99) / 100; // ceil(0.99 target)
+    std::size_t lo = 4, hi = input.number_of_vertices() + 1; // f(lo) <= target assumed, f(hi) > target
+    std::size_t best = 0, best_f = 0, guess = target;
+    Mesh best_mesh;
+    for(int runs = 0; runs < 60 && hi > lo + 1; ++runs) {
+      guess = (std::max)(lo + 1, (std::min)(hi - 1, guess));
+      double seconds = 0.;
+      Mesh m = route(guess, seconds);
+      r.search_seconds += seconds;
+      ++r.runs;
+      const std::size_t f = m.number_of_vertices();
+      if(f <= target) {
+        lo = guess;
+        if(f > best_f || best == 0) {
+          best = guess;
+          best_f = f;
+          best_mesh = std::move(m);
+        }
+        if(f >= low_band)
+          break;
+      } else {
+        hi = guess;
+      }
+      // interpolate from this run; bisect when that leaves the bracket
+      std::size_t next = static_cast<std::size_t>(double(guess) * double(target) / double((std::max)(f, std::size_t(1))));
+      if(next <= lo || next >= hi)
+        next = lo + (hi - lo) / 2;
+      guess = next;
+    }
+    // f jumps (a GH result that needs many more splits): when the bracket closed outside the band,
+    // try up to 16 more N' on either side of it before settling for the best one met.
+    if(best_f < low_band) {
+      const std::size_t closed_lo = lo, closed_hi = hi;
+      for(std::size_t d = 1; d <= 8; ++d) {
+        bool found = false;
+        for(const std::size_t n_prime : {closed_hi + d, closed_lo > 4 + d ? closed_lo - d : std::size_t(0)}) {
+          if(n_prime == 0 || n_prime > input.number_of_vertices())
+            continue;
+          double seconds = 0.;
+          Mesh m = route(n_prime, seconds);
+          r.search_seconds += seconds;
+          ++r.runs;
+          const std::size_t f = m.number_of_vertices();
+          if(f <= target && f > best_f) {
+            best = n_prime;
+            best_f = f;
+            best_mesh = std::move(m);
+          }
+          if(best_f >= low_band) {
+            found = true;
+            break;
+          }
+        }
+        if(found)
+          break;
+      }
+    }
+    if(best == 0) { // even N' = lo + 1 overshot: the result is the smallest tried
+      double seconds = 0.;
+      best = lo;
+      best_mesh = route(best, seconds);
+      r.search_seconds += seconds;
+      ++r.runs;
+    }
+    r.n_prime = best;
+    r.within = best_mesh.number_of_vertices() <= target && best_mesh.number_of_vertices() >= low_band;
+    std::vector<double> times;
+    for(int i = 0; i < repeat; ++i) {
+      double seconds = 0.;
+      const Mesh m = route(best, seconds);
+      times.push_back(seconds);
+      if(m.number_of_vertices() != best_mesh.number_of_vertices())
+        r.deterministic = false;
+    }
+    set_times(r, times);
+    finish(r, best_mesh, ref);
+    r.status = OK;
+  } catch(const std::exception& e) {
+    r.status = EXCEPTION;
+    set_message(r.message, e.what());
+  }
+  return r;
+}
+
 // Copies every level it sees, and counts the removals of each type between levels.
 struct Level_collector : public DM::Default_simplification_visitor
 {
@@ -508,11 +626,16 @@ Mesh_result run_mesh(const Mesh& input, int repeat)
       std::cerr << " [" << target_names[t] << " = " << r.targets[t] << ":" << std::flush;
       r.ours[t] = run_ours(D, r.targets[t], repeat, ref);
       std::cerr << " ours " << r.ours[t].vertices << " V" << std::flush;
+      r.ours_opt[t] = run_ours(D, r.targets[t], repeat, ref, DM::Placement::OPTIMAL);
+      std::cerr << ", ours optimal " << r.ours_opt[t].vertices << " V" << std::flush;
       r.gh[t] = run_gh(D, r.targets[t], repeat, ref);
       std::cerr << ", GH " << r.gh[t].vertices << " V" << std::flush;
       r.gh_endpoint[t] = run_gh(D, r.targets[t], 1, ref, true);
       r.naive[t] = run_naive(input, r.targets[t], repeat, ref);
-      std::cerr << ", naive " << r.naive[t].vertices << " V]" << std::flush;
+      std::cerr << ", naive " << r.naive[t].vertices << " V" << std::flush;
+      r.tuned[t] = run_tuned_naive(input, r.targets[t], repeat, ref);
+      std::cerr << ", tuned naive " << r.tuned[t].vertices << " V (N' " << r.tuned[t].n_prime << ", "
+                << r.tuned[t].runs << " runs)]" << std::flush;
     }
 
     // The curves: 8 vertex counts, geometric from 50 % of the input down to 250 vertices.
@@ -828,6 +951,45 @@ void write_report(std::ostream& out, const std::vector<Named_result>& results, i
     t.print(out);
   }
 
+  // --- the optimal placement
+  {
+    Table t;
+    t.header = {"mesh", "target", "V optimal", "relocations", "time optimal (ms)", "optimal / GH time",
+                "H optimal ‰", "H half-edge ‰", "H GH ‰", "H tuned ‰", "optimal / GH H", "optimal / tuned H",
+                "mean optimal ‰", "NLD optimal", "folds optimal", "stop", "type I / II"};
+    for(const Named_result& nr : results) {
+      const Mesh_result& r = nr.r;
+      if(!r.ok())
+        continue;
+      for(int k = 0; k < NUM_TARGETS; ++k) {
+        const Method_result& a = r.ours_opt[k];
+        const Method_result& h = r.ours[k];
+        const Method_result& b = r.gh[k];
+        const Method_result& c = r.tuned[k];
+        const std::string target = count(r.targets[k]) + " (" + target_names[k] + ")";
+        if(!a.ok()) {
+          t.rows.push_back({nr.name, target, std::string(status_word(a.status)) + ": " + a.message, "", "", "", "",
+                            "", "", "", "", "", "", "", "", "", ""});
+          continue;
+        }
+        t.rows.push_back({nr.name, target, count(a.vertices), count(a.relocations), ms(a.median_seconds),
+                          b.ok() ? ratio(safe_ratio(a.median_seconds, b.median_seconds)) : "–", rel(a.hausdorff),
+                          h.ok() ? rel(h.hausdorff) : "–", b.ok() ? rel(b.hausdorff) : "–",
+                          c.ok() ? rel(c.hausdorff) : "–",
+                          b.ok() ? ratio(safe_ratio(a.hausdorff, b.hausdorff)) : "–",
+                          c.ok() ? ratio(safe_ratio(a.hausdorff, c.hausdorff)) : "–", rel(a.mean_distance),
+                          count(a.nld), count(a.folds), stop_word(a.stop),
+                          count(a.type_I) + " / " + count(a.type_II)});
+      }
+    }
+    out << "## Ours with `placement(Placement::OPTIMAL)`\n\n"
+        << "The same simplification of D, but a type-I collapse may move the kept vertex to the optimum of the "
+           "quadric or the best point of the collapsed edge (tried in the order of their quadric error, with the "
+           "half-edge collapse, each by the exact tests on the stored coordinates); *relocations* counts the "
+           "removals that moved it.\n\n";
+    t.print(out);
+  }
+
   // --- where the Hausdorff gap comes from
   {
     Table t;
@@ -891,6 +1053,47 @@ void write_report(std::ostream& out, const std::vector<Named_result>& results, i
       }
     }
     out << "## The naive route: GH on the input, then refine_to_delaunay_mesh()\n\n";
+    t.print(out);
+  }
+
+  // --- the tuned naive route: the honest comparison at equal size
+  {
+    Table t;
+    t.header = {"mesh", "target", "N' (GH)", "GH + refine runs", "V tuned", "within 1 %", "time all runs (ms)",
+                "time last run (ms)", "H tuned ‰", "mean tuned ‰", "NLD tuned", "folds tuned", "V ours", "H ours ‰",
+                "mean ours ‰", "time ours (ms)", "H GH on D ‰", "ours / tuned H", "ours / tuned mean"};
+    for(const Named_result& nr : results) {
+      const Mesh_result& r = nr.r;
+      if(!r.ok())
+        continue;
+      for(int k = 0; k < NUM_TARGETS; ++k) {
+        const Method_result& c = r.tuned[k];
+        const Method_result& a = r.ours[k];
+        const Method_result& b = r.gh[k];
+        const std::string target = count(r.targets[k]) + " (" + target_names[k] + ")";
+        if(!c.ok()) {
+          t.rows.push_back({nr.name, target, std::string(status_word(c.status)) + ": " + c.message, "", "", "", "",
+                            "", "", "", "", "", "", "", "", "", "", "", ""});
+          continue;
+        }
+        t.rows.push_back({nr.name, target, count(c.n_prime), std::to_string(c.runs), count(c.vertices),
+                          c.within ? "yes" : "**no**", ms(c.search_seconds), ms(c.median_seconds), rel(c.hausdorff),
+                          rel(c.mean_distance), count(c.nld), count(c.folds), a.ok() ? count(a.vertices) : "–",
+                          a.ok() ? rel(a.hausdorff) : "–", a.ok() ? rel(a.mean_distance) : "–",
+                          a.ok() ? ms(a.median_seconds) : "–", b.ok() ? rel(b.hausdorff) : "–",
+                          a.ok() ? ratio(safe_ratio(a.hausdorff, c.hausdorff)) : "–",
+                          a.ok() ? ratio(safe_ratio(a.mean_distance, c.mean_distance)) : "–"});
+      }
+    }
+    out << "## The tuned naive route: GH on the input to N', then refine_to_delaunay_mesh(), N' searched\n\n"
+        << "What a user who needs a Delaunay mesh of N vertices can do without this package's simplification: "
+           "run CGAL GH on the input to some N', refine the result, and search N' until the Delaunay mesh has at "
+           "most N vertices and at least 99 % of N (interpolation N'·N/f(N') from the last run inside a "
+           "bracket, bisection when the guess leaves it, at most 60 runs; if the bracket closes outside the band, up to "
+           "16 more N' next to it). *time all runs* is the whole search "
+           "(each run GH + `collect_garbage()` + refinement on a fresh copy, timed once); *time last run* the "
+           "median of " << repeat << " runs at the final N'. Ours starts from D, the tuned route from the "
+           "input.\n\n";
     t.print(out);
   }
 
@@ -1033,6 +1236,34 @@ void write_report(std::ostream& out, const std::vector<Named_result>& results, i
       }
     }
     out << " (at the targets 50 %, 10 %, 2 %, 500).\n";
+    {
+      int n = 0, met = 0, within = 0;
+      std::vector<double> ratios;
+      std::vector<std::string> missed;
+      for(const Named_result& nr : results) {
+        if(!nr.r.ok())
+          continue;
+        for(int k = 0; k < NUM_TARGETS; ++k) {
+          const Method_result& a = nr.r.ours[k];
+          const Method_result& c = nr.r.tuned[k];
+          if(!a.ok() || !c.ok())
+            continue;
+          ++n;
+          within += c.within ? 1 : 0;
+          const double hr = safe_ratio(a.hausdorff, c.hausdorff);
+          ratios.push_back(hr);
+          if(hr <= 1. && a.vertices <= nr.r.targets[k])
+            ++met;
+          else
+            missed.push_back(nr.name + " " + count(nr.r.targets[k]) + " " + ratio(hr) + "×" +
+                             (a.vertices > nr.r.targets[k] ? " (ours stopped at " + count(a.vertices) + ")" : ""));
+        }
+      }
+      out << "4. Ours' Hausdorff ≤ 1.0× the tuned naive route's, at the target count: " << verdict(n > 0 && met == n)
+          << " — met on " << met << " of " << n << " pairs; median ratio " << ratio(median(ratios))
+          << "× (missed: " << list(missed) << "). The tuned route ended within 1 % of the target on " << within
+          << " of " << n << " pairs.\n";
+    }
     out << "\nFailures and oddities: ";
     if(problems.empty())
       out << "none — no crash, exception or time-out; every output of ours (each target and each level) has "

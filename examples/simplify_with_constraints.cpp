@@ -1,5 +1,6 @@
 // Simplify a Delaunay mesh to a target size under an error bound, keeping some vertices and the
-// sharp feature lines.
+// sharp feature lines; then the same with the optimal placement, which may move kept vertices to
+// points of lower error (constrained vertices keep theirs).
 //
 //   simplify_with_constraints [IN.off [MAX_ERROR]]
 
@@ -49,6 +50,7 @@ int main(int argc, char** argv)
     }
 
   const std::size_t V = num_vertices(mesh);
+  Mesh optimal = mesh; // with its property maps, for the second run
   const DM::Simplification_statistics s = DM::simplify_delaunay_mesh(
       mesh, DMP::target_number_of_vertices(V / 10, DMP::maximum_error(max_error))
                 .vertex_is_constrained_map(is_kept)
@@ -65,5 +67,24 @@ int main(int argc, char** argv)
   const bool ok = kept == kept_points.size() && DM::is_delaunay_mesh(mesh) && s.final_error <= max_error;
   std::cout << "  " << kept << " of the " << kept_points.size() << " constrained vertices are left; "
             << (DM::is_delaunay_mesh(mesh) ? "a Delaunay mesh" : "NOT a Delaunay mesh") << "\n";
-  return ok ? 0 : 1;
+
+  // The same constraints, with placement(Placement::OPTIMAL): a type-I collapse may move the
+  // vertex it keeps to the optimum of the quadric, or to the best point of the edge, when that
+  // keeps the mesh Delaunay (tested exactly on the coordinates stored).
+  const DM::Simplification_statistics o = DM::simplify_delaunay_mesh(
+      optimal, DMP::placement(DM::Placement::OPTIMAL)
+                   .target_number_of_vertices(V / 10)
+                   .maximum_error(max_error)
+                   .vertex_is_constrained_map(optimal.property_map<Vertex, bool>("v:kept").first)
+                   .edge_is_constrained_map(optimal.property_map<Edge, bool>("e:feature").first));
+  std::size_t kept_optimal = 0;
+  for(const Vertex v : vertices(optimal))
+    kept_optimal += kept_points.count(optimal.point(v));
+  const bool ok_optimal = kept_optimal == kept_points.size() && DM::is_delaunay_mesh(optimal) &&
+                          o.final_error <= max_error;
+  std::cout << "optimal placement: " << o.input_vertices << " -> " << o.output_vertices << " vertices, "
+            << o.relocations << " moved, last error " << o.final_error << "; " << kept_optimal << " of the "
+            << kept_points.size() << " constrained vertices are left; "
+            << (DM::is_delaunay_mesh(optimal) ? "a Delaunay mesh" : "NOT a Delaunay mesh") << "\n";
+  return ok && ok_optimal ? 0 : 1;
 }

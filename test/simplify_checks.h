@@ -10,7 +10,10 @@
 //  - every output point is exactly an input point;
 //  - the statistics agree with the mesh and with the removals reported to the visitor
 //    (type I + type II = removed vertices, whatever the type-II implementation does);
-//  - point sets and face sets (as sets of point triples) to compare two results.
+//  - point sets and face sets (as sets of point triples) to compare two results;
+//  - Placement::OPTIMAL (check_optimal_placement()): the same properties, except that an output
+//    point may be one recorded in a moved Removal (exactly its doubles), with levels, replay,
+//    constraints and maximum_error.
 
 #ifndef DELAUNAY_MESH_TEST_SIMPLIFY_CHECKS_H
 #define DELAUNAY_MESH_TEST_SIMPLIFY_CHECKS_H
@@ -189,9 +192,11 @@ Simplification_input take_simplification_input(const Mesh& tm)
   return in;
 }
 
-/// Checks a mesh that must be a Delaunay mesh on the input's surface topology, made of input points.
+/// Checks a mesh that must be a Delaunay mesh on the input's surface topology, made of input points
+/// (or, with `moved`, of input points and points of `moved`).
 template <class Mesh>
-void check_simplified_mesh(const Mesh& tm, const Simplification_input& in, const std::string& what)
+void check_simplified_mesh(const Mesh& tm, const Simplification_input& in, const std::string& what,
+                           const Exact_point_set* moved = nullptr)
 {
   INFO(what);
   const Topology after = topology(tm);
@@ -208,15 +213,26 @@ void check_simplified_mesh(const Mesh& tm, const Simplification_input& in, const
   CHECK(after.components == in.topo.components);
   std::size_t foreign = 0;
   for(const EPoint& p : exact_point_set(tm))
-    if(!in.points.count(p))
+    if(!in.points.count(p) && !(moved && moved->count(p)))
       ++foreign;
-  CHECK(foreign == 0); // every output point is exactly an input point
+  CHECK(foreign == 0); // every output point is exactly an input point (or a recorded new one)
+}
+
+/// The exact points recorded by the moved removals of `seq`.
+inline Exact_point_set moved_points(const DM::Simplification_sequence& seq)
+{
+  Exact_point_set s;
+  for(const DM::Removal& r : seq.removals)
+    if(r.moved)
+      s.insert(EPoint(ET(r.point[0]), ET(r.point[1]), ET(r.point[2])));
+  return s;
 }
 
 /// Checks the statistics and the recorded removals of one run against the mesh.
 template <class Mesh>
 void check_simplification(const Mesh& tm, const Simplification_input& in, const DM::Simplification_statistics& st,
-                          const DM::Simplification_sequence& seq, std::size_t target, const std::string& what)
+                          const DM::Simplification_sequence& seq, std::size_t target, const std::string& what,
+                          const Exact_point_set* moved = nullptr)
 {
   const std::size_t out = live_vertices(tm);
   INFO(what << ", target " << target << ": V " << in.live << " -> " << out << ", type I " << st.type_I_removals
@@ -232,7 +248,7 @@ void check_simplification(const Mesh& tm, const Simplification_input& in, const 
 
   // the removals reported to the visitor
   CHECK(seq.removals.size() == in.live - out);
-  std::size_t type1 = 0, type2 = 0, bad_type = 0, twice = 0, onto_removed = 0, self = 0;
+  std::size_t type1 = 0, type2 = 0, bad_type = 0, twice = 0, onto_removed = 0, self = 0, n_moved = 0;
   std::set<std::size_t> removed;
   for(const DM::Removal& r : seq.removals) {
     if(r.type == 1) {
@@ -244,6 +260,11 @@ void check_simplification(const Mesh& tm, const Simplification_input& in, const 
     } else {
       ++bad_type;
     }
+    if(r.moved) {
+      ++n_moved;
+      if(r.type != 1)
+        ++bad_type; // type II is a half-edge collapse with either placement
+    }
     if(r.removed == r.kept)
       ++self;
     if(removed.count(r.kept))
@@ -253,6 +274,9 @@ void check_simplification(const Mesh& tm, const Simplification_input& in, const 
   }
   CHECK(type1 == st.type_I_removals);
   CHECK(type2 == st.type_II_removals);
+  CHECK(n_moved == st.relocations);
+  if(!moved)
+    CHECK(n_moved == 0);
   CHECK(bad_type == 0);
   CHECK(self == 0);
   CHECK(twice == 0);
@@ -260,7 +284,7 @@ void check_simplification(const Mesh& tm, const Simplification_input& in, const 
   if(!seq.removals.empty())
     CHECK(seq.removals.back().error == st.final_error);
 
-  check_simplified_mesh(tm, in, what);
+  check_simplified_mesh(tm, in, what, moved);
 }
 
 /// Simplifies `tm` (a Delaunay mesh) to `target` vertices with `base_np` plus a recording visitor,
@@ -318,6 +342,135 @@ void refine_and_simplify_fractions(const std::string& name, const std::vector<do
     const auto st = simplify_and_check(tm, target, tag + " " + name + " at " + std::to_string(int(100 * fraction)) + " %");
     if(closed)
       CHECK(st.stop == DM::Simplification_stop::TARGET_REACHED);
+  }
+}
+
+/// Placement::OPTIMAL on the refined `name`, in one TU per kernel x mesh type:
+///  1. to 10 % with levels at 50 % and 25 %: every level and the result are Delaunay (exact
+///     checker), valid, of the input's topology, made of input points and recorded new points
+///     (exactly their doubles), some vertices did move, the target is reached on a closed mesh,
+///     and replay_simplification() on a copy of the refined mesh rebuilds every level and the
+///     result with the same points and faces, exactly;
+///  2. with every 13th vertex constrained and the edges between vertices of even position as
+///     feature lines: the same, and every constrained vertex and every corner of the lines
+///     (a vertex on 1 or more than 2 boundary or feature edges) keeps its exact point;
+///  3. with maximum_error at a quarter of the error of the last removal of 1: stops on the bound.
+template <class Mesh>
+void check_optimal_placement(const std::string& name, const std::string& tag)
+{
+  const Mesh refined = refined_mesh<Mesh>(name);
+  const std::size_t n = live_vertices(refined);
+  const bool closed = count_boundary_cycles(refined) == 0;
+  const Simplification_input in = take_simplification_input(refined);
+  const auto optimal = DMP::placement(DM::Placement::OPTIMAL);
+  const std::string what = tag + " " + name + ", optimal placement";
+  double final_error = 0.;
+
+  { // 1. levels and replay
+    INFO(what << ": levels and replay");
+    Mesh tm = refined;
+    Level_copier<Mesh> copier;
+    const std::size_t target = n / 10;
+    const std::vector<std::size_t> levels{n / 2, n / 4, target};
+    DM::Simplification_statistics st;
+    REQUIRE_NOTHROW(st = DM::simplify_delaunay_mesh(tm, DMP::levels(levels, optimal).visitor(copier)));
+    collect_garbage_if_any(tm);
+    const DM::Simplification_sequence& seq = copier.state->sequence;
+    const Exact_point_set moved = moved_points(seq);
+    std::cout << "  " << what << ": V " << n << " -> " << st.output_vertices << ", type I " << st.type_I_removals
+              << " (" << st.relocations << " moved), type II " << st.type_II_removals << std::endl;
+    check_simplification(tm, in, st, seq, target, what, &moved);
+    CHECK(st.relocations > 0);
+    CHECK(!moved.empty());
+    if(closed)
+      CHECK(st.stop == DM::Simplification_stop::TARGET_REACHED);
+    final_error = st.final_error;
+    std::map<std::size_t, const Mesh*> expected;
+    for(const auto& level : copier.state->levels)
+      expected[level.first] = &level.second;
+    if(st.stop == DM::Simplification_stop::TARGET_REACHED)
+      CHECK(expected.size() == levels.size());
+    for(const auto& level : expected) {
+      INFO("level " << level.first);
+      check_simplified_mesh(*level.second, in, what + " level", &moved);
+      Mesh replayed = refined;
+      DM::replay_simplification(replayed, seq, level.first);
+      collect_garbage_if_any(replayed);
+      std::string why;
+      CHECK(same_geometry(replayed, *level.second, &why));
+      INFO(why);
+      CHECK(live_vertices(replayed) == level.first);
+    }
+  }
+
+  { // 2. constraints
+    INFO(what << ": constraints");
+    Mesh tm = refined;
+    const auto vpm = get(CGAL::vertex_point, tm);
+    auto fixed = get(CGAL::dynamic_vertex_property_t<bool>(), tm);
+    auto position = get(CGAL::dynamic_vertex_property_t<std::size_t>(), tm);
+    auto feature = get(CGAL::dynamic_edge_property_t<bool>(), tm);
+    Exact_point_set kept;
+    std::size_t k = 0;
+    for(const auto v : vertices(tm)) {
+      put(position, v, k);
+      put(fixed, v, k % 13 == 0);
+      if(k % 13 == 0)
+        kept.insert(to_exact(get(vpm, v)));
+      ++k;
+    }
+    std::size_t n_features = 0;
+    for(const auto e : edges(tm)) {
+      const bool f = get(position, source(halfedge(e, tm), tm)) % 2 == 0 &&
+                     get(position, target(halfedge(e, tm), tm)) % 2 == 0;
+      put(feature, e, f);
+      n_features += f ? 1 : 0;
+    }
+    std::size_t corners = 0;
+    for(const auto v : vertices(tm)) {
+      std::size_t lines = 0;
+      for(const auto h : CGAL::halfedges_around_target(v, tm))
+        if(CGAL::is_border_edge(h, tm) || get(feature, edge(h, tm)))
+          ++lines;
+      if(lines != 0 && lines != 2) {
+        kept.insert(to_exact(get(vpm, v)));
+        ++corners;
+      }
+    }
+    CHECK(n_features > 0);
+    CHECK(corners > 0);
+    DM::Simplification_sequence seq;
+    DM::Simplification_statistics st;
+    const std::size_t target = n / 10;
+    REQUIRE_NOTHROW(st = DM::simplify_delaunay_mesh(
+                        tm, DMP::target_number_of_vertices(target, optimal)
+                                .vertex_is_constrained_map(fixed)
+                                .edge_is_constrained_map(feature)
+                                .visitor(DM::Simplification_recorder(seq))));
+    collect_garbage_if_any(tm);
+    const Exact_point_set moved = moved_points(seq);
+    check_simplification(tm, in, st, seq, target, what + " with constraints", &moved);
+    CHECK(st.relocations > 0);
+    const Exact_point_set left = exact_point_set(tm);
+    std::size_t lost = 0;
+    for(const EPoint& p : kept)
+      if(!left.count(p))
+        ++lost;
+    CHECK(lost == 0); // constrained vertices and corners keep their exact points
+  }
+
+  { // 3. maximum_error
+    INFO(what << ": maximum_error");
+    REQUIRE(final_error > 0.);
+    Mesh tm = refined;
+    const double bound = 0.25 * final_error;
+    DM::Simplification_statistics st;
+    REQUIRE_NOTHROW(st = DM::simplify_delaunay_mesh(tm, DMP::maximum_error(bound, optimal).target_number_of_vertices(n / 10)));
+    collect_garbage_if_any(tm);
+    CHECK(st.stop == DM::Simplification_stop::ERROR_BOUND);
+    CHECK(st.final_error <= bound);
+    CHECK(st.output_vertices > n / 10);
+    CHECK(exact_delaunay_report(tm).delaunay());
   }
 }
 

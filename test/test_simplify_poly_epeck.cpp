@@ -21,3 +21,9 @@ TEST_CASE("simplify Polyhedron/Epeck: elephant-with-holes at 50 % and 10 %", "[s
 {
   dmt::refine_and_simplify_fractions<Mesh>("elephant-with-holes.off", {0.5, 0.1}, "Polyhedron/Epeck");
 }
+
+TEST_CASE("simplify Polyhedron/Epeck: optimal placement, with levels, replay, constraints and maximum_error",
+          "[simplify][placement][polyhedron][epeck]")
+{
+  dmt::check_optimal_placement<Mesh>("elephant-with-holes.off", "Polyhedron/Epeck");
+}

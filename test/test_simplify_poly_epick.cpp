@@ -306,3 +306,9 @@ TEST_CASE("simplify Poly/Epick: bad inputs are refused and the mesh is unchanged
   CHECK(st.type_I_removals + st.type_II_removals == 0);
   CHECK(dmt::Raw_state<Poly>(tm) == before);
 }
+
+TEST_CASE("simplify Poly/Epick: optimal placement, with levels, replay, constraints and maximum_error",
+          "[simplify][placement][poly][epick]")
+{
+  dmt::check_optimal_placement<Poly>("elephant.off", "Poly/Epick");
+}

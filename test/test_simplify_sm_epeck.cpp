@@ -39,3 +39,9 @@ TEST_CASE("simplify SM/Epeck: a torus keeps its genus down to the smallest Delau
   CHECK(st.stop == CGAL::Delaunay_mesh::Simplification_stop::NO_REMOVABLE_VERTEX); // a torus needs >= 7 vertices
   CHECK(dmt::topology(tm).euler() == 0);
 }
+
+TEST_CASE("simplify SM/Epeck: optimal placement, with levels, replay, constraints and maximum_error",
+          "[simplify][placement][sm][epeck]")
+{
+  dmt::check_optimal_placement<Mesh>("elephant-with-holes.off", "SM/Epeck");
+}

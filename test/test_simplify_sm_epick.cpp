@@ -7,6 +7,7 @@
 // constrained vertices stay, the target is reached exactly when it can be, bad inputs are refused
 // before anything changes.
 
+#include "simplify_checks.h"
 #include "test_utils.h"
 
 #include <CGAL/Delaunay_mesh/refine_to_delaunay_mesh.h>
@@ -165,4 +166,10 @@ TEST_CASE("simplify SM/Epick: bad inputs are refused and the mesh is unchanged",
   CHECK(num_vertices(tm) == n);
   Mesh empty;
   CHECK_THROWS_AS(DM::simplify_delaunay_mesh(empty), DM::Invalid_input);
+}
+
+TEST_CASE("simplify SM/Epick: optimal placement, with levels, replay, constraints and maximum_error",
+          "[simplify][placement][sm][epick]")
+{
+  dmt::check_optimal_placement<Mesh>("elephant-with-holes.off", "SM/Epick");
 }

@@ -107,6 +107,28 @@ struct Split_vertex_origin
   double t = 0.;             ///< the parameter of the point on the input edge, in (0, 1)
 };
 
+/// \ingroup PkgDelaunayMeshRef
+/// Where `simplify_delaunay_mesh()` puts the vertex that survives a type-I collapse of an edge
+/// (v, w) (named parameter `placement`).
+///
+/// \sa \ref Delaunay_mesh_placement "Placement" in the user manual
+/// \cgalExample{examples/simplify_with_constraints.cpp}
+/// \cgalInclude{CGAL/Delaunay_mesh/parameters.h}
+enum class Placement
+{
+  /// The default, the paper's half-edge collapse: w keeps its point. Every vertex left is an input
+  /// vertex with its input point (bit for bit, with any kernel), and the recorded removals replay
+  /// without any construction.
+  HALF_EDGE,
+  /// The point of least quadric error: the optimum of \f$ Q_v + Q_w \f$ when it is well defined, else
+  /// the best point of the segment [v, w], else w; the first of them whose collapse keeps the mesh
+  /// Delaunay and unfolded, decided by the exact predicates on the double coordinates stored for
+  /// the new point. A vertex on a boundary or feature line moves only along its edge of that line,
+  /// a fixed vertex or a corner of lines never; type-II removals stay half-edge collapses. Vertices
+  /// may thus get new points (with double coordinates, recorded in `Removal::point`).
+  OPTIMAL
+};
+
 namespace internal_np {
 // Tags of the package's own named parameters; lookup works like CGAL's own.
 enum split_rule_t { split_rule };
@@ -118,6 +140,7 @@ enum target_number_of_vertices_t { target_number_of_vertices };
 enum maximum_error_t { maximum_error };
 enum levels_t { levels };
 enum construction_t { construction };
+enum placement_t { placement };
 } // namespace internal_np
 
 /// Named parameters of the package, and the pack type that chains them with \cgal's own.
@@ -188,6 +211,7 @@ struct Named_parameters : public CGAL::Named_function_parameters<T, Tag, Base>
   CGAL_DELAUNAY_MESH_CHAIN(target_number_of_vertices, internal_np::target_number_of_vertices_t)
   CGAL_DELAUNAY_MESH_CHAIN(maximum_error, internal_np::maximum_error_t)
   CGAL_DELAUNAY_MESH_CHAIN(construction, internal_np::construction_t)
+  CGAL_DELAUNAY_MESH_CHAIN(placement, internal_np::placement_t)
   CGAL_DELAUNAY_MESH_CHAIN(vertex_point_map, CGAL::internal_np::vertex_point_t)
   CGAL_DELAUNAY_MESH_CHAIN(geom_traits, CGAL::internal_np::geom_traits_t)
   CGAL_DELAUNAY_MESH_CHAIN(visitor, CGAL::internal_np::visitor_t)
@@ -295,6 +319,11 @@ CGAL_DELAUNAY_MESH_NAMED_PARAMETER(edge_is_constrained_map, CGAL::internal_np::e
 /// (default `Construction::GEODESIC_VORONOI`).
 /// \cgalInclude{CGAL/Delaunay_mesh/parameters.h}
 CGAL_DELAUNAY_MESH_NAMED_PARAMETER(construction, internal_np::construction_t)
+/// \ingroup PkgDelaunayMeshRef
+/// `placement(Placement p [, np])`: where `simplify_delaunay_mesh()` puts the vertex that survives a
+/// collapse (default `Placement::HALF_EDGE`).
+/// \cgalInclude{CGAL/Delaunay_mesh/parameters.h}
+CGAL_DELAUNAY_MESH_NAMED_PARAMETER(placement, internal_np::placement_t)
 
 #undef CGAL_DELAUNAY_MESH_NAMED_PARAMETER
 

@@ -40,6 +40,8 @@ struct Simplification_statistics
   std::size_t output_vertices = 0;  ///< vertices left (isolated ones excluded)
   std::size_t type_I_removals = 0;  ///< removals by a collapse alone (Definition 5)
   std::size_t type_II_removals = 0; ///< removals by a collapse and flips inside the hole (Definition 6)
+  /// type-I removals that moved the kept vertex to a new point (`Placement::OPTIMAL` only)
+  std::size_t relocations = 0;
   /// the priority of the last removal (`Removal::error`): its quadric error, plus the weighted
   /// squared Hausdorff term for a type-II removal
   double final_error = 0.;
@@ -58,7 +60,11 @@ struct Simplification_statistics
 struct Removal
 {
   std::size_t removed = 0;  ///< the vertex removed
-  std::size_t kept = 0;     ///< the neighbour it was collapsed onto (which keeps its point)
+  std::size_t kept = 0;     ///< the neighbour it was collapsed onto (which keeps its point unless `moved`)
+  /// whether `kept` was moved to `point` (`Placement::OPTIMAL`; never for type 2)
+  bool moved = false;
+  /// the new point of `kept` when `moved`: the coordinates stored in the mesh, exactly
+  std::array<double, 3> point{{0., 0., 0.}};
   int type = 1;             ///< 1: collapse only (Definition 5); 2: collapse and flips (Definition 6)
   /// for type 2, the edges flipped after the collapse, in order, each as its two end vertices
   /// before the flip

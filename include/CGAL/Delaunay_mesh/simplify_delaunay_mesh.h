@@ -34,15 +34,21 @@ namespace CGAL {
 namespace Delaunay_mesh {
 
 /// \ingroup PkgDelaunayMeshRef
-/// Removes vertices of the Delaunay mesh `tm` in the order of least error, each by a half-edge
+/// Removes vertices of the Delaunay mesh `tm` in the order of least error, each by a
 /// collapse onto a neighbour, as long as the mesh stays a Delaunay mesh (Algorithm 3 of Liu, Xu,
 /// Fan and He 2015). A type-I vertex is removed by the collapse alone (error: the Garland-Heckbert quadric
 /// error); a type-II vertex (interior, on no feature edge) by the collapse followed by flips of the
-/// diagonals of the hole (error: plus the weighted squared Hausdorff term of eq. 3). No point is
+/// diagonals of the hole (error: plus the weighted squared Hausdorff term of eq. 3). With the
+/// default `Placement::HALF_EDGE` no point is
 /// moved or created: every vertex left is an input vertex with its input point, so exact kernels
-/// work unchanged; type-II flips do change the surface, within the error reported. The mesh stays a valid 2-manifold with its
+/// work unchanged; type-II flips do change the surface, within the error reported. With
+/// `Placement::OPTIMAL` a type-I collapse may move the kept vertex to the optimum of the quadric,
+/// or to the best point of the collapsed edge (see `Placement`): the error is lower, the kept
+/// vertices are no longer all input points, and every test is still exact, on the double
+/// coordinates stored for the new point. The mesh stays a valid 2-manifold with its
 /// genus and boundary cycles; a boundary vertex, or a vertex on exactly two constrained edges, is
-/// removed only along them; constrained vertices are kept.
+/// removed only along them (and, with `Placement::OPTIMAL`, its neighbour moves only along that
+/// edge); constrained vertices are kept, with their points.
 ///
 /// Every collapse is checked with the exact predicates of the traits, so the result, and each
 /// intermediate mesh, is a Delaunay mesh.
@@ -93,6 +99,18 @@ namespace Delaunay_mesh {
 ///     \cgalParamType{a model of `DelaunaySimplificationVisitor`, e.g. `Simplification_recorder`}
 ///     \cgalParamDefault{`Default_simplification_visitor`}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{placement}
+///     \cgalParamDescription{where the vertex kept by a type-I collapse goes
+///                           (`Delaunay_mesh::parameters::placement()`): `Placement::HALF_EDGE` keeps its
+///                           point (every output vertex is an input vertex, bit for bit, and the recorded
+///                           sequence replays without constructions); `Placement::OPTIMAL` moves it to the
+///                           quadric optimum or the best point of the edge when that keeps the mesh
+///                           Delaunay and unfolded (lower error; the new points have double coordinates,
+///                           recorded in `Removal::point`, so `replay_simplification()` rebuilds every level
+///                           bit for bit too). Levels, constraints and `maximum_error` work with both.}
+///     \cgalParamType{`Placement`}
+///     \cgalParamDefault{`Placement::HALF_EDGE`}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{maximum_error}
 ///     \cgalParamDescription{stop before a removal of larger quadric error (`Delaunay_mesh::parameters::maximum_error()`)}
 ///     \cgalParamType{`double`}
@@ -122,8 +140,9 @@ namespace Delaunay_mesh {
 ///
 /// \pre `tm` is a Delaunay mesh (`is_delaunay_mesh(tm, np)`) that passes `validate_input_mesh()`:
 ///      both are checked first
-/// \post `tm` is a Delaunay mesh whose vertices are input vertices with their input points, with no
-///       more folded edges than the input (none if it had none), and
+/// \post `tm` is a Delaunay mesh with no more folded edges than the input (none if it had none),
+///       whose vertices are input vertices (with their input points for `Placement::HALF_EDGE`;
+///       for `Placement::OPTIMAL`, the `relocations` kept ones moved to new points), and
 ///       `Simplification_statistics::output_vertices` is at least the target
 ///
 /// \returns what was done, and why it stopped (`Simplification_statistics`)
@@ -168,6 +187,7 @@ Simplification_statistics simplify_delaunay_mesh(TriangleMesh& tm,
   auto visitor = choose_parameter<Default_simplification_visitor>(get_parameter(np, CGAL::internal_np::visitor));
   const double max_error = choose_parameter(get_parameter(np, internal_np::maximum_error),
                                             std::numeric_limits<double>::infinity());
+  const Placement placement = choose_parameter(get_parameter(np, internal_np::placement), Placement::HALF_EDGE);
 
   internal::check_input_mesh(tm, vpm, traits);
   std::size_t i = 0, n_vertices = 0;
@@ -187,7 +207,7 @@ Simplification_statistics simplify_delaunay_mesh(TriangleMesh& tm,
 
   internal::Delaunay_simplification<TriangleMesh, std::remove_const_t<decltype(vpm)>, std::remove_const_t<decltype(traits)>,
                                     std::remove_const_t<decltype(vcm)>, std::remove_const_t<decltype(ecm)>, decltype(visitor)>
-      simplification(tm, vpm, traits, vcm, ecm, visitor);
+      simplification(tm, vpm, traits, vcm, ecm, visitor, placement);
   return simplification.run(target, max_error, levels);
 }
 
@@ -196,7 +216,8 @@ Simplification_statistics simplify_delaunay_mesh(TriangleMesh& tm,
 /// the sequence ends), without any optimisation: the result is the level of that size of the
 /// simplification that recorded `sequence` (with a `Simplification_recorder`), a Delaunay mesh.
 ///
-/// No predicate is evaluated: the collapses and flips of the record are applied as they are.
+/// No predicate is evaluated: the collapses and flips of the record are applied as they are, and a
+/// kept vertex that was moved (`Removal::moved`, `Placement::OPTIMAL`) gets the recorded point.
 ///
 /// \pre `tm` is the mesh the sequence was recorded from (same vertices, in the same order, and same
 ///      faces), or a copy of it.
@@ -252,11 +273,12 @@ std::size_t replay_simplification(TriangleMesh& tm, const Simplification_sequenc
     return h.first;
   };
   std::size_t replayed = 0;
+  typedef typename boost::property_traits<decltype(vpm)>::value_type Point;
   for(const Removal& r : sequence.removals) {
     if(live <= target_vertices)
       break;
     const auto h = edge_between(r.removed, r.kept);
-    const auto point = get(vpm, vertex[r.kept]);
+    const Point point = r.moved ? Point(r.point[0], r.point[1], r.point[2]) : Point(get(vpm, vertex[r.kept]));
     const auto kept = CGAL::Euler::collapse_edge(edge(h, tm), tm);
     put(vpm, kept, point);
     vertex[r.kept] = kept;

@@ -8,6 +8,7 @@
 #ifndef CGAL_DELAUNAY_MESH_INTERNAL_QUADRICS_H
 #define CGAL_DELAUNAY_MESH_INTERNAL_QUADRICS_H
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -60,6 +61,50 @@ public:
       for(int j = i; j < 4; ++j, ++k)
         e += (i == j ? 1. : 2.) * q_[k] * v[i] * v[j];
     return (std::max)(e, 0.);
+  }
+
+  /// The point x minimizing x^T Q x, if the 3x3 system A x = -b is well conditioned: its
+  /// determinant is at least 1e-8 times the product of the norms of A's rows (so a quadric of one
+  /// or two planes, or of nearly parallel ones, has no optimum: its minima form a plane or a line).
+  bool optimum(std::array<double, 3>& x) const
+  {
+    const double a00 = q_[0], a01 = q_[1], a02 = q_[2], a11 = q_[4], a12 = q_[5], a22 = q_[7];
+    const double b0 = -q_[3], b1 = -q_[6], b2 = -q_[8];
+    const double c00 = a11 * a22 - a12 * a12, c01 = a02 * a12 - a01 * a22, c02 = a01 * a12 - a02 * a11;
+    const double det = a00 * c00 + a01 * c01 + a02 * c02;
+    const double r0 = std::sqrt(a00 * a00 + a01 * a01 + a02 * a02);
+    const double r1 = std::sqrt(a01 * a01 + a11 * a11 + a12 * a12);
+    const double r2 = std::sqrt(a02 * a02 + a12 * a12 + a22 * a22);
+    if(!(std::abs(det) > 1e-8 * r0 * r1 * r2))
+      return false;
+    const double c11 = a00 * a22 - a02 * a02, c12 = a01 * a02 - a00 * a12, c22 = a00 * a11 - a01 * a01;
+    x[0] = (c00 * b0 + c01 * b1 + c02 * b2) / det;
+    x[1] = (c01 * b0 + c11 * b1 + c12 * b2) / det;
+    x[2] = (c02 * b0 + c12 * b1 + c22 * b2) / det;
+    return std::isfinite(x[0]) && std::isfinite(x[1]) && std::isfinite(x[2]);
+  }
+
+  /// The parameter t in [0, 1] of the point p + t (q - p) of least error (0.5 when the error is
+  /// constant along the segment).
+  double segment_optimum(const std::array<double, 3>& p, const std::array<double, 3>& q) const
+  {
+    // e(t) = e(p) + 2 t d^T (A p + b) + t^2 d^T A d, with d = q - p
+    const double d[3] = {q[0] - p[0], q[1] - p[1], q[2] - p[2]};
+    const double A[3][3] = {{q_[0], q_[1], q_[2]}, {q_[1], q_[4], q_[5]}, {q_[2], q_[5], q_[7]}};
+    const double b[3] = {q_[3], q_[6], q_[8]};
+    double dAd = 0., g = 0.;
+    for(int i = 0; i < 3; ++i) {
+      double Ad = 0., Ap = 0.;
+      for(int j = 0; j < 3; ++j) {
+        Ad += A[i][j] * d[j];
+        Ap += A[i][j] * p[j];
+      }
+      dAd += d[i] * Ad;
+      g += d[i] * (Ap + b[i]);
+    }
+    if(!(dAd > 1e-300))
+      return 0.5;
+    return (std::min)(1., (std::max)(0., -g / dAd));
   }
 
 private:

@@ -65,7 +65,8 @@ namespace Delaunay_mesh {
 namespace internal {
 
 /// The conditions shared by both types of removal: v is not fixed; a vertex on the boundary or on
-/// feature edges lies on exactly two of them and is removed along one. (The link condition, which
+/// feature edges lies on exactly two of them and is removed along one; the collapse does not merge
+/// two line edges into one (at an apex of the edge whose both edges to v and w are on lines). (The link condition, which
 /// keeps a 2-manifold of the same topology, is tested last by the callers: it is the dearest test.)
 template <class TriangleMesh, class IsFixed, class IsFeature>
 bool collapse_is_allowed(typename boost::graph_traits<TriangleMesh>::halfedge_descriptor g,
@@ -84,7 +85,36 @@ bool collapse_is_allowed(typename boost::graph_traits<TriangleMesh>::halfedge_de
         g_on_line = true;
     }
   }
-  return n_lines == 0 || (n_lines == 2 && g_on_line);
+  if(!(n_lines == 0 || (n_lines == 2 && g_on_line)))
+    return false;
+  // The collapse merges (v, a) and (w, a) at the apex a of each triangle of (v, w): if both are
+  // on lines, a would lose one of its line edges (and a corner could become removable).
+  const auto on_line = [&](halfedge_descriptor h) { return is_border_edge(h, tm) || is_feature(edge(h, tm)); };
+  for(const halfedge_descriptor h : {g, opposite(g, tm)})
+    if(!is_border(h, tm) && on_line(next(h, tm)) && on_line(prev(h, tm)))
+      return false;
+  return true;
+}
+
+/// Whether the collapse of the edge of `g` (source v removed, target w kept) may move w
+/// (`Placement::OPTIMAL`), and where: `false` if w is fixed, or lies on a boundary or feature line
+/// other than along the edge (it then keeps its point: a half-edge collapse). Otherwise
+/// `*anywhere` tells whether w may go anywhere (v and w on no line) or only on the segment
+/// [v, w] (both on the same line, which the edge follows).
+template <class TriangleMesh, class IsFixed, class IsFeature>
+bool may_move(typename boost::graph_traits<TriangleMesh>::halfedge_descriptor g, const TriangleMesh& tm,
+              const IsFixed& is_fixed, const IsFeature& is_feature, bool* anywhere)
+{
+  const auto go = opposite(g, tm);
+  if(!collapse_is_allowed(go, tm, is_fixed, is_feature))
+    return false; // w fixed, a corner of lines, or on a line the edge does not follow
+  const bool on_line = is_border_edge(g, tm) || is_feature(edge(g, tm));
+  *anywhere = !on_line;
+  if(!on_line) // then w is on no line; v must be on none either
+    for(const auto h : CGAL::halfedges_around_target(source(g, tm), tm))
+      if(is_border_edge(h, tm) || is_feature(edge(h, tm)))
+        return false;
+  return true;
 }
 
 /// Whether the triangles (p, q, r) and (q, p, s), sharing the edge pq, are folded: their dihedral
@@ -122,10 +152,20 @@ bool is_folded_edge(typename boost::graph_traits<TriangleMesh>::vertex_descripto
 /// without a new fold-over (conditions (a) and (b) at the top of this file).
 /// `is_fixed(v)` forbids removing v; `is_feature(e)` marks constrained edges, along which alone a
 /// vertex with exactly two of them may be removed (like a boundary vertex along the boundary).
+///
+/// With `new_point`, the collapse of the edge of `g` to that point instead (the placement
+/// `Placement::OPTIMAL`: w is kept and moved there; the caller checks that w may move, see
+/// `may_move()`). The hole is then the union of the stars of v and w, fanned from the new point, and
+/// every test above is made on all of its triangles, with the stored coordinates of `*new_point`:
+/// each new triangle is proper and agrees with the old one it comes from (that of v or of w), every
+/// link edge and every spoke is locally Delaunay and no more folded than the edge it replaces, and
+/// the new triangles at the two merged spokes agree with the two vanishing triangles of (v, w)
+/// (`Orientation_along_normal_3`, as they share only one vertex).
 template <class TriangleMesh, class VertexPointMap, class Traits, class IsFixed, class IsFeature>
 bool is_type_I_collapse(typename boost::graph_traits<TriangleMesh>::halfedge_descriptor g,
                         const TriangleMesh& tm, const VertexPointMap& vpm, const Traits& traits,
-                        const IsFixed& is_fixed, const IsFeature& is_feature)
+                        const IsFixed& is_fixed, const IsFeature& is_feature,
+                        const typename boost::property_traits<VertexPointMap>::value_type* new_point = nullptr)
 {
   typedef boost::graph_traits<TriangleMesh> GT;
   typedef typename GT::vertex_descriptor vertex_descriptor;
@@ -139,9 +179,11 @@ bool is_type_I_collapse(typename boost::graph_traits<TriangleMesh>::halfedge_des
   const auto agree = traits.normal_agreement_3_object();
   const auto cot_sum = traits.cotangent_sum_sign_3_object();
   const auto cot = traits.cotangent_sign_3_object();
+  const auto along = traits.orientation_along_normal_3_object();
+  const bool moved = (new_point != nullptr);
 
-  // The new star of w as CCW triangles (w, p, q), and for those coming from v the outer apex
-  // across (p, q) (null when (p, q) is a boundary edge).
+  // The new star of w as CCW triangles (w, p, q), and for those coming from v (or, when w moves,
+  // all of them) the outer apex across (p, q) (null when (p, q) is a boundary edge).
   struct Star_triangle
   {
     vertex_descriptor p, q;
@@ -152,7 +194,7 @@ bool is_type_I_collapse(typename boost::graph_traits<TriangleMesh>::halfedge_des
   static thread_local std::vector<Star_triangle> star; // reused: this test runs very often
   star.clear();
   const auto& pv = get(vpm, v);
-  const auto& pw = get(vpm, w);
+  const auto& pw = moved ? *new_point : get(vpm, w); // where the kept vertex will be
   for(const vertex_descriptor center : {v, w}) {
     for(const halfedge_descriptor h : CGAL::halfedges_around_target(center, tm)) {
       if(is_border(h, tm))
@@ -168,11 +210,12 @@ bool is_type_I_collapse(typename boost::graph_traits<TriangleMesh>::halfedge_des
       t.from_v = (center == v);
       t.outer_border = is_border(opposite(hnn, tm), tm);
       t.outer = t.outer_border ? vertex_descriptor() : target(next(opposite(hnn, tm), tm), tm);
-      if(t.from_v) {
+      if(t.from_v || moved) {
         const auto& py = get(vpm, y);
         const auto& px = get(vpm, x);
-        // (a) for the side (y, x): proper, and turned as the triangle (v, y, x) it comes from
-        if(collinear(pw, py, px) || agree(pv, pw, py, px) != CGAL::POSITIVE)
+        const auto& pc = get(vpm, center);
+        // (a) for the side (y, x): proper, and turned as the triangle (center, y, x) it comes from
+        if(collinear(pw, py, px) || agree(pc, pw, py, px) != CGAL::POSITIVE)
           return false;
         // the link edge (y, x): new angle at w, unchanged one across
         const CGAL::Sign sg = t.outer_border ? cot(py, px, pw) : cot_sum(py, px, pw, get(vpm, t.outer));
@@ -181,7 +224,7 @@ bool is_type_I_collapse(typename boost::graph_traits<TriangleMesh>::halfedge_des
         // (b) the link edge (y, x) against the triangle outside
         if(!t.outer_border) {
           const auto& po = get(vpm, t.outer);
-          if(is_folded(py, px, pw, po, traits) && !is_folded(py, px, pv, po, traits))
+          if(is_folded(py, px, pw, po, traits) && !is_folded(py, px, pc, po, traits))
             return false;
         }
       }
@@ -203,7 +246,7 @@ bool is_type_I_collapse(typename boost::graph_traits<TriangleMesh>::halfedge_des
       int n = 0;
       std::size_t first = star.size();
       const Star_triangle *tr = nullptr, *ts = nullptr; // with w -> x, with x -> w
-      bool changed = (left && x == apex_left) || (right && x == apex_right);
+      bool changed = moved || (left && x == apex_left) || (right && x == apex_right);
       for(std::size_t j = 0; j < star.size(); ++j) {
         const Star_triangle& t = star[j];
         if(t.p == x || t.q == x) {
@@ -241,12 +284,33 @@ bool is_type_I_collapse(typename boost::graph_traits<TriangleMesh>::halfedge_des
   // (a) for the sides (w, a) and (b, w) of the hole: the new triangle there from v's star, (w, a, y)
   // or (w, y, b), also agrees with the vanishing triangle (v, w, a) or (w, v, b).
   for(const Star_triangle& t : star) {
-    if(!t.from_v)
+    if(!t.from_v) {
+      if(!moved)
+        continue; // unchanged
+      // (w, y, a) across (w, a) from (v, w, a), and (w, b, y) across (w, b) from (w, v, b)
+      const auto& pw0 = get(vpm, w);
+      if(left && t.q == apex_left &&
+         along(pw, get(vpm, t.p), get(vpm, apex_left), pv, pw0, get(vpm, apex_left)) != CGAL::POSITIVE)
+        return false;
+      if(right && t.p == apex_right &&
+         along(pw, get(vpm, apex_right), get(vpm, t.q), pw0, pv, get(vpm, apex_right)) != CGAL::POSITIVE)
+        return false;
       continue;
-    if(left && t.p == apex_left && agree(pv, get(vpm, t.q), pw, get(vpm, apex_left)) != CGAL::POSITIVE)
-      return false;
-    if(right && t.q == apex_right && agree(pv, get(vpm, t.p), get(vpm, apex_right), pw) != CGAL::POSITIVE)
-      return false;
+    }
+    if(!moved) {
+      if(left && t.p == apex_left && agree(pv, get(vpm, t.q), pw, get(vpm, apex_left)) != CGAL::POSITIVE)
+        return false;
+      if(right && t.q == apex_right && agree(pv, get(vpm, t.p), get(vpm, apex_right), pw) != CGAL::POSITIVE)
+        return false;
+    } else {
+      const auto& pw0 = get(vpm, w);
+      if(left && t.p == apex_left &&
+         along(pw, get(vpm, apex_left), get(vpm, t.q), pv, pw0, get(vpm, apex_left)) != CGAL::POSITIVE)
+        return false;
+      if(right && t.q == apex_right &&
+         along(pw, get(vpm, t.p), get(vpm, apex_right), pw0, pv, get(vpm, apex_right)) != CGAL::POSITIVE)
+        return false;
+    }
   }
   return CGAL::Euler::does_satisfy_link_condition(edge(g, tm), tm);
 }

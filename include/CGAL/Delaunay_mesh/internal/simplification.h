@@ -15,6 +15,11 @@
 // plus (lambda_v + lambda_v') d_H^2, eq. 3), lambda_v counting the faces merged into v.
 // Every collapse is verified by exact predicates just before it is made, so each intermediate mesh
 // is a Delaunay mesh, with no more folded edges than the input (removability.h).
+//
+// Placement::OPTIMAL widens the type-I candidates of each edge (v, v') to the quadric optimum of
+// Q_v + Q_v' (when well conditioned) and the best point of the segment, besides v' itself; they
+// are tried in the order of their quadric error, each with the exact tests on the double
+// coordinates that would be stored. Type II stays a half-edge collapse.
 
 #ifndef CGAL_DELAUNAY_MESH_INTERNAL_SIMPLIFICATION_H
 #define CGAL_DELAUNAY_MESH_INTERNAL_SIMPLIFICATION_H
@@ -25,6 +30,7 @@
 #include <CGAL/Delaunay_mesh/internal/removability.h>
 #include <CGAL/Delaunay_mesh/internal/validation.h>
 #include <CGAL/Delaunay_mesh/internal/vertex_queue.h>
+#include <CGAL/Delaunay_mesh/parameters.h>
 #include <CGAL/Delaunay_mesh/simplification_visitor.h>
 
 #include <CGAL/Real_timer.h>
@@ -55,6 +61,18 @@ class Delaunay_simplification
   typedef typename GT::halfedge_descriptor halfedge_descriptor;
   typedef typename GT::edge_descriptor edge_descriptor;
   typedef typename GT::face_descriptor face_descriptor;
+  typedef typename boost::property_traits<VertexPointMap>::value_type Point;
+  typedef std::array<double, 3> Xyz;
+
+  // A type-I target of a collapse: the kept vertex stays (kind 0), or moves to `pos`: the best
+  // point of the edge (kind 1) or the quadric optimum (kind 2).
+  struct Candidate
+  {
+    double error;
+    halfedge_descriptor g;
+    int kind;
+    Xyz pos;
+  };
 
   struct Vertex_record // the quadruple (e_v, Q_v, eps_v) of the paper, plus bookkeeping
   {
@@ -65,6 +83,8 @@ class Delaunay_simplification
     std::size_t name = 0;      // the input vertex this descriptor stands for (see Removal)
     double lambda = 0.;        // lambda_v: faces merged into v
     int type = 1;              // of the removal e_v
+    bool moved = false;        // type I: the kept vertex moves to pos
+    Xyz pos{{0., 0., 0.}};
     bool exact = false;        // eps is the error of e_v (true) or only a lower bound of it (false)
     std::vector<std::array<vertex_descriptor, 2> > flips; // type II: diagonals to flip after the collapse
   };
@@ -72,9 +92,9 @@ class Delaunay_simplification
 
 public:
   Delaunay_simplification(TriangleMesh& tm, VertexPointMap vpm, const Traits& traits, VertexConstrainedMap vcm,
-                          EdgeConstrainedMap ecm, Visitor visitor)
+                          EdgeConstrainedMap ecm, Visitor visitor, Placement placement = Placement::HALF_EDGE)
     : tm_(tm), vpm_(vpm), traits_(traits), vcm_(vcm), ecm_(ecm), visitor_(visitor),
-      id_(get(CGAL::dynamic_vertex_property_t<std::size_t>(), tm))
+      id_(get(CGAL::dynamic_vertex_property_t<std::size_t>(), tm)), placement_(placement)
   {}
 
   /// `levels`: vertex counts, in decreasing order, at which `visitor.on_level()` is called.
@@ -155,9 +175,11 @@ public:
       // e_v was valid when it was computed; neighbours may have changed since: check it again.
       const halfedge_descriptor g = r.e;
       double d2 = 0.;
-      const bool still_valid = (r.type == 1)
-                                   ? is_type_I_collapse(g, tm_, vpm_, traits_, is_fixed(), is_feature())
-                                   : is_type_II_collapse(g, tm_, vpm_, traits_, is_fixed(), is_feature(), r.flips, d2);
+      const Point new_point = r.moved ? Point(r.pos[0], r.pos[1], r.pos[2]) : Point();
+      const bool still_valid =
+          (r.type == 1)
+              ? is_type_I_collapse(g, tm_, vpm_, traits_, is_fixed(), is_feature(), r.moved ? &new_point : nullptr)
+              : is_type_II_collapse(g, tm_, vpm_, traits_, is_fixed(), is_feature(), r.flips, d2);
       if(!still_valid) {
         evaluate(v);
         if(record(v).eps < std::numeric_limits<double>::infinity())
@@ -165,7 +187,7 @@ public:
         continue;
       }
       const vertex_descriptor w = target(g, tm_);
-      const auto pw = get(vpm_, w);
+      const Point pw = r.moved ? new_point : Point(get(vpm_, w));
       const Quadric Q = r.Q + record(w).Q;
       const bool w_fixed = record(w).fixed;
       const double lambda = r.lambda + record(w).lambda;
@@ -174,6 +196,9 @@ public:
       removal.kept = record(w).name;
       removal.type = r.type;
       removal.error = r.eps;
+      removal.moved = r.moved;
+      if(r.moved)
+        removal.point = r.pos;
       const std::vector<std::array<vertex_descriptor, 2> > flips = r.flips;
       std::vector<vertex_descriptor> old_ring;
       for(const vertex_descriptor u : CGAL::vertices_around_target(v, tm_))
@@ -202,6 +227,8 @@ public:
         removal.flips.push_back({{record(a).name, record(b).name}});
       }
       --live;
+      if(removal.moved)
+        ++stats.relocations;
       if(removal.type == 1)
         ++stats.type_I_removals;
       else
@@ -257,8 +284,54 @@ private:
     r.eps = std::numeric_limits<double>::infinity();
     if(r.fixed)
       return;
+    if(placement_ == Placement::OPTIMAL) {
+      // the least error over all the points of type_I_candidates(), whether w may move or not
+      const Xyz pv = xyz(v);
+      for(const vertex_descriptor w : CGAL::vertices_around_target(v, tm_)) {
+        const Quadric Q = r.Q + record(w).Q;
+        const Xyz pw = xyz(w);
+        Xyz x;
+        if(Q.optimum(x)) {
+          r.eps = (std::min)(r.eps, Q.error(x));
+          continue;
+        }
+        const double t = Q.segment_optimum(pw, pv);
+        r.eps = (std::min)(r.eps, (std::min)(Q.error(pw), Q.error(Xyz{{pw[0] + t * (pv[0] - pw[0]),
+                                                                       pw[1] + t * (pv[1] - pw[1]),
+                                                                       pw[2] + t * (pv[2] - pw[2])}})));
+      }
+      return;
+    }
     for(const vertex_descriptor w : CGAL::vertices_around_target(v, tm_))
       r.eps = (std::min)(r.eps, (r.Q + record(w).Q).error(xyz(w)));
+  }
+
+  /// The type-I candidates of v (every target of every edge of v), unsorted.
+  void type_I_candidates(vertex_descriptor v, std::vector<Candidate>& out)
+  {
+    out.clear();
+    const Vertex_record& r = record(v);
+    for(const halfedge_descriptor g : CGAL::halfedges_around_source(v, tm_)) {
+      const vertex_descriptor w = target(g, tm_);
+      const Quadric Q = r.Q + record(w).Q;
+      const Xyz pw = xyz(w);
+      out.push_back(Candidate{Q.error(pw), g, 0, pw});
+      if(placement_ != Placement::OPTIMAL)
+        continue;
+      bool anywhere = false;
+      if(!may_move(g, tm_, is_fixed(), is_feature(), &anywhere))
+        continue;
+      const Xyz pv = xyz(v);
+      Xyz x;
+      if(anywhere && Q.optimum(x) && x != pw && x != pv)
+        out.push_back(Candidate{Q.error(x), g, 2, x});
+      const double t = Q.segment_optimum(pw, pv);
+      if(t > 0. && t < 1.) {
+        const Xyz s{{pw[0] + t * (pv[0] - pw[0]), pw[1] + t * (pv[1] - pw[1]), pw[2] + t * (pv[2] - pw[2])}};
+        if(s != pw && s != pv)
+          out.push_back(Candidate{Q.error(s), g, 1, s});
+      }
+    }
   }
 
   /// e_v and eps_v: the type-I collapse of v of least quadric error; if there is none, the first
@@ -269,23 +342,41 @@ private:
     r.exact = true;
     r.eps = std::numeric_limits<double>::infinity();
     r.type = 1;
+    r.moved = false;
     r.flips.clear();
     if(r.fixed)
       return;
-    std::vector<std::pair<double, halfedge_descriptor> > candidates;
-    for(const halfedge_descriptor g : CGAL::halfedges_around_source(v, tm_)) {
-      const vertex_descriptor w = target(g, tm_);
-      candidates.push_back({(r.Q + record(w).Q).error(xyz(w)), g});
-    }
-    std::sort(candidates.begin(), candidates.end(),
-              [](const auto& a, const auto& b) { return a.first < b.first; });
-    for(const auto& c : candidates) {
-      if(is_type_I_collapse(c.second, tm_, vpm_, traits_, is_fixed(), is_feature())) {
-        r.eps = c.first;
-        r.e = c.second;
+    type_I_candidates(v, candidates_);
+    // least error first; on ties, the half-edge collapse (kind 0) first
+    if(placement_ == Placement::HALF_EDGE)
+      std::sort(candidates_.begin(), candidates_.end(),
+                [](const Candidate& a, const Candidate& b) { return a.error < b.error; });
+    else
+      std::stable_sort(candidates_.begin(), candidates_.end(), [](const Candidate& a, const Candidate& b) {
+        return a.error < b.error || (a.error == b.error && a.kind < b.kind);
+      });
+    const auto is_valid = [this](const Candidate& c) {
+      if(c.kind == 0)
+        return is_type_I_collapse(c.g, tm_, vpm_, traits_, is_fixed(), is_feature());
+      const Point p(c.pos[0], c.pos[1], c.pos[2]); // the coordinates that would be stored
+      return is_type_I_collapse(c.g, tm_, vpm_, traits_, is_fixed(), is_feature(), &p);
+    };
+    std::size_t moved_tests = 0;
+    for(const Candidate& c : candidates_) {
+      if(c.kind != 0 && ++moved_tests > max_moved_tests)
+        continue;
+      if(is_valid(c)) {
+        r.eps = c.error;
+        r.e = c.g;
+        r.moved = (c.kind != 0);
+        r.pos = c.pos;
         return;
       }
     }
+    std::vector<std::pair<double, halfedge_descriptor> > candidates;
+    for(const Candidate& c : candidates_)
+      if(c.kind == 0)
+        candidates.push_back({c.error, c.g});
     // Type II is tried on the collapses of least quadric error only (the paper takes the least one;
     // the second one too removes more vertices at little cost).
     double d2 = 0.;
@@ -308,7 +399,16 @@ private:
   EdgeConstrainedMap ecm_;
   Visitor visitor_;
   Id_map id_;
+  Placement placement_;
   std::vector<Vertex_record> records_;
+  std::vector<Candidate> candidates_; // scratch
+#ifdef DM_MAX_MOVED
+  static constexpr std::size_t max_moved_tests = DM_MAX_MOVED;
+#else
+  // Placement::OPTIMAL: moved targets tested per evaluation, the least errors first (the others
+  // rarely pass where these fail, and each test is twice the work of a half-edge one)
+  static constexpr std::size_t max_moved_tests = 4;
+#endif
 };
 
 } // namespace internal
