@@ -27,6 +27,7 @@
 #include <CGAL/Delaunay_mesh/internal/planar_regions.h>
 #include <CGAL/Delaunay_mesh/internal/rounding.h>
 #include <CGAL/Delaunay_mesh/internal/split_rules.h>
+#include <CGAL/Delaunay_mesh/internal/undo_journal.h>
 #include <CGAL/Delaunay_mesh/internal/validation.h>
 #include <CGAL/Delaunay_mesh/parameters.h>
 #include <CGAL/Delaunay_mesh/refinement_visitor.h>
@@ -143,10 +144,8 @@ public:
       roll_back(); // the split cap, the rounding limits of inexact kernels, or the visitor's own
       throw;
     }
-    if(!options_.keep_journal) {
-      journal_.clear();
-      journal_.shrink_to_fit();
-    }
+    if(!options_.keep_journal)
+      journal_.release();
     visitor_.on_progress(stats_.splits, 0);
 
     for(const edge_descriptor e : edges(tm_))
@@ -222,35 +221,9 @@ private:
     }
   }
 
-  // --- the undo journal ----------------------------------------------------------------------
-  // Every flip and split made, so that an exception thrown after the first change leaves the
-  // caller's mesh as it came in: the same vertices with the same points, the same triangles.
+  // --- the undo journal (undo_journal.h) -----------------------------------------------------
 
-  struct Change
-  {
-    edge_descriptor e;                   // a flip: the flipped edge
-    vertex_descriptor s, a;              // a split: the new vertex and one end of the cut edge
-    std::array<edge_descriptor, 2> spokes; // a split: the edges to the apices, in the order made
-    int n_spokes = -1;                   // -1 for a flip
-  };
-
-  /// Undoes the journal, last change first: a flip by flipping the edge back (a quadrilateral has
-  /// two diagonals), a split by removing its spokes and then its vertex.
-  void roll_back()
-  {
-    for(auto it = journal_.rbegin(); it != journal_.rend(); ++it) {
-      if(it->n_spokes < 0) {
-        CGAL::Euler::flip_edge(halfedge(it->e, tm_), tm_);
-        continue;
-      }
-      for(int i = it->n_spokes - 1; i >= 0; --i)
-        CGAL::Euler::join_face(halfedge(it->spokes[std::size_t(i)], tm_), tm_);
-      const auto sa = halfedge(it->s, it->a, tm_);
-      CGAL_assertion(sa.second);
-      CGAL::Euler::join_vertex(sa.first, tm_); // removes s, the source
-    }
-    journal_.clear();
-  }
+  void roll_back() { journal_.roll_back(tm_); }
 
   // --- set-up ---------------------------------------------------------------------------------
 
@@ -446,8 +419,7 @@ private:
       const edge_descriptor around[4] = {edge(next(h, tm_), tm_), edge(prev(h, tm_), tm_),
                                          edge(next(ho, tm_), tm_), edge(prev(ho, tm_), tm_)};
       CGAL::Euler::flip_edge(h, tm_);
-      journal_.push_back(Change());
-      journal_.back().e = e;
+      journal_.flipped(e);
       Edge_data d = get(edge_data_, e);
       d.input_edge = -1; // the new diagonal crosses a planar region: on no input edge
       put(edge_data_, e, d);
@@ -772,8 +744,7 @@ private:
             "not end: bound them with maximum_number_of_splits");
       }
     }
-    Change change;
-    change.n_spokes = 0;
+    typename Undo_journal<TriangleMesh>::Split change;
     const halfedge_descriptor h_as = split_edge_and_triangulate(
         h, p, tm_, vpm_,
         [this](face_descriptor f_new, face_descriptor f_old) { put(region_, f_new, get(region_, f_old)); },
@@ -782,12 +753,12 @@ private:
           d.input_edge = e_old ? get(edge_data_, *e_old).input_edge : -1;
           put(edge_data_, e_new, d);
           if(!e_old)
-            change.spokes[std::size_t(change.n_spokes++)] = e_new;
+            change.add_spoke(e_new);
         });
     const vertex_descriptor s = target(h_as, tm_);
     change.s = s;
     change.a = source(h_as, tm_);
-    journal_.push_back(change);
+    journal_.split(change);
     Vertex_data vd;
     vd.input_edge = e_in;
     vd.t = t;
@@ -823,7 +794,7 @@ private:
 
   double scale_ = 1.; // a power of two, see xyz()
   std::size_t pool_exhausted_splits_ = 0; // splits past the guard with no candidate left in the sub-edge
-  std::vector<Change> journal_;
+  Undo_journal<TriangleMesh> journal_;
   std::vector<Input_edge> input_edges_;
   std::vector<std::array<vertex_descriptor, 3> > region_reference_; // an input face of each region
   Candidate_samples candidates_;

@@ -24,6 +24,7 @@
 #include <CGAL/Delaunay_mesh/internal/mesh_operations.h>
 #include <CGAL/Delaunay_mesh/internal/planar_regions.h>
 #include <CGAL/Delaunay_mesh/internal/rounding.h>
+#include <CGAL/Delaunay_mesh/internal/undo_journal.h>
 #include <CGAL/Delaunay_mesh/internal/voronoi_sampling.h>
 #include <CGAL/Delaunay_mesh/parameters.h>
 #include <CGAL/Delaunay_mesh/refinement_visitor.h>
@@ -76,14 +77,6 @@ class Sample_insertion
   typedef typename boost::property_map<TriangleMesh, CGAL::dynamic_edge_property_t<std::int32_t> >::type Edge_int_map;
   typedef typename boost::property_map<TriangleMesh, CGAL::dynamic_face_property_t<std::int32_t> >::type Face_int_map;
 
-  struct Change
-  {
-    edge_descriptor e;
-    vertex_descriptor s, a;
-    std::array<edge_descriptor, 2> spokes;
-    int n_spokes = -1; // -1: a flip
-  };
-
 public:
   Sample_insertion(TriangleMesh& tm, VertexPointMap vpm, const Traits& traits, Visitor& visitor,
                    OriginMap origin_map, std::size_t maximum_number_of_splits, bool round_split_points)
@@ -118,10 +111,10 @@ public:
       repair();
       measure_deviations();
     } catch(...) {
-      roll_back();
+      journal_.roll_back(tm_);
       throw;
     }
-    journal_.clear();
+    journal_.release();
     return result_;
   }
 
@@ -239,9 +232,7 @@ private:
       const edge_descriptor around[4] = {edge(next(h, tm_), tm_), edge(prev(h, tm_), tm_), edge(next(ho, tm_), tm_),
                                          edge(prev(ho, tm_), tm_)};
       CGAL::Euler::flip_edge(h, tm_);
-      Change c;
-      c.e = e;
-      journal_.push_back(c);
+      journal_.flipped(e);
       put(edge_input_, e, std::int32_t(-1)); // a diagonal of a planar region: on no input edge
       ++result_.flips;
       visitor_.on_flip(h);
@@ -278,20 +269,19 @@ private:
             "make a zero-area triangle); an exact-constructions kernel stores the exact point instead");
     }
     const bool on_boundary = is_border_edge(h, tm_);
-    Change change;
-    change.n_spokes = 0;
+    typename Undo_journal<TriangleMesh>::Split change;
     const halfedge_descriptor h_as = split_edge_and_triangulate(
         h, p, tm_, vpm_,
         [this](face_descriptor f_new, face_descriptor f_old) { put(region_, f_new, get(region_, f_old)); },
         [this, &change](edge_descriptor e_new, const edge_descriptor* e_old) {
           put(edge_input_, e_new, e_old ? get(edge_input_, *e_old) : std::int32_t(-1));
           if(!e_old)
-            change.spokes[std::size_t(change.n_spokes++)] = e_new;
+            change.add_spoke(e_new);
         });
     const vertex_descriptor s = target(h_as, tm_);
     change.s = s;
     change.a = source(h_as, tm_);
-    journal_.push_back(change);
+    journal_.split(change);
     Vertex_data vd;
     vd.input_edge = e_in;
     vd.t = t;
@@ -352,22 +342,6 @@ private:
     }
   }
 
-  void roll_back()
-  {
-    for(auto it = journal_.rbegin(); it != journal_.rend(); ++it) {
-      if(it->n_spokes < 0) {
-        CGAL::Euler::flip_edge(halfedge(it->e, tm_), tm_);
-        continue;
-      }
-      for(int i = it->n_spokes - 1; i >= 0; --i)
-        CGAL::Euler::join_face(halfedge(it->spokes[std::size_t(i)], tm_), tm_);
-      const auto sa = halfedge(it->s, it->a, tm_);
-      CGAL_assertion(sa.second);
-      CGAL::Euler::join_vertex(sa.first, tm_); // removes s, the source
-    }
-    journal_.clear();
-  }
-
   void measure_deviations()
   {
     if(!stores_rounded_points())
@@ -401,7 +375,7 @@ private:
   Face_int_map region_;
   std::vector<Input_edge> edges_;
   std::vector<std::array<vertex_descriptor, 3> > region_reference_;
-  std::vector<Change> journal_;
+  Undo_journal<TriangleMesh> journal_;
   std::vector<edge_descriptor> flips_, work_;
   std::size_t flip_cap_ = 0;
   std::size_t splits_ = 0;

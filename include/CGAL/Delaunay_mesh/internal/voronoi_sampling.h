@@ -214,25 +214,32 @@ public:
     }
   }
 
-  /// Algorithm 1 from the generators V (and the samples already added): returns the number of
-  /// cells examined; `unfixable` counts the cells left outside their 1-ring because the pool of
-  /// the edge they cross has no candidate left. `cap` bounds the samples (`false` when reached).
-  bool run_algorithm_1(std::size_t cap, std::size_t& examined, std::size_t& unfixable)
+  /// Calls `f(g)` for every generator: the vertices with faces, then the samples, edge by edge.
+  template <class F>
+  void for_each_generator(F f) const
   {
-    std::deque<Generator> queue;
     for(std::int32_t v = 0; v < std::int32_t(vertices_.size()); ++v)
       if(halfedge(vertices_[std::size_t(v)], tm_) != GT::null_halfedge()) {
         Generator g;
         g.vertex = v;
-        queue.push_back(g);
+        f(g);
       }
     for(std::int32_t e = 0; e < std::int32_t(edges_.size()); ++e)
       for(const double t : samples_[std::size_t(e)]) {
         Generator g;
         g.edge = e;
         g.t = t;
-        queue.push_back(g);
+        f(g);
       }
+  }
+
+  /// Algorithm 1 from the generators V (and the samples already added): returns the number of
+  /// cells examined; `unfixable` counts the cells left outside their 1-ring because the pool of
+  /// the edge they cross has no candidate left. `cap` bounds the samples (`false` when reached).
+  bool run_algorithm_1(std::size_t cap, std::size_t& examined, std::size_t& unfixable)
+  {
+    std::deque<Generator> queue;
+    for_each_generator([&queue](const Generator& g) { queue.push_back(g); });
     examined = 0;
     unfixable = 0;
     while(!queue.empty()) {
@@ -263,22 +270,10 @@ public:
   {
     std::vector<Local_violation> out;
     Local_violation v;
-    for(std::int32_t i = 0; i < std::int32_t(vertices_.size()); ++i) {
-      if(halfedge(vertices_[std::size_t(i)], tm_) == GT::null_halfedge())
-        continue;
-      Generator g;
-      g.vertex = i;
+    for_each_generator([&](const Generator& g) {
       if(find_violation(g, v, false, nullptr))
         out.push_back(v);
-    }
-    for(std::int32_t e = 0; e < std::int32_t(edges_.size()); ++e)
-      for(const double t : samples_[std::size_t(e)]) {
-        Generator g;
-        g.edge = e;
-        g.t = t;
-        if(find_violation(g, v, false, nullptr))
-          out.push_back(v);
-      }
+    });
     return out;
   }
 
