@@ -20,7 +20,6 @@ template <class TriangleMesh, class NP>
 struct Mesh_geometry
 {
   typedef typename CGAL::GetVertexPointMap<TriangleMesh, NP>::const_type Vertex_point_map;
-  typedef typename CGAL::GetGeomTraits<TriangleMesh, NP>::type Geom_traits_or_kernel;
   typedef typename boost::property_traits<Vertex_point_map>::value_type Point_3;
   typedef typename CGAL::Kernel_traits<Point_3>::Kernel Kernel;
   typedef Delaunay_mesh_traits_3<Kernel> Default_traits;

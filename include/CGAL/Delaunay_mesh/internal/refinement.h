@@ -22,6 +22,7 @@
 #include <CGAL/Delaunay_mesh/exceptions.h>
 #include <CGAL/Delaunay_mesh/internal/butterfly.h>
 #include <CGAL/Delaunay_mesh/internal/candidate_samples.h>
+#include <CGAL/Delaunay_mesh/internal/double_coordinates.h>
 #include <CGAL/Delaunay_mesh/internal/local_delaunay.h>
 #include <CGAL/Delaunay_mesh/internal/mesh_operations.h>
 #include <CGAL/Delaunay_mesh/internal/planar_regions.h>
@@ -234,15 +235,13 @@ private:
   /// of a length overflows or underflows to 0.
   std::array<double, 3> xyz(vertex_descriptor v) const
   {
-    const Point_3& p = get(vpm_, v);
-    return {{CGAL::to_double(p.x()) * scale_, CGAL::to_double(p.y()) * scale_, CGAL::to_double(p.z()) * scale_}};
+    std::array<double, 3> c = unscaled_xyz(v);
+    for(double& x : c)
+      x *= scale_;
+    return c;
   }
 
-  std::array<double, 3> unscaled_xyz(vertex_descriptor v) const
-  {
-    const Point_3& p = get(vpm_, v);
-    return {{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}};
-  }
+  std::array<double, 3> unscaled_xyz(vertex_descriptor v) const { return double_coordinates(get(vpm_, v)); }
 
   /// The point stored for the split of input edge `ie` at `t`: `a + t (b - a)` as the traits
   /// construct it, or, with `round_split_points`, the nearest double point to its exact value.
@@ -679,7 +678,6 @@ private:
                                "opposite vertices, so the coplanar faces there overlap or touch each other (the "
                                "surface is not embedded)");
     CGAL_error_msg("a non-flippable NLD edge with exact points does not lie on an input edge");
-    throw std::logic_error("Delaunay_mesh: a non-flippable NLD edge does not lie on an input edge");
   }
 
   /// The message when no double parameter is left strictly inside the sub-edge (a, b) of input

@@ -20,6 +20,7 @@
 
 #include <CGAL/Delaunay_mesh/exceptions.h>
 #include <CGAL/Delaunay_mesh/internal/candidate_samples.h>
+#include <CGAL/Delaunay_mesh/internal/double_coordinates.h>
 #include <CGAL/Delaunay_mesh/internal/local_delaunay.h>
 #include <CGAL/Delaunay_mesh/internal/mesh_operations.h>
 #include <CGAL/Delaunay_mesh/internal/planar_regions.h>
@@ -163,11 +164,7 @@ private:
     Candidate_samples::Edge_pool pool;
   };
 
-  std::array<double, 3> xyz(vertex_descriptor v) const
-  {
-    const Point_3& p = get(vpm_, v);
-    return {{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}};
-  }
+  std::array<double, 3> xyz(vertex_descriptor v) const { return double_coordinates(get(vpm_, v)); }
 
   Point_3 split_point(const Input_edge& ie, double t) const
   {

@@ -42,6 +42,7 @@
 #define CGAL_DELAUNAY_MESH_INTERNAL_VORONOI_SAMPLING_H
 
 #include <CGAL/Delaunay_mesh/internal/candidate_samples.h>
+#include <CGAL/Delaunay_mesh/internal/double_coordinates.h>
 
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
@@ -321,11 +322,7 @@ public:
   }
 
 private:
-  std::array<double, 3> xyz(std::int32_t v) const
-  {
-    const Point_3& p = get(vpm_, vertices_[std::size_t(v)]);
-    return {{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}};
-  }
+  std::array<double, 3> xyz(std::int32_t v) const { return double_coordinates(get(vpm_, vertices_[std::size_t(v)])); }
   double squared_length(std::int32_t a, std::int32_t b) const
   {
     const auto p = xyz(a), q = xyz(b);
