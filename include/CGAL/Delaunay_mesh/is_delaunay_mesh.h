@@ -182,10 +182,7 @@ bool is_delaunay_mesh(const TriangleMesh& tm, const NamedParameters& np = parame
   typedef internal::Mesh_geometry<TriangleMesh, NamedParameters> G;
   const auto vpm = G::vertex_point_map(tm, np);
   const auto traits = G::traits(np);
-  for(const auto e : edges(tm))
-    if(internal::delaunay_sign(internal::face_halfedge(e, tm), tm, vpm, traits) == CGAL::NEGATIVE)
-      return false;
-  return true;
+  return internal::for_each_nld_edge(tm, vpm, traits, [](const auto&, std::size_t) { return false; }) == 0;
 }
 
 } // namespace Delaunay_mesh

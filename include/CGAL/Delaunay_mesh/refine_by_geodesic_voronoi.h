@@ -232,9 +232,7 @@ Voronoi_refinement_statistics refine_to_delaunay_mesh_by_voronoi(TriangleMesh& t
   stats.largest_split_point_deviation = r.largest_deviation;
   stats.largest_relative_split_point_deviation = r.largest_relative_deviation;
   visitor.on_progress(stats.splits, 0);
-  for(const typename GT::edge_descriptor e : edges(tm))
-    if(internal::delaunay_sign(internal::face_halfedge(e, tm), tm, vpm, traits) == CGAL::NEGATIVE)
-      ++stats.nld_after;
+  stats.nld_after = internal::number_of_nld_edges(tm, vpm, traits);
   stats.seconds = timer.time();
   return stats;
 }

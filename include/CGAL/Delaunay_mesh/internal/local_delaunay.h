@@ -23,6 +23,8 @@
 
 #include <boost/graph/graph_traits.hpp>
 
+#include <cstddef>
+
 namespace CGAL {
 namespace Delaunay_mesh {
 namespace internal {
@@ -96,6 +98,31 @@ bool is_flat_edge(typename boost::graph_traits<TriangleMesh>::halfedge_descripto
   const auto& s = get(vpm, target(next(opposite(h, tm), tm), tm));
   return traits.coplanar_3_object()(p, q, r, s) &&
          traits.coplanar_orientation_3_object()(p, q, r, s) == CGAL::NEGATIVE;
+}
+
+/// The one loop over the local Delaunay condition of every edge: calls `on_nld(e, i)` for each NLD
+/// edge `e`, `i` its position in `edges(tm)`, in that order, while `on_nld` returns true, and
+/// returns how many NLD edges it saw (the last one included if `on_nld` stopped it).
+template <class TriangleMesh, class VertexPointMap, class Traits, class OnNld>
+std::size_t for_each_nld_edge(const TriangleMesh& tm, const VertexPointMap& vpm, const Traits& traits, OnNld on_nld)
+{
+  std::size_t i = 0, seen = 0;
+  for(const auto e : edges(tm)) {
+    if(delaunay_sign(face_halfedge(e, tm), tm, vpm, traits) == CGAL::NEGATIVE) {
+      ++seen;
+      if(!on_nld(e, i))
+        break;
+    }
+    ++i;
+  }
+  return seen;
+}
+
+/// The number of NLD edges of `tm`.
+template <class TriangleMesh, class VertexPointMap, class Traits>
+std::size_t number_of_nld_edges(const TriangleMesh& tm, const VertexPointMap& vpm, const Traits& traits)
+{
+  return for_each_nld_edge(tm, vpm, traits, [](const auto&, std::size_t) { return true; });
 }
 
 } // namespace internal

@@ -149,9 +149,7 @@ public:
       journal_.release();
     visitor_.on_progress(stats_.splits, 0);
 
-    for(const edge_descriptor e : edges(tm_))
-      if(delaunay_sign(face_halfedge(e, tm_), tm_, vpm_, traits_) == CGAL::NEGATIVE)
-        ++stats_.nld_after;
+    stats_.nld_after = number_of_nld_edges(tm_, vpm_, traits_);
     stats_.seconds = timer.time();
     return stats_;
   }
