@@ -70,6 +70,12 @@ delaunay_mesh_add_test(test_adversarial_sm_epeck)
 delaunay_mesh_add_test(test_fuzz_regressions LABEL sanitize)
 target_include_directories(test_fuzz_regressions PRIVATE ${PROJECT_SOURCE_DIR}/tools ${PROJECT_SOURCE_DIR}/fuzz)
 target_compile_definitions(test_fuzz_regressions PRIVATE DELAUNAY_MESH_FUZZ_DIR="${PROJECT_SOURCE_DIR}/fuzz")
+# Not a test: the independent exact check of meshes a benchmark or the tool wrote (see its header).
+add_executable(verify_outputs EXCLUDE_FROM_ALL verify_outputs.cpp) # cmake --build build --target verify_outputs
+target_link_libraries(verify_outputs PRIVATE CGAL::Delaunay_mesh delaunay_mesh_catch_main)
+target_include_directories(verify_outputs PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(verify_outputs PRIVATE DELAUNAY_MESH_TEST_DATA_DIR="${DELAUNAY_MESH_DATA_DIR}")
+
 # The command-line tool's PLY reader (tools/ply_reader.h), which replaces CGAL 5.5.1's.
 delaunay_mesh_add_test(test_ply_reader LABEL sanitize)
 target_include_directories(test_ply_reader PRIVATE ${PROJECT_SOURCE_DIR}/tools)
