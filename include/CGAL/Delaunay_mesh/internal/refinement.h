@@ -451,54 +451,16 @@ private:
 
   bool is_input_vertex(vertex_descriptor v) const { return get(vertex_data_, v).input_edge < 0; }
 
-  /// The far vertex of the triangle across the wing halfedge `g` (which lies in the butterfly),
-  /// laid out on the other side of the wing from `inner`.
-  void lay_out_wing(Butterfly& w, int i, halfedge_descriptor h, halfedge_descriptor g, const Point_2d& P,
-                    const Point_2d& Q, const Point_2d& inner) const
+  /// The butterfly of the edge of `h`, unfolded (butterfly.h), with the ring distances of the
+  /// wings whose apex is a split vertex on an input edge from the wing's end.
+  Butterfly unfold(halfedge_descriptor h) const
   {
-    const halfedge_descriptor go = opposite(g, tm_);
-    const vertex_descriptor end = (i == 0 || i == 3) ? source(h, tm_) : target(h, tm_);
-    const vertex_descriptor apex = (i < 2) ? target(next(h, tm_), tm_) : target(next(opposite(h, tm_), tm_), tm_);
-    const std::int32_t apex_edge = get(vertex_data_, apex).input_edge;
-    if(apex_edge >= 0 && (input_edges_[apex_edge].source == end || input_edges_[apex_edge].target == end)) {
-      const Point_2d& A = (i < 2) ? w.c : w.d;
-      const double r = (i == 0 || i == 3) ? std::sqrt(A.x * A.x + A.y * A.y)
-                                          : std::sqrt((w.L - A.x) * (w.L - A.x) + A.y * A.y);
-      w.ring[i] = (i == 0 || i == 3) ? r : w.L - r;
-    }
-    if(is_border(go, tm_)) {
-      w.wing[i] = Wing_kind::BOUNDARY;
-      return;
-    }
-    // A wing inside a planar region is counted too: although a flip could repair it, the flip
-    // reshapes the region around s and measured runs need fewer splits when it is avoided.
-    w.wing[i] = Wing_kind::INTERIOR;
-    // g runs between the 3D points of P and Q (in either direction).
-    const auto x = xyz(target(next(go, tm_), tm_));
-    const vertex_descriptor vp = (i == 0 || i == 3) ? source(h, tm_) : target(h, tm_);
-    const vertex_descriptor vq = (i < 2) ? target(next(h, tm_), tm_) : target(next(opposite(h, tm_), tm_), tm_);
-    const double cross = (Q.x - P.x) * (inner.y - P.y) - (Q.y - P.y) * (inner.x - P.x);
-    w.x[i] = lay_out_triangle(P, Q, squared_distance_3d(x, xyz(vp)), squared_distance_3d(x, xyz(vq)), cross < 0.);
-  }
-
-  Butterfly unfold(halfedge_descriptor h)
-  {
-    const halfedge_descriptor ho = opposite(h, tm_);
-    const bool has_d = !is_border(ho, tm_);
-    const auto a = xyz(source(h, tm_)), b = xyz(target(h, tm_)), c = xyz(target(next(h, tm_), tm_));
-    std::array<double, 3> d{};
-    if(has_d)
-      d = xyz(target(next(ho, tm_), tm_));
-    Butterfly w;
-    unfold_core(w, a, b, c, has_d ? &d : nullptr);
-    const Point_2d A{0., 0.}, B{w.L, 0.};
-    lay_out_wing(w, 0, h, prev(h, tm_), A, w.c, B); // w1 = (a, c)
-    lay_out_wing(w, 1, h, next(h, tm_), B, w.c, A); // w2 = (c, b)
-    if(has_d) {
-      lay_out_wing(w, 2, h, prev(ho, tm_), B, w.d, A); // w3 = (b, d)
-      lay_out_wing(w, 3, h, next(ho, tm_), A, w.d, B); // w4 = (d, a)
-    }
-    return w;
+    return unfold_butterfly(
+        h, tm_, [this](vertex_descriptor v) { return xyz(v); },
+        [this](vertex_descriptor apex, vertex_descriptor end) {
+          const std::int32_t e = get(vertex_data_, apex).input_edge;
+          return e >= 0 && (input_edges_[std::size_t(e)].source == end || input_edges_[std::size_t(e)].target == end);
+        });
   }
 
   /// An edge that a flip can never remove: on the border, or between two planar regions.
