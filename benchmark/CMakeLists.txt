@@ -55,6 +55,18 @@ foreach(_dm_bench split_ratio_benchmark anisotropy_benchmark scale_benchmark)
     DELAUNAY_MESH_BENCHMARK_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
     DELAUNAY_MESH_BENCHMARK_REVISION="${_dm_revision}")
 endforeach()
+# Issue 10: near-degenerate and near-planar inputs with and without cosine_of_maximum_angle (the
+# generated inputs are those of the tests, test/near_planar_inputs.h):
+#   <build>/bin/near_planar_benchmark --out <build>/near_planar.md
+add_executable(near_planar_benchmark near_planar_benchmark.cpp)
+target_include_directories(near_planar_benchmark PRIVATE ${PROJECT_SOURCE_DIR}/test)
+target_link_libraries(near_planar_benchmark PRIVATE CGAL::Delaunay_mesh)
+target_compile_definitions(near_planar_benchmark PRIVATE
+  DELAUNAY_MESH_DATA_DIR="${DELAUNAY_MESH_DATA_DIR}"
+  DELAUNAY_MESH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  DELAUNAY_MESH_BENCHMARK_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
+  DELAUNAY_MESH_BENCHMARK_REVISION="${_dm_revision}")
+
 # scale_benchmark's reference row (CGAL Heat_method_3 in Intrinsic_Delaunay mode) needs Eigen;
 # without it the program runs without that row.
 find_package(Eigen3 3.3 QUIET)
@@ -108,3 +120,4 @@ target_compile_definitions(voronoi_benchmark PRIVATE
   DELAUNAY_MESH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   DELAUNAY_MESH_BENCHMARK_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
   DELAUNAY_MESH_BENCHMARK_REVISION="${_dm_revision}")
+

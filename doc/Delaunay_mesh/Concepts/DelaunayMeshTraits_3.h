@@ -59,6 +59,13 @@ public:
   /// (decided without a square root: n_r . n_s > 0 and 4 (n_r . n_s)^2 > 3 |n_r|^2 |n_s|^2). Used by
   /// the simplification to create no fold-over.
   typedef unspecified_type Is_folded_3;
+  /// A functor `bool operator()(a, b, c, d, e, f)` (six `Point_3`), constructed for a cosine
+  /// `cosine` in (0, 1] by `normals_within_angle_3_object(cosine)`, returning whether the normals
+  /// n1 = (b - a) x (c - a) and n2 = (e - d) x (f - d) of two triangles make an angle of at most
+  /// acos(`cosine`): n1 . n2 >= 0 and (n1 . n2)^2 >= cosine^2 |n1|^2 |n2|^2, decided exactly (a
+  /// zero normal never qualifies). Used by the refinement to build the near-planar regions of
+  /// `CGAL::Delaunay_mesh::parameters::cosine_of_maximum_angle()`.
+  typedef unspecified_type Normals_within_angle_3;
   /// A model of `Kernel::Coplanar_3`: whether four points are coplanar (the planar regions of the
   /// input, flippable edges).
   typedef unspecified_type Coplanar_3;
@@ -88,6 +95,8 @@ public:
   Normal_agreement_3 normal_agreement_3_object() const;
   /// returns an `Is_folded_3`
   Is_folded_3 is_folded_3_object() const;
+  /// returns a `Normals_within_angle_3` for the angle whose cosine is `cosine`
+  Normals_within_angle_3 normals_within_angle_3_object(double cosine) const;
   /// returns a `Coplanar_3`
   Coplanar_3 coplanar_3_object() const;
   /// returns a `Coplanar_orientation_3`

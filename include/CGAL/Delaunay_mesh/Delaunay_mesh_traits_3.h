@@ -91,6 +91,12 @@ public:
   /// their common edge pq, i.e. their dihedral angle there is below 30 degrees: with
   /// n_r = (q - p) x (r - p) and n_s = (q - p) x (s - p), n_r . n_s > (sqrt(3) / 2) |n_r| |n_s|.
   typedef internal::Is_folded_3<K> Is_folded_3;
+  /// `bool operator()(a, b, c, d, e, f)`: whether the normals n1 = (b - a) x (c - a) and
+  /// n2 = (e - d) x (f - d) of two triangles make an angle of at most acos(`cosine`), where
+  /// `cosine` in (0, 1] is given to `normals_within_angle_3_object(cosine)`: n1 . n2 >= 0 and
+  /// (n1 . n2)^2 >= cosine^2 |n1|^2 |n2|^2, decided exactly (planar regions of
+  /// `parameters::cosine_of_maximum_angle()`).
+  typedef internal::Normals_within_angle_3<K> Normals_within_angle_3;
   /// `K::Coplanar_3`: whether four points are coplanar (planar regions, flippable edges).
   typedef typename K::Coplanar_3 Coplanar_3;
   /// `K::Coplanar_orientation_3`.
@@ -127,6 +133,8 @@ public:
   Normal_agreement_3 normal_agreement_3_object() const { return Normal_agreement_3(); }
   /// returns an `Is_folded_3`
   Is_folded_3 is_folded_3_object() const { return Is_folded_3(); }
+  /// returns a `Normals_within_angle_3` for the angle of cosine `cosine`
+  Normals_within_angle_3 normals_within_angle_3_object(double cosine) const { return Normals_within_angle_3(cosine); }
   /// returns the kernel's `Coplanar_3`
   Coplanar_3 coplanar_3_object() const { return kernel_.coplanar_3_object(); }
   /// returns the kernel's `Coplanar_orientation_3`
@@ -188,6 +196,7 @@ public:
   typedef Converting<typename Epick_traits::Orientation_along_normal_3> Orientation_along_normal_3;
   typedef Converting<typename Epick_traits::Normal_agreement_3> Normal_agreement_3;
   typedef Converting<typename Epick_traits::Is_folded_3> Is_folded_3;
+  typedef Converting<typename Epick_traits::Normals_within_angle_3> Normals_within_angle_3;
   typedef Converting<typename Epick_traits::Coplanar_3> Coplanar_3;
   typedef Converting<typename Epick_traits::Coplanar_orientation_3> Coplanar_orientation_3;
   typedef Converting<typename Epick_traits::Collinear_3> Collinear_3;
@@ -205,6 +214,10 @@ public:
   }
   Normal_agreement_3 normal_agreement_3_object() const { return {epick_.normal_agreement_3_object()}; }
   Is_folded_3 is_folded_3_object() const { return {epick_.is_folded_3_object()}; }
+  Normals_within_angle_3 normals_within_angle_3_object(double cosine) const
+  {
+    return {epick_.normals_within_angle_3_object(cosine)};
+  }
   Coplanar_3 coplanar_3_object() const { return {epick_.coplanar_3_object()}; }
   Coplanar_orientation_3 coplanar_orientation_3_object() const { return {epick_.coplanar_orientation_3_object()}; }
   Collinear_3 collinear_3_object() const { return {epick_.collinear_3_object()}; }

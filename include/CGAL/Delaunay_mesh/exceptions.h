@@ -152,6 +152,31 @@ public:
   explicit Precision_limit_reached(const std::string& message) : std::runtime_error(message) {}
 };
 
+/// \ingroup PkgDelaunayMeshRef
+/// Thrown by `refine_to_delaunay_mesh()` when its safety net stops it: the work of the refinement
+/// (edges examined, a bounded number of exact predicates each) exceeded
+/// \f$ 2^{22} + 2^{11} E \f$, E the number of input edges, while no cap was set with
+/// `parameters::maximum_number_of_splits()` (a cap given there replaces this bound). It happens
+/// when the splits cascade without end, e.g. around the apex of a cap triangle whose split points
+/// a double cannot express. `what()` gives the splits made, the largest valence reached and the
+/// shortest edge (in ulps of its coordinates), and, when the input has nearly (not exactly)
+/// coplanar neighbouring faces, how many (see `parameters::cosine_of_maximum_angle()`). The mesh
+/// is given back as it came in.
+///
+/// \sa \ref Delaunay_mesh_termination "Termination"
+/// \cgalInclude{CGAL/Delaunay_mesh/exceptions.h}
+class Work_limit_reached : public std::runtime_error
+{
+public:
+  /// `message` says what was done and what limits the refinement; `work` is the bound reached.
+  Work_limit_reached(const std::string& message, std::size_t work) : std::runtime_error(message), work_(work) {}
+  /// the bound that was reached (edges examined)
+  std::size_t work() const { return work_; }
+
+private:
+  std::size_t work_;
+};
+
 } // namespace Delaunay_mesh
 } // namespace CGAL
 

@@ -141,6 +141,7 @@ enum maximum_error_t { maximum_error };
 enum levels_t { levels };
 enum construction_t { construction };
 enum placement_t { placement };
+enum cosine_of_maximum_angle_t { cosine_of_maximum_angle }; // issue 10: near-planar regions
 } // namespace internal_np
 
 /// Named parameters of the package, and the pack type that chains them with \cgal's own.
@@ -212,6 +213,7 @@ struct Named_parameters : public CGAL::Named_function_parameters<T, Tag, Base>
   CGAL_DELAUNAY_MESH_CHAIN(maximum_error, internal_np::maximum_error_t)
   CGAL_DELAUNAY_MESH_CHAIN(construction, internal_np::construction_t)
   CGAL_DELAUNAY_MESH_CHAIN(placement, internal_np::placement_t)
+  CGAL_DELAUNAY_MESH_CHAIN(cosine_of_maximum_angle, internal_np::cosine_of_maximum_angle_t)
   CGAL_DELAUNAY_MESH_CHAIN(vertex_point_map, CGAL::internal_np::vertex_point_t)
   CGAL_DELAUNAY_MESH_CHAIN(geom_traits, CGAL::internal_np::geom_traits_t)
   CGAL_DELAUNAY_MESH_CHAIN(visitor, CGAL::internal_np::visitor_t)
@@ -324,6 +326,17 @@ CGAL_DELAUNAY_MESH_NAMED_PARAMETER(construction, internal_np::construction_t)
 /// collapse (default `Placement::HALF_EDGE`).
 /// \cgalInclude{CGAL/Delaunay_mesh/parameters.h}
 CGAL_DELAUNAY_MESH_NAMED_PARAMETER(placement, internal_np::placement_t)
+
+/// \ingroup PkgDelaunayMeshRef
+/// `cosine_of_maximum_angle(double c [, np])`: lets `refine_to_delaunay_mesh()` flip the edges of
+/// nearly planar parts of the input, as if they were flat: input faces whose normals make an
+/// angle of at most `acos(c)` with the normal of their region's first face, and with their
+/// neighbour's across the edge that joins them, form one planar region (decided exactly on the
+/// stored coordinates; `c` in (0, 1], off by default). The output then lies within
+/// `Refinement_statistics::largest_surface_deviation` of the input instead of on it (see
+/// \ref Delaunay_mesh_near_planar "Near-planar regions").
+/// \cgalInclude{CGAL/Delaunay_mesh/parameters.h}
+CGAL_DELAUNAY_MESH_NAMED_PARAMETER(cosine_of_maximum_angle, internal_np::cosine_of_maximum_angle_t)
 
 #undef CGAL_DELAUNAY_MESH_NAMED_PARAMETER
 

@@ -26,6 +26,7 @@
 #include <cstddef>
 #include <exception>
 #include <limits>
+#include <stdexcept>
 #include <type_traits>
 #include <utility>
 
@@ -288,6 +289,11 @@ Refinement_statistics refine_to_delaunay_mesh(TriangleMesh& tm,
       choose_parameter(get_parameter(np, internal_np::maximum_number_of_splits),
                        (std::numeric_limits<std::size_t>::max)());
   options.round_split_points = choose_parameter(get_parameter(np, internal_np::round_split_points), false);
+  options.work_bound = parameters::is_default_parameter<NamedParameters, internal_np::maximum_number_of_splits_t>::value;
+  options.cosine_of_maximum_angle =
+      choose_parameter(get_parameter(np, internal_np::cosine_of_maximum_angle), 0.);
+  if(!(options.cosine_of_maximum_angle <= 1.)) // NaN too
+    throw std::invalid_argument("Delaunay_mesh: cosine_of_maximum_angle must be in (0, 1] (or <= 0: off)");
 
   typedef internal::Delaunay_refinement<TriangleMesh, Vertex_point_map, Traits, decltype(visitor), decltype(origin_map)>
       Refinement;

@@ -37,6 +37,14 @@ struct Refinement_statistics
   double largest_split_point_deviation = 0.;
   /// the largest ratio of that distance to the length of the shortest edge at the vertex
   double largest_relative_split_point_deviation = 0.;
+  /// with `parameters::cosine_of_maximum_angle()`: the largest distance a flip moved the surface,
+  /// i.e. the gap, along the normal of its planar region, between the old and the new diagonal
+  /// where they cross (0 for flips between exactly coplanar triangles, and without the parameter)
+  double largest_flip_deviation = 0.;
+  /// with `parameters::cosine_of_maximum_angle()`: a bound on the distance of the output surface
+  /// from the input surface: the largest thickness, along its normal, of a planar region in which a
+  /// flip moved the surface (0 if none did; see \ref Delaunay_mesh_near_planar "Near-planar regions")
+  double largest_surface_deviation = 0.;
   double seconds = 0.;                ///< wall-clock time of the whole call, validation included
 };
 

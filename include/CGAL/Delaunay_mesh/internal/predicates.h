@@ -335,6 +335,63 @@ struct Is_folded_3<K, true> : public Filtered_if_possible<K, Is_folded_3_impl>
   }
 };
 
+/// Whether the normals of the triangles (a, b, c) and (d, e, f) make an angle of at most
+/// acos(`cosine`): with n1 = (b - a) x (c - a) and n2 = (e - d) x (f - d),
+/// n1 . n2 >= 0 and (n1 . n2)^2 >= cosine^2 |n1|^2 |n2|^2, squared quantities compared exactly (no
+/// square root; `cosine` in (0, 1] enters as the number it is). A zero normal never qualifies.
+/// `Filtered_predicate` constructs it from the cosine, converted exactly to each number type.
+template <class K>
+struct Normals_within_angle_3_impl
+{
+  typedef bool result_type;
+  typedef typename K::Point_3 Point_3;
+  typedef typename K::FT FT;
+
+  Normals_within_angle_3_impl(const FT& cosine = FT(1)) : cosine_(cosine) {}
+
+  result_type operator()(const Point_3& a, const Point_3& b, const Point_3& c, const Point_3& d,
+                         const Point_3& e, const Point_3& f) const
+  {
+    const FT ux = b.x() - a.x(), uy = b.y() - a.y(), uz = b.z() - a.z();
+    const FT vx = c.x() - a.x(), vy = c.y() - a.y(), vz = c.z() - a.z();
+    const FT wx = e.x() - d.x(), wy = e.y() - d.y(), wz = e.z() - d.z();
+    const FT xx = f.x() - d.x(), xy = f.y() - d.y(), xz = f.z() - d.z();
+    const FT n1x = uy * vz - uz * vy, n1y = uz * vx - ux * vz, n1z = ux * vy - uy * vx;
+    const FT n2x = wy * xz - wz * xy, n2y = wz * xx - wx * xz, n2z = wx * xy - wy * xx;
+    const FT dot = n1x * n2x + n1y * n2y + n1z * n2z;
+    if(CGAL::is_negative(dot))
+      return false;
+    const FT l1 = n1x * n1x + n1y * n1y + n1z * n1z, l2 = n2x * n2x + n2y * n2y + n2z * n2z;
+    if(CGAL::is_zero(l1) || CGAL::is_zero(l2))
+      return false;
+    return CGAL::compare(dot * dot, cosine_ * cosine_ * l1 * l2) != CGAL::SMALLER;
+  }
+
+private:
+  FT cosine_;
+};
+
+/// `Normals_within_angle_3`: the filtered predicate, built from the cosine of the angle.
+template <class K, bool filtered = K::Has_filtered_predicates>
+struct Normals_within_angle_3 : public Normals_within_angle_3_impl<K>
+{
+  explicit Normals_within_angle_3(double cosine = 1.) : Normals_within_angle_3_impl<K>(typename K::FT(cosine)) {}
+};
+
+template <class K>
+struct Normals_within_angle_3<K, true>
+  : public CGAL::Filtered_predicate<Normals_within_angle_3_impl<typename K::Exact_kernel>,
+                                    Normals_within_angle_3_impl<typename K::Approximate_kernel>, typename K::C2E,
+                                    typename K::C2F>
+{
+  typedef CGAL::Filtered_predicate<Normals_within_angle_3_impl<typename K::Exact_kernel>,
+                                   Normals_within_angle_3_impl<typename K::Approximate_kernel>, typename K::C2E,
+                                   typename K::C2F>
+      Base;
+  explicit Normals_within_angle_3(double cosine = 1.) : Base(cosine) {}
+  using Base::operator();
+};
+
 } // namespace internal
 } // namespace Delaunay_mesh
 } // namespace CGAL

@@ -50,6 +50,7 @@
 #include <functional>
 #include <iomanip>
 #include <limits>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -68,6 +69,8 @@ struct Refinement_options
   bool round_split_points = false; // store the nearest double point to each exact split point
   double protect_angle = 0.;       // Adaptive_split_rule::protect_angle
   bool keep_journal = false;       // after success, keep the undo journal for undo()
+  double cosine_of_maximum_angle = 0.; // > 0: near-planar regions (planar_regions.h), issue 10
+  bool work_bound = true;              // the safety net (Work_limit_reached), off with a split cap
 };
 
 template <class TriangleMesh, class VertexPointMap, class Traits, class Visitor, class OriginMap>
@@ -122,9 +125,46 @@ public:
     CGAL::Real_timer timer;
     timer.start();
     check_input_mesh(tm_, vpm_, traits_); // throws before anything is modified
+    // With near-planar regions, a region whose flips get stuck (an NLD edge on no input edge that
+    // cannot be flipped, or flips that do not end: possible only on faces that are not exactly
+    // coplanar) is given back (undo journal) and its faces are treated exactly in a new attempt;
+    // after `maximum_near_planar_attempts` attempts, the whole mesh is.
+    for(int attempt = 1;; ++attempt) {
+      try {
+        return attempt_run(timer);
+      } catch(const Near_planar_region_stuck& stuck) { // the mesh is given back already
+        if(attempt >= maximum_near_planar_attempts)
+          options_.cosine_of_maximum_angle = 0.;
+        for(const std::array<double, 9>& key : merged_region_keys_[std::size_t(stuck.region)])
+          excluded_region_keys_.insert(key);
+        stats_ = Refinement_statistics();
+        work_.clear();
+        flips_.clear();
+        input_edges_.clear();
+        region_reference_.clear();
+        pool_exhausted_splits_ = 0;
+        ++near_planar_retries_;
+      }
+    }
+  }
 
+  /// After a successful run() with `keep_journal`: gives the mesh back as it came in.
+  void undo() { roll_back(); }
+
+private:
+  struct Near_planar_region_stuck
+  {
+    std::int32_t region;
+  };
+  static constexpr int maximum_near_planar_attempts = 8;
+
+  Refinement_statistics attempt_run(const CGAL::Real_timer& timer)
+  {
     stats_.input_vertices = std::size_t(vertices(tm_).size()); // not num_vertices(): it counts removed elements of a Surface_mesh
     stats_.input_edges = std::size_t(edges(tm_).size());
+    examined_ = 0;
+    work_limit_ = options_.work_bound ? (std::size_t(1) << 22) + (std::size_t(1) << 11) * stats_.input_edges
+                                      : (std::numeric_limits<std::size_t>::max)();
     initialize();
 
     // Step 2: flip what can be flipped, queue the rest; count the input's NLD edges by class on
@@ -150,14 +190,13 @@ public:
     visitor_.on_progress(stats_.splits, 0);
 
     stats_.nld_after = number_of_nld_edges(tm_, vpm_, traits_);
+    for(std::size_t r = 0; r < region_moved_.size(); ++r)
+      if(region_moved_[r])
+        stats_.largest_surface_deviation = (std::max)(stats_.largest_surface_deviation, region_thickness_[r]);
     stats_.seconds = timer.time();
     return stats_;
   }
 
-  /// After a successful run() with `keep_journal`: gives the mesh back as it came in.
-  void undo() { roll_back(); }
-
-private:
   // Step 3: the work list.
   void work_through_the_list()
   {
@@ -314,7 +353,10 @@ private:
     }
 
     // Planar regions (face ids are in region_ right now).
-    const std::size_t n_regions = compute_planar_regions(tm_, vpm_, traits_, region_, region_);
+    std::size_t n_regions = compute_planar_regions(tm_, vpm_, traits_, region_, region_);
+    if(near_planar())
+      n_regions = grow_regions(n_regions);
+    region_moved_.assign(n_regions, false);
     // Each region's plane and orientation, from one of its input faces (input points are exact).
     region_reference_.assign(n_regions, std::array<vertex_descriptor, 3>());
     std::vector<bool> seen(n_regions, false);
@@ -337,7 +379,151 @@ private:
     if(region != get(region_, face(opposite(h, tm_), tm_)))
       return false;
     const std::array<vertex_descriptor, 3>& ref = region_reference_[region];
-    return is_flip_valid_in_plane(h, tm_, vpm_, traits_, get(vpm_, ref[0]), get(vpm_, ref[1]), get(vpm_, ref[2]));
+    if(!is_flip_valid_in_plane(h, tm_, vpm_, traits_, get(vpm_, ref[0]), get(vpm_, ref[1]), get(vpm_, ref[2])))
+      return false;
+    if(!near_planar() || !region_merged_[std::size_t(region)])
+      return true;
+    // Not exactly planar: flip only if the new diagonal is locally Delaunay (no flip back).
+    const Point_3& p = get(vpm_, source(h, tm_));
+    const Point_3& q = get(vpm_, target(h, tm_));
+    const Point_3& r = get(vpm_, target(next(h, tm_), tm_));
+    const Point_3& t = get(vpm_, target(next(opposite(h, tm_), tm_), tm_));
+    return traits_.coplanar_3_object()(p, q, r, t) ||
+           traits_.cotangent_sum_sign_3_object()(r, t, q, p) != CGAL::NEGATIVE;
+  }
+
+  // --- near-planar regions (parameters::cosine_of_maximum_angle) -------------------------------
+
+  bool near_planar() const { return options_.cosine_of_maximum_angle > 0.; }
+
+  /// An order-independent name of an input face: its three points, sorted.
+  std::array<double, 9> face_key(face_descriptor f) const
+  {
+    std::array<std::array<double, 3>, 3> c;
+    int i = 0;
+    for(const vertex_descriptor v : CGAL::vertices_around_face(halfedge(f, tm_), tm_))
+      c[std::size_t(i++)] = unscaled_xyz(v);
+    std::sort(c.begin(), c.end());
+    return {{c[0][0], c[0][1], c[0][2], c[1][0], c[1][1], c[1][2], c[2][0], c[2][1], c[2][2]}};
+  }
+
+  /// Grows the exact planar regions into near-planar ones (planar_regions.h), except those of the
+  /// regions excluded by earlier attempts; records, for each region, whether it has more than one
+  /// exact region, the names of its exact regions, and its thickness along its seed's normal.
+  std::size_t grow_regions(std::size_t n_exact)
+  {
+    std::vector<std::array<double, 9> > key(n_exact);
+    std::vector<bool> has_key(n_exact, false);
+    for(const face_descriptor f : faces(tm_)) {
+      const std::size_t r = std::size_t(get(region_, f));
+      const std::array<double, 9> k = face_key(f);
+      if(!has_key[r] || k < key[r]) {
+        key[r] = k;
+        has_key[r] = true;
+      }
+    }
+    std::vector<std::int32_t> exact_of_face; // the exact region of each face, in faces() order
+    for(const face_descriptor f : faces(tm_))
+      exact_of_face.push_back(get(region_, f));
+    const std::size_t n = grow_near_planar_regions(
+        tm_, vpm_, traits_, options_.cosine_of_maximum_angle, n_exact,
+        [&](std::size_t r) { return excluded_region_keys_.count(key[r]) != 0; }, region_);
+    merged_region_keys_.assign(n, std::vector<std::array<double, 9> >());
+    region_merged_.assign(n, false);
+    std::vector<std::int32_t> first_exact(n, -1);
+    std::size_t i = 0;
+    for(const face_descriptor f : faces(tm_)) {
+      const std::size_t m = std::size_t(get(region_, f));
+      const std::int32_t e = exact_of_face[i++];
+      if(first_exact[m] < 0) {
+        first_exact[m] = e;
+        merged_region_keys_[m].push_back(key[std::size_t(e)]);
+      } else if(first_exact[m] != e && !region_merged_[m]) {
+        region_merged_[m] = true;
+      }
+    }
+    // every exact region of a merged region, by name (for the exclusion after a stuck attempt)
+    std::vector<bool> listed(n_exact, false);
+    i = 0;
+    for(const face_descriptor f : faces(tm_)) {
+      const std::size_t m = std::size_t(get(region_, f));
+      const std::size_t e = std::size_t(exact_of_face[i++]);
+      if(!listed[e] && e != std::size_t(first_exact[m]))
+        merged_region_keys_[m].push_back(key[e]);
+      listed[e] = true;
+    }
+    // thickness along the seed's unit normal, in double (reported, never decided on)
+    region_thickness_.assign(n, 0.);
+    std::vector<std::array<double, 4> > frame(n); // unit normal, and the seed's offset
+    std::vector<std::array<double, 2> > extent(n, {{0., 0.}});
+    std::vector<bool> seen(n, false);
+    for(const face_descriptor f : faces(tm_)) {
+      const std::size_t m = std::size_t(get(region_, f));
+      const halfedge_descriptor h = halfedge(f, tm_);
+      if(!seen[m]) {
+        seen[m] = true;
+        const auto a = unscaled_xyz(source(h, tm_)), b = unscaled_xyz(target(h, tm_)),
+                   c = unscaled_xyz(target(next(h, tm_), tm_));
+        const double ux = b[0] - a[0], uy = b[1] - a[1], uz = b[2] - a[2];
+        const double vx = c[0] - a[0], vy = c[1] - a[1], vz = c[2] - a[2];
+        double nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
+        const double l = std::sqrt(nx * nx + ny * ny + nz * nz);
+        nx /= l;
+        ny /= l;
+        nz /= l;
+        frame[m] = {{nx, ny, nz, nx * a[0] + ny * a[1] + nz * a[2]}};
+      }
+      if(!region_merged_[m])
+        continue;
+      for(const vertex_descriptor v : CGAL::vertices_around_face(h, tm_)) {
+        const auto x = unscaled_xyz(v);
+        const double d = frame[m][0] * x[0] + frame[m][1] * x[1] + frame[m][2] * x[2] - frame[m][3];
+        extent[m][0] = (std::min)(extent[m][0], d);
+        extent[m][1] = (std::max)(extent[m][1], d);
+      }
+    }
+    region_normal_.assign(n, std::array<double, 3>());
+    for(std::size_t m = 0; m < n; ++m) {
+      region_normal_[m] = {{frame[m][0], frame[m][1], frame[m][2]}};
+      // (1 + 2^-40): a margin for the rounding of the dot products above
+      region_thickness_[m] = (extent[m][1] - extent[m][0]) * (1. + std::ldexp(1., -40));
+    }
+    return n;
+  }
+
+  /// The gap, along the region's normal, between the diagonal pq of `h` and the diagonal rs that
+  /// replaces it, where they cross (in double: a reported number).
+  double flip_deviation(halfedge_descriptor h, std::size_t region) const
+  {
+    const std::array<double, 3> P = unscaled_xyz(source(h, tm_)), Q = unscaled_xyz(target(h, tm_)),
+                                R = unscaled_xyz(target(next(h, tm_), tm_)),
+                                S = unscaled_xyz(target(next(opposite(h, tm_), tm_), tm_));
+    const std::array<double, 3>& N = region_normal_[region];
+    // a basis (U, V) of the plane orthogonal to N
+    std::array<double, 3> U = std::abs(N[0]) < 0.6 ? std::array<double, 3>{{0., -N[2], N[1]}}
+                                                   : std::array<double, 3>{{-N[1], N[0], 0.}};
+    const double lu = std::sqrt(U[0] * U[0] + U[1] * U[1] + U[2] * U[2]);
+    for(double& x : U)
+      x /= lu;
+    const std::array<double, 3> V = {{N[1] * U[2] - N[2] * U[1], N[2] * U[0] - N[0] * U[2], N[0] * U[1] - N[1] * U[0]}};
+    auto uv = [&](const std::array<double, 3>& X) {
+      return std::array<double, 2>{{X[0] * U[0] + X[1] * U[1] + X[2] * U[2], X[0] * V[0] + X[1] * V[1] + X[2] * V[2]}};
+    };
+    const auto p = uv(P), q = uv(Q), r = uv(R), t = uv(S);
+    // p + a (q - p) = r + b (t - r)
+    const double e0 = q[0] - p[0], e1 = q[1] - p[1], f0 = t[0] - r[0], f1 = t[1] - r[1];
+    const double det = e0 * (-f1) - e1 * (-f0);
+    if(det == 0.)
+      return 0.;
+    const double g0 = r[0] - p[0], g1 = r[1] - p[1];
+    const double a = std::clamp((g0 * (-f1) - g1 * (-f0)) / det, 0., 1.);
+    const double b = std::clamp((e0 * g1 - e1 * g0) / det, 0., 1.);
+    double d2 = 0.;
+    for(int i = 0; i < 3; ++i) {
+      const double x = P[i] + a * (Q[i] - P[i]) - (R[i] + b * (S[i] - R[i]));
+      d2 += x * x;
+    }
+    return std::sqrt(d2);
   }
 
   void set_queued(edge_descriptor e, bool queued)
@@ -350,6 +536,8 @@ private:
   /// Sends an NLD edge to the flip list if it is flippable, to the work list S otherwise.
   void examine(edge_descriptor e)
   {
+    if(++examined_ > work_limit_)
+      throw_work_limit();
     const halfedge_descriptor h = face_halfedge(e, tm_);
     if(delaunay_sign(h, tm_, vpm_, traits_) != CGAL::NEGATIVE)
       return;
@@ -415,6 +603,16 @@ private:
       const halfedge_descriptor ho = opposite(h, tm_);
       const edge_descriptor around[4] = {edge(next(h, tm_), tm_), edge(prev(h, tm_), tm_),
                                          edge(next(ho, tm_), tm_), edge(prev(ho, tm_), tm_)};
+      if(near_planar()) {
+        const std::size_t region = std::size_t(get(region_, face(h, tm_)));
+        if(region_merged_[region] &&
+           !traits_.coplanar_3_object()(get(vpm_, source(h, tm_)), get(vpm_, target(h, tm_)),
+                                        get(vpm_, target(next(h, tm_), tm_)),
+                                        get(vpm_, target(next(opposite(h, tm_), tm_), tm_)))) {
+          region_moved_[region] = true;
+          stats_.largest_flip_deviation = (std::max)(stats_.largest_flip_deviation, flip_deviation(h, region));
+        }
+      }
       CGAL::Euler::flip_edge(h, tm_);
       journal_.flipped(e);
       Edge_data d = get(edge_data_, e);
@@ -425,6 +623,8 @@ private:
       // In a planar region each flip lowers the lifted surface, so the flips end; this cap only
       // guards against a cycle made by rounding of split points (inexact kernels).
       if(++flips_here > 16 * num_edges(tm_) + 1024) {
+        if(near_planar() && region_merged_[std::size_t(get(region_, face(h, tm_)))])
+          throw Near_planar_region_stuck{get(region_, face(h, tm_))};
         if(!stores_rounded_points())
           CGAL_error_msg("flips inside a planar region with exact points do not end");
         throw Precision_limit_reached("Delaunay_mesh: the rounding of split points to doubles reached its limit " +
@@ -570,8 +770,11 @@ private:
   void split(halfedge_descriptor h)
   {
     const std::int32_t e_in = get(edge_data_, edge(h, tm_)).input_edge;
-    if(e_in < 0)
+    if(e_in < 0) {
+      if(near_planar() && region_merged_[std::size_t(get(region_, face(h, tm_)))])
+        throw Near_planar_region_stuck{get(region_, face(h, tm_))};
       throw_unsplittable_edge_in_planar_region(h);
+    }
 
     Split_decision decision = choose_split(h, e_in);
     Input_edge& ie = input_edges_[e_in];
@@ -599,7 +802,153 @@ private:
     }
     if(!decision.in_interval)
       ++stats_.candidate_misses;
+    if constexpr(exact_constructions) {
+      Point_3 foot;
+      double t_foot = 0.;
+      if(!options_.round_split_points && exact_foot(h, e_in, decision.t, foot, t_foot)) {
+        insert_vertex(h, e_in, t_foot, &foot);
+        return;
+      }
+    }
     insert_vertex(h, e_in, decision.t);
+  }
+
+  /// Exact constructions only: when the split point of the rule leaves NLD edges (exact
+  /// look-ahead), the foot of an apex that is an input vertex on the input edge, constructed
+  /// exactly (its parameter is a number of the kernel, not a double), if it lies strictly inside
+  /// the sub-edge and leaves fewer NLD edges. The foot makes the angles at the new vertex in the
+  /// apex's triangle right: on a cap (an apex close to the edge) it is the one point that makes
+  /// both wings Delaunay, and a double parameter cannot express it. `t` is then the double nearest
+  /// to the foot's parameter (for the rules and Split_vertex_origin).
+  /// How many of the two halves and the four wings of a split of the edge of `h` at the point `p`
+  /// would be NLD, by the traits' exact predicates; 100 if `p` would make a zero-area triangle.
+  int nld_after_split_at(halfedge_descriptor h, const Point_3& p) const
+  {
+    const auto cot_sum = traits_.cotangent_sum_sign_3_object();
+    const auto cot = traits_.cotangent_sign_3_object();
+    const auto collinear = traits_.collinear_3_object();
+    const Point_3& pa = get(vpm_, source(h, tm_));
+    const Point_3& pb = get(vpm_, target(h, tm_));
+    const halfedge_descriptor sides[2] = {h, opposite(h, tm_)};
+    const Point_3* apex[2] = {nullptr, nullptr};
+    for(int i = 0; i < 2; ++i)
+      if(!is_border(sides[i], tm_)) {
+        apex[i] = &get(vpm_, target(next(sides[i], tm_), tm_));
+        if(collinear(pa, p, *apex[i]) || collinear(p, pb, *apex[i]))
+          return 100;
+      }
+    int n = 0;
+    for(int half = 0; half < 2; ++half) { // the halves (a, p) and (p, b)
+      const Point_3& u = half == 0 ? pa : p;
+      const Point_3& v = half == 0 ? p : pb;
+      const CGAL::Sign sg = (apex[0] && apex[1]) ? cot_sum(u, v, *apex[0], *apex[1])
+                                                 : cot(u, v, apex[0] ? *apex[0] : *apex[1]);
+      if(sg == CGAL::NEGATIVE)
+        ++n;
+    }
+    for(int i = 0; i < 2; ++i) { // the wings, seen from p and from across
+      if(!apex[i])
+        continue;
+      for(const halfedge_descriptor g : {next(sides[i], tm_), prev(sides[i], tm_)}) {
+        const Point_3& u = get(vpm_, source(g, tm_));
+        const Point_3& v = get(vpm_, target(g, tm_));
+        const halfedge_descriptor go = opposite(g, tm_);
+        const CGAL::Sign sg = is_border(go, tm_) ? cot(u, v, p)
+                                                 : cot_sum(u, v, p, get(vpm_, target(next(go, tm_), tm_)));
+        if(sg == CGAL::NEGATIVE)
+          ++n;
+      }
+    }
+    return n;
+  }
+
+  bool exact_foot(halfedge_descriptor h, std::int32_t e_in, double t_rule, Point_3& foot, double& t) const
+  {
+    typedef typename CGAL::Kernel_traits<Point_3>::Kernel K;
+    typedef typename K::FT FT;
+    int best = nld_after_split_at(h, split_point(input_edges_[e_in], t_rule));
+    if(best == 0)
+      return false;
+    const Input_edge& ie = input_edges_[e_in];
+    const Point_3& A = get(vpm_, ie.source);
+    const typename K::Vector_3 AB = get(vpm_, ie.target) - A;
+    const FT ab2 = AB.squared_length();
+    const double t_a = parameter_on(source(h, tm_), e_in), t_b = parameter_on(target(h, tm_), e_in);
+    const Point_3& pa = get(vpm_, source(h, tm_));
+    const Point_3& pb = get(vpm_, target(h, tm_));
+    bool found = false;
+    for(const halfedge_descriptor side : {h, opposite(h, tm_)}) {
+      if(is_border(side, tm_))
+        continue;
+      const vertex_descriptor c = target(next(side, tm_), tm_);
+      if(!is_input_vertex(c)) // a foot of a foot would chain exact constructions
+        continue;
+      const FT tf = ((get(vpm_, c) - A) * AB) / ab2;
+      const double td = CGAL::to_double(tf);
+      if(!(td > (std::min)(t_a, t_b) && td < (std::max)(t_a, t_b)))
+        continue;
+      const Point_3 x = A + tf * AB;
+      if(!CGAL::collinear_are_strictly_ordered_along_line(pa, x, pb))
+        continue;
+      const int n = nld_after_split_at(h, x);
+      if(n < best) {
+        best = n;
+        foot = x;
+        t = td;
+        found = true;
+      }
+    }
+    return found;
+  }
+
+  /// The safety net: says what was done, the largest valence and the shortest edge reached, and
+  /// how many input edges join nearly, not exactly, coplanar faces.
+  [[noreturn]] void throw_work_limit() const
+  {
+    std::size_t valence = 0;
+    vertex_descriptor at = *vertices(tm_).begin();
+    for(const vertex_descriptor v : vertices(tm_))
+      if(halfedge(v, tm_) != GT::null_halfedge() && std::size_t(degree(v, tm_)) > valence) {
+        valence = std::size_t(degree(v, tm_));
+        at = v;
+      }
+    double shortest = (std::numeric_limits<double>::max)();
+    vertex_descriptor sa = at, sb = at;
+    for(const edge_descriptor e : edges(tm_)) {
+      const vertex_descriptor a = source(halfedge(e, tm_), tm_), b = target(halfedge(e, tm_), tm_);
+      if(length(a, b) < shortest) {
+        shortest = length(a, b);
+        sa = a;
+        sb = b;
+      }
+    }
+    std::size_t nearly_flat = 0; // input edges, dihedral angle within 0.01 degree of flat, not exactly
+    const auto within = traits_.normals_within_angle_3_object(std::cos(0.01 * 3.14159265358979323846 / 180.));
+    for(const Input_edge& ie : input_edges_) {
+      const auto found = halfedge(ie.source, ie.target, tm_);
+      if(!found.second || is_border_edge(found.first, tm_))
+        continue; // split since, or on the boundary
+      const halfedge_descriptor h = found.first;
+      const Point_3 &p = get(vpm_, source(h, tm_)), &q = get(vpm_, target(h, tm_)),
+                    &r = get(vpm_, target(next(h, tm_), tm_)), &t = get(vpm_, target(next(opposite(h, tm_), tm_), tm_));
+      if(!is_input_vertex(target(next(h, tm_), tm_)) || !is_input_vertex(target(next(opposite(h, tm_), tm_), tm_)))
+        continue;
+      if(within(p, q, r, q, p, t) && !traits_.coplanar_3_object()(p, q, r, t))
+        ++nearly_flat;
+    }
+    std::ostringstream os;
+    os << "Delaunay_mesh: the refinement reached its safety net (" << work_limit_
+       << " edges examined: 2^22 + 2^11 per input edge) after " << stats_.splits << " splits and " << stats_.flips
+       << " flips, without an end in sight: the splits cascade. The largest valence is " << valence << " "
+       << near(at, at) << ", the shortest edge " << length_in_ulps(shortest, sa, sb) << " " << near(sa, sb) << ".";
+    if(stores_rounded_points())
+      os << " The split points are rounded to doubles" << rounding_note()
+         << ": near caps and needles the points that would end the cascade may not be representable.";
+    if(nearly_flat > 0)
+      os << " " << nearly_flat << " input edges join faces within 0.01 degree of coplanar but not exactly coplanar "
+         << "(cosine_of_maximum_angle lets such edges be flipped).";
+    os << " A cap set with maximum_number_of_splits replaces this bound.";
+    throw Work_limit_reached(os.str(), work_limit_);
   }
 
   /// An NLD edge made by a flip or a spoke lies inside a planar region, where it is flippable
@@ -666,7 +1015,7 @@ private:
 
   /// Splits the edge of `h` (with a face) at parameter `t` of its input edge, then restores the
   /// local Delaunay property by flips inside the planar regions and queues what flips cannot fix.
-  void insert_vertex(halfedge_descriptor h, std::int32_t e_in, double t)
+  void insert_vertex(halfedge_descriptor h, std::int32_t e_in, double t, const Point_3* exact_point = nullptr)
   {
     if(stats_.splits >= options_.maximum_number_of_splits)
       throw Split_limit_exceeded(options_.maximum_number_of_splits);
@@ -675,7 +1024,7 @@ private:
     if(!(t > (std::min)(t_a, t_b) && t < (std::max)(t_a, t_b)))
       throw_no_parameter_left(source(h, tm_), target(h, tm_), e_in);
     const bool on_boundary = is_border_edge(h, tm_);
-    const Point_3 p = split_point(ie, t);
+    const Point_3 p = exact_point ? *exact_point : split_point(ie, t);
     // With an inexact kernel a sub-edge can become too short for its rounded split point to give
     // two proper triangles; stop with a clear error rather than create a zero-area face.
     const auto collinear = traits_.collinear_3_object();
@@ -755,6 +1104,15 @@ private:
   Undo_journal<TriangleMesh> journal_;
   std::vector<Input_edge> input_edges_;
   std::vector<std::array<vertex_descriptor, 3> > region_reference_; // an input face of each region
+  // near-planar regions: more than one exact region in it, a flip moved the surface in it, its
+  // thickness and unit normal, the names of its exact regions; the exact regions excluded
+  std::vector<bool> region_merged_, region_moved_;
+  std::vector<double> region_thickness_;
+  std::vector<std::array<double, 3> > region_normal_;
+  std::vector<std::vector<std::array<double, 9> > > merged_region_keys_;
+  std::set<std::array<double, 9> > excluded_region_keys_;
+  int near_planar_retries_ = 0;
+  std::size_t examined_ = 0, work_limit_ = 0; // edges examined, and the safety net
   Candidate_samples candidates_;
   std::deque<edge_descriptor> work_; // S
   std::vector<std::pair<double, edge_descriptor> > priority_work_; // S as a heap, for Processing_order::PRIORITY
