@@ -150,8 +150,12 @@ Result refine(const near_planar::Triangles& input, DM::Split_rule rule, double c
     Mesh tm = build<Mesh>(input);
     CGAL::Real_timer timer;
     timer.start();
+    // a cap replaces the default work bound: only when asked for
     const DM::Refinement_statistics st =
-        DM::refine_to_delaunay_mesh(tm, DMP::split_rule(rule).cosine_of_maximum_angle(cosine).maximum_number_of_splits(max_splits));
+        max_splits == std::size_t(-1)
+            ? DM::refine_to_delaunay_mesh(tm, DMP::split_rule(rule).cosine_of_maximum_angle(cosine))
+            : DM::refine_to_delaunay_mesh(
+                  tm, DMP::split_rule(rule).cosine_of_maximum_angle(cosine).maximum_number_of_splits(max_splits));
     r.seconds = timer.time();
     r.splits = st.splits;
     r.flips = st.flips;
@@ -165,6 +169,9 @@ Result refine(const near_planar::Triangles& input, DM::Split_rule rule, double c
   } catch(const DM::Precision_limit_reached& e) {
     r.status = CH::EXCEPTION;
     CH::set_message(r.message, std::string("Precision_limit_reached: ") + e.what());
+  } catch(const DM::Work_limit_reached& e) {
+    r.status = CH::EXCEPTION;
+    CH::set_message(r.message, std::string("Work_limit_reached: ") + e.what());
   } catch(const std::exception& e) {
     r.status = CH::EXCEPTION;
     CH::set_message(r.message, e.what());
@@ -184,6 +191,8 @@ std::string outcome(const Result& r)
     return "ok";
   if(r.status == CH::EXCEPTION && std::strncmp(r.message, "Precision_limit_reached", 23) == 0)
     return "Precision_limit_reached";
+  if(r.status == CH::EXCEPTION && std::strncmp(r.message, "Work_limit_reached", 18) == 0)
+    return "Work_limit_reached";
   return CH::status_word(r.status);
 }
 

@@ -269,7 +269,15 @@ void check_refinement(const Mesh& tm, const Snapshot<Mesh>& s, const DM::Refinem
     const auto& a = s.points[s.index.at(o.source)];
     const auto& b = s.points[s.index.at(o.target)];
     const auto& p = get(vpm, v);
-    if(!identical_points(p, construct(a, b, o.t)) && not_exact++ == 0)
+    // with exact constructions a vertex may be the exact foot of an input vertex on its edge (issue
+    // 10): its parameter is then exact, o.t the double nearest to it
+    bool exact_foot = false;
+    if constexpr(is_exact_construction_point<typename MT::Point>()) {
+      const auto ea = to_exact(a), eb = to_exact(b), ep = to_exact(p);
+      exact_foot = CGAL::collinear(ea, ep, eb) &&
+                   CGAL::to_double(((ep - ea) * (eb - ea)) / (eb - ea).squared_length()) == o.t;
+    }
+    if(!identical_points(p, construct(a, b, o.t)) && !exact_foot && not_exact++ == 0)
       first_bad = "vertex at " + point_string(p) + " differs from its origin's point " +
                   point_string(construct(a, b, o.t));
     if constexpr(is_exact_construction_point<typename MT::Point>()) {

@@ -457,6 +457,7 @@ private:
     std::vector<std::array<double, 4> > frame(n); // unit normal, and the seed's offset
     std::vector<std::array<double, 2> > extent(n, {{0., 0.}});
     std::vector<bool> seen(n, false);
+    double largest = 0.;
     for(const face_descriptor f : faces(tm_)) {
       const std::size_t m = std::size_t(get(region_, f));
       const halfedge_descriptor h = halfedge(f, tm_);
@@ -477,6 +478,7 @@ private:
         continue;
       for(const vertex_descriptor v : CGAL::vertices_around_face(h, tm_)) {
         const auto x = unscaled_xyz(v);
+        largest = (std::max)({largest, std::abs(x[0]), std::abs(x[1]), std::abs(x[2])});
         const double d = frame[m][0] * x[0] + frame[m][1] * x[1] + frame[m][2] * x[2] - frame[m][3];
         extent[m][0] = (std::min)(extent[m][0], d);
         extent[m][1] = (std::max)(extent[m][1], d);
@@ -485,8 +487,9 @@ private:
     region_normal_.assign(n, std::array<double, 3>());
     for(std::size_t m = 0; m < n; ++m) {
       region_normal_[m] = {{frame[m][0], frame[m][1], frame[m][2]}};
-      // (1 + 2^-40): a margin for the rounding of the dot products above
-      region_thickness_[m] = (extent[m][1] - extent[m][0]) * (1. + std::ldexp(1., -40));
+      // a margin for the rounding of the dot products above (a few ulps of the coordinates)
+      if(region_merged_[m])
+        region_thickness_[m] = (extent[m][1] - extent[m][0]) + 16. * largest * std::ldexp(1., -52);
     }
     return n;
   }
@@ -518,12 +521,10 @@ private:
     const double g0 = r[0] - p[0], g1 = r[1] - p[1];
     const double a = std::clamp((g0 * (-f1) - g1 * (-f0)) / det, 0., 1.);
     const double b = std::clamp((e0 * g1 - e1 * g0) / det, 0., 1.);
-    double d2 = 0.;
-    for(int i = 0; i < 3; ++i) {
-      const double x = P[i] + a * (Q[i] - P[i]) - (R[i] + b * (S[i] - R[i]));
-      d2 += x * x;
-    }
-    return std::sqrt(d2);
+    double gap = 0.; // the component along N of the difference of the two crossing points
+    for(int i = 0; i < 3; ++i)
+      gap += (P[i] + a * (Q[i] - P[i]) - (R[i] + b * (S[i] - R[i]))) * N[i];
+    return std::abs(gap);
   }
 
   void set_queued(edge_descriptor e, bool queued)

@@ -1,0 +1,31 @@
+// Copyright (c) 2026 The Delaunay_mesh developers.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// Issue 10 on SM/Epick: caps and needles, near-planar inputs under random rotations with and
+// without parameters::cosine_of_maximum_angle() (near_planar_checks.h).
+
+#include "near_planar_checks.h"
+
+#include <CGAL/Surface_mesh.h>
+
+typedef dmt::Epick K;
+typedef CGAL::Surface_mesh<K::Point_3> Mesh;
+static const std::string TAG = "SM/Epick";
+
+TEST_CASE("SM/Epick Normals_within_angle_3 is exact", "[near-planar][predicates]")
+{
+  dmt::near_planar_tests::normals_within_angle_is_exact<K>(TAG);
+}
+TEST_CASE("SM/Epick cap and needle", "[near-planar][degenerate]")
+{
+  dmt::near_planar_tests::cap_and_needle<Mesh>(TAG, true);
+}
+TEST_CASE("SM/Epick planar inputs with the tolerance", "[near-planar][tolerance]")
+{
+  dmt::near_planar_tests::planar_inputs_with_tolerance<Mesh>(TAG);
+}
+TEST_CASE("SM/Epick curved input with the tolerance", "[near-planar][tolerance]")
+{
+  dmt::near_planar_tests::curved_inputs_with_tolerance<Mesh>(TAG);
+}
+TEST_CASE("SM/Epick bad cosine", "[near-planar][tolerance]") { dmt::near_planar_tests::bad_cosine<Mesh>(TAG); }
