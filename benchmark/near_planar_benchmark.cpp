@@ -16,10 +16,11 @@
 // Surface_mesh<Epick> and Surface_mesh<Epeck> (exact split points), with the rules `adaptive` (the
 // library's default) and `geometry` (the CLI's default, the paper's), without and with the option
 // (--angle, default 0.01 degree). Reported: the outcome, splits, flips, time, the library's
-// `largest_flip_deviation` and an independent measure of the output's distance from the input (an
-// AABB tree of the input triangles, and one of the input edges, in double, queried at 9 points of
-// every output edge and the centroid of every output face; at most 200,000 edges and faces are
-// sampled, evenly).
+// `largest_flip_deviation` and `largest_surface_deviation` (its bound on the output's distance
+// from the input), and an independent measure of the output's distance from the input (an
+// AABB tree of the input triangles in double, queried at 9 points of every output edge and the
+// centroid of every output face, and where that distance exceeds 1e-9 of the coordinates, also the
+// distance to the input edges, the smaller kept; at most 200,000 edges and faces are sampled).
 
 #include <CGAL/Delaunay_mesh/exceptions.h>
 #include <CGAL/Delaunay_mesh/is_delaunay_mesh.h>
@@ -74,7 +75,7 @@ struct Result
   int status = CH::NOT_RUN;
   char message[400] = "";
   std::size_t splits = 0, flips = 0, vertices = 0;
-  double seconds = 0., flip_deviation = 0., measured_deviation = 0.;
+  double seconds = 0., flip_deviation = 0., surface_deviation = 0., measured_deviation = 0.;
   bool delaunay = false;
 };
 
@@ -119,8 +120,16 @@ double measured_deviation(const Mesh& out, const near_planar::Triangles& in)
     return Epick::Point_3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
   };
   double worst = 0.;
+  double scale = 0.;
+  for(const auto& p : in.points)
+    for(double x : p)
+      scale = (std::max)(scale, std::abs(x));
+  const double suspicious = 1e-18 * scale * scale; // (1e-9 scale)^2: worth a second opinion
   auto query = [&](const Epick::Point_3& x) {
-    worst = (std::max)(worst, (std::min)(tree.squared_distance(x), segment_tree.squared_distance(x)));
+    double d2 = tree.squared_distance(x);
+    if(d2 > suspicious)
+      d2 = (std::min)(d2, segment_tree.squared_distance(x));
+    worst = (std::max)(worst, d2);
   };
   const std::size_t ne = out.number_of_edges(), nf = out.number_of_faces();
   const std::size_t edge_stride = (std::max<std::size_t>)(1, ne / 200000), face_stride = (std::max<std::size_t>)(1, nf / 200000);
@@ -160,6 +169,7 @@ Result refine(const near_planar::Triangles& input, DM::Split_rule rule, double c
     r.splits = st.splits;
     r.flips = st.flips;
     r.flip_deviation = st.largest_flip_deviation;
+    r.surface_deviation = st.largest_surface_deviation;
     r.vertices = tm.number_of_vertices();
     r.delaunay = DM::is_delaunay_mesh(tm);
     r.measured_deviation = measured_deviation(tm, input);
@@ -277,7 +287,7 @@ int main(int argc, char** argv)
   wall.start();
   std::ostringstream table;
   table << "| input | kernel | rule | tolerance | outcome | splits | flips | time (s) | largest flip deviation | "
-           "measured deviation |\n|---|---|---|---|---|---:|---:|---:|---:|---:|\n";
+           "largest surface deviation (bound) | measured deviation |\n|---|---|---|---|---|---:|---:|---:|---:|---:|---:|\n";
   std::vector<std::string> notes;
   for(const Input& in : inputs) {
     if(!only.empty() && in.name.find(only) == std::string::npos)
@@ -300,9 +310,10 @@ int main(int argc, char** argv)
               << (tolerance ? dm_bench::fmt("%g deg", angle_degrees) : std::string("off")) << " | " << outcome(r) << " | ";
           if(r.status == CH::OK)
             row << r.splits << " | " << r.flips << " | " << dm_bench::fmt("%.2f", r.seconds) << " | "
-                << deviation(r.flip_deviation) << " | " << deviation(r.measured_deviation) << " |";
+                << deviation(r.flip_deviation) << " | " << deviation(r.surface_deviation) << " | "
+                << deviation(r.measured_deviation) << " |";
           else
-            row << "- | - | - | - | - |";
+            row << "- | - | - | - | - | - |";
           table << row.str() << "\n";
           std::cout << row.str() << std::endl;
           if(r.status != CH::OK) {

@@ -1,5 +1,5 @@
-// The named parameters of refine_to_delaunay_mesh(): split rule, processing order, a visitor, and
-// a cap on the number of splits.
+// The named parameters of refine_to_delaunay_mesh(): split rule, processing order, a visitor, a
+// cap on the number of splits, and the tolerance for nearly planar parts (cosine_of_maximum_angle).
 //
 //   refine_with_named_parameters [IN.off]
 
@@ -11,10 +11,12 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/helpers.h>
 
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <memory>
 #include <string>
+#include <vector>
 
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
 typedef CGAL::Surface_mesh<K::Point_3> Mesh;
@@ -106,7 +108,8 @@ int main(int argc, char** argv)
                         cap_triangle.add_vertex(K::Point_3(0.6, 0.45 + 1e-10, 0.4)));
   try {
     // the paper's rule: its split points run into the rounding of doubles here (the default
-    // adaptive rule keeps splitting instead, up to the cap)
+    // adaptive rule keeps splitting instead, up to the cap; without a cap, up to its safety net,
+    // Work_limit_reached; with Epeck, the exact foot of the apex makes it Delaunay in one split)
     DM::refine_to_delaunay_mesh(cap_triangle, DMP::split_rule(DM::Split_rule::GEOMETRY_AWARE).maximum_number_of_splits(10000));
     std::cout << "\nthe cap triangle: refined\n";
   } catch(const DM::Precision_limit_reached& e) {
@@ -115,5 +118,29 @@ int main(int argc, char** argv)
   } catch(const DM::Split_limit_exceeded& e) {
     std::cout << "\nthe cap triangle: " << e.what() << "\n";
   }
+
+  // 4. A flat part that is not exactly flat: a disk fanned from a boundary vertex into 400 thin
+  //    triangles, tilted so that its coordinates are rounded. Exactly, nothing is flippable and the
+  //    Delaunay mesh is huge; with faces within 0.01 degree counted as coplanar, flips suffice, and
+  //    the output lies within largest_surface_deviation of the input.
+  Mesh disk;
+  {
+    const double pi = 3.14159265358979323846, c = std::cos(0.3), s = std::sin(0.3);
+    std::vector<Mesh::Vertex_index> rim;
+    for(int i = 0; i < 402; ++i) {
+      const double x = std::cos(2 * pi * i / 402), y = std::sin(2 * pi * i / 402);
+      rim.push_back(disk.add_vertex(K::Point_3(x, c * y, s * y))); // the disk rotated about the x axis
+    }
+    for(int i = 1; i + 1 < 402; ++i)
+      disk.add_face(rim[0], rim[std::size_t(i)], rim[std::size_t(i + 1)]);
+  }
+  const DM::Refinement_statistics flat =
+      DM::refine_to_delaunay_mesh(disk, DMP::cosine_of_maximum_angle(std::cos(0.01 * 3.14159265358979323846 / 180.)));
+  std::cout << "
+the tilted fan of 400 triangles, faces within 0.01 degree coplanar: " << flat.splits << " splits, "
+            << flat.flips << " flips; the output is within " << flat.largest_surface_deviation
+            << " of the input (largest move of one flip: " << flat.largest_flip_deviation << ")\n";
+  if(!DM::is_delaunay_mesh(disk))
+    return 1;
   return DM::is_delaunay_mesh(mesh) ? 0 : 1;
 }

@@ -73,9 +73,17 @@ double measured_deviation(const Mesh& tm, const near_planar::Triangles& input)
     const auto& p = get(vpm, v);
     return K::Point_3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
   };
+  double scale = 0.;
+  for(const auto& p : input.points)
+    for(double x : p)
+      scale = (std::max)(scale, std::abs(x));
+  const double suspicious = 1e-18 * scale * scale; // (1e-9 scale)^2: worth a second opinion
   double worst = 0.;
   auto query = [&](const K::Point_3& x) {
-    worst = (std::max)(worst, (std::min)(tt.squared_distance(x), st.squared_distance(x)));
+    double d2 = tt.squared_distance(x);
+    if(d2 > suspicious)
+      d2 = (std::min)(d2, st.squared_distance(x));
+    worst = (std::max)(worst, d2);
   };
   for(const auto e : edges(tm)) {
     const K::Point_3 a = D(source(halfedge(e, tm), tm)), b = D(target(halfedge(e, tm), tm));

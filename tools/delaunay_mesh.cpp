@@ -73,7 +73,13 @@ const char* const help_text =
     "                         vertices and samples is inside its 1-ring; Theorem 2, every\n"
     "                         candidate sample of every edge (huge). --rule and --order are\n"
     "                         options of edge-refinement only\n"
-    "  --max-splits N         stop with exit code 3 once N splits are not enough\n"
+    "  --max-splits N         stop with exit code 3 once N splits are not enough (replaces the\n"
+    "                         safety net: 2^22 + 2^11 per input edge edges examined)\n"
+    "  --coplanar-angle DEG   flip the edges of nearly planar parts too: input faces whose\n"
+    "                         normals are within DEG degrees (of their region's first face\n"
+    "                         and of their neighbour's) count as coplanar (e.g. 0.01 for\n"
+    "                         flat CAD parts under rounding); the output is then within\n"
+    "                         the reported distance of the input instead of on it (off)\n"
     "  --stats FILE.json      write the refinement statistics to FILE.json\n"
     "  --colored-ply FILE.ply also write OUT with colours, for viewing: new vertices red; faces along\n"
     "                         the input's NLD edges coloured by class (see check), the other faces\n"
@@ -192,6 +198,7 @@ struct Refine_options
 {
   std::string input, output, stats, colored_ply, kernel = "epick", rule = "geometry", order = "stack";
   std::size_t max_splits = (std::numeric_limits<std::size_t>::max)();
+  double coplanar_angle = 0.; // degrees; 0: off
   std::string construction = "edge-refinement"; // or geodesic-voronoi, naive-sampling
 };
 
@@ -252,7 +259,9 @@ DM::Voronoi_refinement_statistics refine_mesh(Mesh& mesh, const Refine_options& 
 {
   dm_tool::Progress_visitor visitor;
   visitor.splits = record;
-  const auto np = DMP::round_split_points(
+  const auto np = DMP::cosine_of_maximum_angle(
+                      o.coplanar_angle > 0. ? std::cos(o.coplanar_angle * 3.14159265358979323846 / 180.) : 0.,
+                      DMP::round_split_points(
                       o.kernel == "epeck",
                       DMP::maximum_number_of_splits(
                           o.max_splits,
@@ -261,7 +270,7 @@ DM::Voronoi_refinement_statistics refine_mesh(Mesh& mesh, const Refine_options& 
                                                 DMP::split_rule(o.rule == "dyer"       ? DM::Split_rule::DYER
                                                                 : o.rule == "adaptive" ? DM::Split_rule::ADAPTIVE
                                                                 : o.rule == "midpoint" ? DM::Split_rule::MIDPOINT
-                                                                                       : DM::Split_rule::GEOMETRY_AWARE))))
+                                                                                       : DM::Split_rule::GEOMETRY_AWARE)))))
                       .visitor(visitor);
   DM::Voronoi_refinement_statistics s;
   try {
@@ -464,6 +473,10 @@ int refine(const Refine_options& o)
               << (o.kernel == "epeck" ? " (rounded to nearest: half an ulp per coordinate at most)"
                                       : " (constructed in double: 5 * 2^-53 * |coordinate| at most)")
               << "\n";
+  if(o.coplanar_angle > 0.)
+    std::cout << "  faces within " << o.coplanar_angle << " degrees of coplanar: flips moved the surface by at most "
+              << deviation_string(s.largest_flip_deviation) << "; the output is within "
+              << deviation_string(s.largest_surface_deviation) << " of the input\n";
   if(o.construction != "edge-refinement")
     std::cout << "  " << o.construction << ": " << plural(s.samples, "sample") << " of "
               << std::setprecision(3) << s.candidate_pool_size << std::setprecision(6) << " candidates, "
@@ -476,7 +489,7 @@ int refine(const Refine_options& o)
 int run_refine(int argc, char** argv)
 {
   const Arguments a(argc, argv, {"--kernel", "--rule", "--order", "--stats", "--max-splits", "--colored-ply",
-                                 "--construction"});
+                                 "--construction", "--coplanar-angle"});
   if(a.positional.size() != 2)
     throw usage_error("refine needs an input and an output file");
   Refine_options o;
@@ -508,6 +521,16 @@ int run_refine(int argc, char** argv)
     if(n.empty() || n[0] == '-' || *end != '\0')
       throw usage_error("--max-splits needs a non-negative integer, not '" + n + "'");
     o.max_splits = std::size_t(value);
+  }
+  if(a.options.count("--coplanar-angle")) {
+    const std::string d = a.get("--coplanar-angle", "");
+    char* end = nullptr;
+    const double value = std::strtod(d.c_str(), &end);
+    if(d.empty() || *end != '\0' || !(value > 0. && value < 90.))
+      throw usage_error("--coplanar-angle needs an angle in degrees in (0, 90), not '" + d + "'");
+    if(o.construction != "edge-refinement")
+      throw usage_error("--coplanar-angle is an option of --construction edge-refinement, not " + o.construction);
+    o.coplanar_angle = value;
   }
   if(!dm_tool::is_writable_format(dm_tool::extension(o.output)))
     throw usage_error("cannot write '" + o.output + "': the output must end in .off, .ply or .obj");

@@ -251,6 +251,8 @@ inline void write_json(std::ostream& os, const std::string& input, const std::st
   j["nld_after"] = s.nld_after;
   j["largest_split_point_deviation"] = s.largest_split_point_deviation;
   j["largest_relative_split_point_deviation"] = s.largest_relative_split_point_deviation;
+  j["largest_flip_deviation"] = s.largest_flip_deviation;
+  j["largest_surface_deviation"] = s.largest_surface_deviation;
   j["output_vertices"] = output_vertices;
   j["seconds"] = s.seconds;
   os << j.dump(2) << "\n";

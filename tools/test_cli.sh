@@ -592,6 +592,20 @@ expect 2 "refine --colored-ply of a bad input writes nothing" -- "$tool" refine 
 expect 3 "refine --colored-ply that fails writes nothing" -- "$tool" refine "$data/elephant.off" c_x.off --colored-ply c_x.ply --max-splits 3
 [[ ! -e c_x.ply && ! -e c_x.off && ! -e c_x.obj ]] || fail "a file was written after an error"
 
+# --- --coplanar-angle (issue 10): a planar fan of 200 thin triangles, tilted so that its
+# coordinates are rounded: nothing is exactly coplanar any more; within 0.01 degree, flips suffice.
+awk 'BEGIN { n = 202; pi = atan2(0, -1); c = cos(0.7); s = sin(0.7);
+  print "OFF"; print n, n - 2, 0;
+  for (i = 0; i < n; ++i) { x = cos(2 * pi * i / n); y = sin(2 * pi * i / n); printf "%.17g %.17g %.17g\n", x, c * y, s * y }
+  for (i = 1; i + 1 < n; ++i) print 3, 0, i, i + 1 }' >tilted_fan.off
+expect 0 "--coplanar-angle 0.01 on a tilted fan" -- "$tool" refine tilted_fan.off fan_dm.off --coplanar-angle 0.01 --stats fan.json
+contains out.txt "0 splits"
+contains out.txt "faces within 0.01 degrees of coplanar"
+contains fan.json "largest_surface_deviation"
+expect 0 "the result is a Delaunay mesh" -- "$tool" check fan_dm.off
+expect 1 "bad --coplanar-angle" -- "$tool" refine tilted_fan.off x.off --coplanar-angle 90
+expect 1 "--coplanar-angle needs a number" -- "$tool" refine tilted_fan.off x.off --coplanar-angle small
+
 if [[ $failures -ne 0 ]]; then
   echo "$failures check(s) failed"
   exit 1

@@ -90,7 +90,10 @@ enum class Construction
 /// `target` (both input vertices, kept by the refinement), at the point
 /// `source + t * (target - source)`, with `0 < t < 1`. The point stored in the mesh is the traits'
 /// `Construct_point_on_segment_3` applied to the input points of `source`, `target` and `t`, so it
-/// can be recomputed bit for bit (and lies exactly on the segment with an exact kernel).
+/// can be recomputed bit for bit (and lies exactly on the segment with an exact kernel). One
+/// exception, with exact constructions only: a vertex placed at the exact foot of an input vertex
+/// on the edge (see \ref Delaunay_mesh_termination "Termination") has an exact parameter that a
+/// double need not express; `t` is then the double nearest to it, and the point is the exact foot.
 ///
 /// It is the value type of the named parameter `vertex_origin_map` of `refine_to_delaunay_mesh()`
 /// and the argument of the visitor's `on_split()`.

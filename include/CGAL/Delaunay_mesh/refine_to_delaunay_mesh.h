@@ -137,7 +137,8 @@ Refinement_statistics adaptive_portfolio(TriangleMesh& tm, VPM vpm, const Traits
 /// (`Split_vertex_origin`); with an exact kernel it lies exactly on the edge. Flippability is read
 /// from the input: two triangles are coplanar when they lie in the same planar region of the input
 /// (input faces connected through edges whose two triangles are exactly coplanar), never from a
-/// tolerance on constructed points. With an inexact kernel
+/// tolerance on constructed points (unless `cosine_of_maximum_angle` asks for one, on the input's
+/// normals). With an inexact kernel
 /// the new points are rounded: the output is then Delaunay, exactly, on the rounded coordinates it
 /// stores, and lies within rounding of the input surface.
 ///
@@ -216,6 +217,19 @@ Refinement_statistics adaptive_portfolio(TriangleMesh& tm, VPM vpm, const Traits
 ///                     doubles and read back as a Delaunay mesh, each new vertex within half an ulp
 ///                     per coordinate of its input edge; see \ref Delaunay_mesh_rounding "Rounding"}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{cosine_of_maximum_angle}
+///     \cgalParamDescription{lets nearly planar parts be flipped as if they were flat: input faces whose
+///                           normals make an angle of at most `acos(c)` with the normal of their region's
+///                           first face and with their neighbour's across the joining edge form one
+///                           planar region (`Delaunay_mesh::parameters::cosine_of_maximum_angle()`),
+///                           decided by the traits' exact `Normals_within_angle_3` on the input points}
+///     \cgalParamType{`double`, in (0, 1]; 0 or less: off}
+///     \cgalParamDefault{off: only exactly coplanar faces form a planar region}
+///     \cgalParamExtra{the output is then within `Refinement_statistics::largest_surface_deviation`
+///                     of the input instead of on it, and `Refinement_statistics::largest_flip_deviation`
+///                     is the largest distance one flip moved the surface; see
+///                     \ref Delaunay_mesh_near_planar "Near-planar regions"}
+///   \cgalParamNEnd
 /// \cgalNamedParamsEnd
 ///
 /// \pre `tm` is a valid triangle mesh, manifold, with finite coordinates and no zero-area face:
@@ -227,6 +241,11 @@ Refinement_statistics adaptive_portfolio(TriangleMesh& tm, VPM vpm, const Traits
 /// \throws Invalid_input before any modification if `validate_input_mesh()` rejects `tm`
 /// \throws Split_limit_exceeded if the cap on splits is reached (before the split that would
 ///         exceed it)
+/// \throws Work_limit_reached without such a cap, when the safety net stops a cascade of splits:
+///         more than \f$ 2^{22} + 2^{11} E \f$ edges examined, E the number of input edges (see
+///         \ref Delaunay_mesh_termination "Termination")
+/// \throws std::invalid_argument before any modification if `cosine_of_maximum_angle` is above 1
+///         or NaN
 /// \throws Precision_limit_reached when the precision of doubles stops the refinement, with the
 ///         cause, the place and the sizes involved in `what()`. With points rounded to doubles (a
 ///         kernel that constructs in double, or `round_split_points(true)`): a rounded split point
@@ -289,7 +308,7 @@ Refinement_statistics refine_to_delaunay_mesh(TriangleMesh& tm,
       choose_parameter(get_parameter(np, internal_np::maximum_number_of_splits),
                        (std::numeric_limits<std::size_t>::max)());
   options.round_split_points = choose_parameter(get_parameter(np, internal_np::round_split_points), false);
-  options.work_bound = parameters::is_default_parameter<NamedParameters, internal_np::maximum_number_of_splits_t>::value;
+  options.work_bound = options.maximum_number_of_splits == (std::numeric_limits<std::size_t>::max)(); // no cap
   options.cosine_of_maximum_angle =
       choose_parameter(get_parameter(np, internal_np::cosine_of_maximum_angle), 0.);
   if(!(options.cosine_of_maximum_angle <= 1.)) // NaN too
