@@ -91,15 +91,20 @@ const char* const help_text =
     "f3d FILE.ply --scalars=RGB --comp=-2 [--cells] --edges); isolated vertices are left out.\n"
     "\n"
     "simplify (Liu et al. 2015, Algorithm 3) removes vertices by edge collapses in the order of\n"
-    "least quadric error while the mesh stays a Delaunay mesh; no point is moved or created, so the\n"
-    "output's vertices are input vertices, bit for bit, in their input order (isolated vertices are\n"
-    "dropped). If IN is not a Delaunay mesh, it is refined first (default options), which is said\n"
+    "least quadric error while the mesh stays a Delaunay mesh; by default no point is moved or\n"
+    "created, so the output's vertices are input vertices, bit for bit, in their input order\n"
+    "(isolated vertices are dropped); with --placement optimal some of them move to points of lower\n"
+    "error (written as doubles, bit for bit what the Delaunay tests used). If IN is not a Delaunay mesh, it is refined first (default options), which is said\n"
     "on stdout. If no vertex can be removed any more, or --max-error stops it, it writes the mesh\n"
     "where it stopped, says why on stderr, and exits 0. Options of simplify:\n"
     "  --vertices N           the number of vertices of OUT (required; 4 <= N <= vertices of IN)\n"
     "  --levels N1,N2,...     also write the mesh at each of these vertex counts (each >= N), in the\n"
     "                         same run, to <OUT stem>_<Ni>.<ext> (out.off -> out_1000.off)\n"
     "  --max-error E          stop before a removal of quadric error above E\n"
+    "  --placement half-edge|optimal\n"
+    "                         where a collapse leaves the vertex it keeps: half-edge (default) keeps\n"
+    "                         its input point; optimal moves it to the quadric optimum or the best\n"
+    "                         point of the edge when the mesh stays Delaunay (lower error)\n"
     "  --kernel epick|epeck   the kernel of the predicates (and of the refinement, if any)\n"
     "  --stats FILE.json      write the simplification statistics to FILE.json\n"
     "\n"
@@ -548,6 +553,7 @@ struct Simplify_options
   std::size_t target = 0;
   std::vector<std::size_t> levels; // decreasing, distinct
   double max_error = std::numeric_limits<double>::infinity();
+  DM::Placement placement = DM::Placement::HALF_EDGE;
 };
 
 // `<OUT stem>_<n>.<ext>`: the file of level n, next to OUT.
@@ -662,6 +668,10 @@ struct Simplify_visitor : DM::Default_simplification_visitor
   void on_removal(const DM::Removal& r)
   {
     state->names->removed[r.removed] = true;
+    if(r.moved) { // --placement optimal: the kept vertex has a new point, written as it is
+      state->names->point[r.kept] = dm_tool::Double_point(r.point[0], r.point[1], r.point[2]);
+      state->names->key[r.kept] = Named_vertices::key_of(state->names->point[r.kept]);
+    }
     state->progress.removed(++state->removals);
   }
 
@@ -713,6 +723,7 @@ int simplify(const Simplify_options& o)
   try {
     s = DM::simplify_delaunay_mesh(
         mesh, DMP::target_number_of_vertices(o.target, DMP::maximum_error(o.max_error, DMP::levels(o.levels)))
+                  .placement(o.placement)
                   .visitor(visitor));
   } catch(const Tool_error&) { // writing a level failed
     visitor.state->progress.finish();
@@ -742,7 +753,9 @@ int simplify(const Simplify_options& o)
   std::ostringstream error;
   error << std::setprecision(3) << s.final_error;
   std::cout << "simplified " << o.input << ": " << s.input_vertices << " V -> " << s.output_vertices << " V, "
-            << plural(s.type_I_removals, "type-I removal") << ", " << plural(s.type_II_removals, "type-II removal")
+            << plural(s.type_I_removals, "type-I removal")
+            << (o.placement == DM::Placement::OPTIMAL ? " (" + std::to_string(s.relocations) + " moved)" : std::string())
+            << ", " << plural(s.type_II_removals, "type-II removal")
             << ", final error " << error.str() << ", " << dm_tool::describe(s.stop) << ", "
             << seconds_string(s.seconds) << " -> " << o.output;
   if(!written.empty())
@@ -765,7 +778,7 @@ int simplify(const Simplify_options& o)
 
 int run_simplify(int argc, char** argv)
 {
-  const Arguments a(argc, argv, {"--vertices", "--levels", "--max-error", "--kernel", "--stats"});
+  const Arguments a(argc, argv, {"--vertices", "--levels", "--max-error", "--kernel", "--stats", "--placement"});
   if(a.positional.size() != 2)
     throw usage_error("simplify needs an input and an output file");
   Simplify_options o;
@@ -775,6 +788,11 @@ int run_simplify(int argc, char** argv)
   o.stats = a.get("--stats", "");
   if(o.kernel != "epick" && o.kernel != "epeck")
     throw usage_error("--kernel must be epick or epeck, not '" + o.kernel + "'");
+  const std::string placement = a.get("--placement", "half-edge");
+  if(placement == "optimal")
+    o.placement = DM::Placement::OPTIMAL;
+  else if(placement != "half-edge")
+    throw usage_error("--placement must be half-edge or optimal, not '" + placement + "'");
   if(!a.options.count("--vertices"))
     throw usage_error("simplify needs --vertices N, the number of vertices to keep");
   o.target = parse_count("--vertices", a.get("--vertices", ""));

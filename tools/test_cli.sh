@@ -454,6 +454,7 @@ expect_simplify_error 1 "simplify, a level below N" "below --vertices" elephant.
 expect_simplify_error 1 "simplify, a bad level" "vertex count" elephant.off simp.off --vertices 500 --levels 1000,,800
 expect_simplify_error 1 "simplify --max-error -1" "non-negative number" elephant.off simp.off --vertices 500 --max-error -1
 expect_simplify_error 1 "simplify --kernel float" "--kernel must be" elephant.off simp.off --vertices 500 --kernel float
+expect_simplify_error 1 "simplify --placement middle" "--placement must be" elephant.off simp.off --vertices 500 --placement middle
 expect_simplify_error 1 "simplify to STL" "must end in" elephant.off simp.stl --vertices 500
 expect_simplify_error 1 "simplify without OUT" "input and an output" elephant.off --vertices 500
 expect_simplify_error 2 "simplify a quad mesh" "not a triangle mesh" quad.off simp.off --vertices 4
@@ -490,6 +491,16 @@ done
 cmp -s el_s.off el_s_300.off || fail "el_s.off differs from its last level el_s_300.off"
 cmp -s el_s_500.off el_500.off || fail "the 500-vertex level differs from a direct simplification to 500"
 expect 0 "  OUT is a Delaunay mesh" -- "$tool" check el_s.off
+
+# --placement optimal: the levels and OUT are Delaunay meshes, some vertices moved (so they are no
+# longer a subset of the input's).
+expect 0 "simplify the refined elephant with --placement optimal" -- \
+  "$tool" simplify elephant.off el_o.off --vertices 300 --levels 1000 --placement optimal
+contains out.txt "2793 V -> 300 V, [0-9]* type-I removals ([1-9][0-9]* moved), .* target reached"
+for f in el_o.off el_o_1000.off; do
+  expect 0 "  $f is a Delaunay mesh" -- "$tool" check $f
+done
+expect 1 "  its vertices are not all input vertices (some moved)" -- "$same" --subset elephant.off el_o.off
 
 # The target cannot be reached: the mesh where it stopped is written, the reason is on stderr, exit 0.
 expect 0 "simplify to 4 vertices (not reachable)" -- "$tool" simplify el_500.off el_min.off --vertices 4 --levels 20

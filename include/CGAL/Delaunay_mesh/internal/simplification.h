@@ -44,6 +44,7 @@
 #include <algorithm>
 #include <array>
 #include <cstddef>
+#include <cstdlib>
 #include <limits>
 #include <vector>
 
@@ -362,30 +363,42 @@ private:
       return is_type_I_collapse(c.g, tm_, vpm_, traits_, is_fixed(), is_feature(), &p);
     };
     std::size_t moved_tests = 0;
+    bool found = false;
     for(const Candidate& c : candidates_) {
-      if(c.kind != 0 && ++moved_tests > max_moved_tests)
+      if(c.kind != 0 && ++moved_tests > max_moved_tests())
         continue;
       if(is_valid(c)) {
         r.eps = c.error;
         r.e = c.g;
         r.moved = (c.kind != 0);
         r.pos = c.pos;
-        return;
+        found = true;
+        break;
       }
     }
-    std::vector<std::pair<double, halfedge_descriptor> > candidates;
-    for(const Candidate& c : candidates_)
-      if(c.kind == 0)
-        candidates.push_back({c.error, c.g});
+    if(found && !rank_type_II())
+      return;
     // Type II is tried on the collapses of least quadric error only (the paper takes the least one;
-    // the second one too removes more vertices at little cost).
+    // the second one too removes more vertices at little cost); with rank_type_II(), also when a
+    // type-I collapse exists, on the half-edge collapses of lower quadric error than it, and taken
+    // if its error with the flips' term is still lower.
     double d2 = 0.;
-    for(std::size_t i = 0; i < candidates.size() && i < 2; ++i) {
-      const auto& c = candidates[i];
-      if(is_type_II_collapse(c.second, tm_, vpm_, traits_, is_fixed(), is_feature(), r.flips, d2)) {
-        r.eps = c.first + (r.lambda + record(target(c.second, tm_)).lambda) * d2;
-        r.e = c.second;
+    std::size_t tried = 0;
+    std::vector<std::array<vertex_descriptor, 2> > flips;
+    for(const Candidate& c : candidates_) {
+      if(c.kind != 0)
+        continue;
+      if(tried++ >= type_II_candidates() || (found && c.error >= r.eps))
+        break;
+      if(is_type_II_collapse(c.g, tm_, vpm_, traits_, is_fixed(), is_feature(), flips, d2)) {
+        const double eps = c.error + (r.lambda + record(target(c.g, tm_)).lambda) * d2;
+        if(found && eps >= r.eps)
+          break;
+        r.eps = eps;
+        r.e = c.g;
         r.type = 2;
+        r.moved = false;
+        r.flips = flips;
         return;
       }
     }
@@ -402,12 +415,21 @@ private:
   Placement placement_;
   std::vector<Vertex_record> records_;
   std::vector<Candidate> candidates_; // scratch
-#ifdef DM_MAX_MOVED
-  static constexpr std::size_t max_moved_tests = DM_MAX_MOVED;
+#ifdef DM_SIMPLIFY_EXPERIMENTS
+  static std::size_t knob(const char* name, std::size_t fallback)
+  {
+    const char* s = std::getenv(name);
+    return s ? std::size_t(std::atoi(s)) : fallback;
+  }
+  static std::size_t max_moved_tests() { static const std::size_t n = knob("DM_MAX_MOVED", 4); return n; }
+  static std::size_t type_II_candidates() { static const std::size_t n = knob("DM_TYPE2", 2); return n; }
+  static bool rank_type_II() { static const bool b = knob("DM_RANK2", 0) != 0; return b; }
 #else
   // Placement::OPTIMAL: moved targets tested per evaluation, the least errors first (the others
   // rarely pass where these fail, and each test is twice the work of a half-edge one)
-  static constexpr std::size_t max_moved_tests = 4;
+  static constexpr std::size_t max_moved_tests() { return 4; }
+  static constexpr std::size_t type_II_candidates() { return 2; }
+  static constexpr bool rank_type_II() { return false; }
 #endif
 };
 
