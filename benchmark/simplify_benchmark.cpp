@@ -1172,6 +1172,12 @@ void write_report(std::ostream& out, const std::vector<Named_result>& results, i
         if(a.ok() && a.folds > r.D_folds)
           problems.push_back(where + ": **ours' output has " + count(a.folds) + " folded edges, D " +
                              count(r.D_folds) + "**");
+        if(r.ours_opt[k].ok() && r.ours_opt[k].nld != 0)
+          problems.push_back(where + ": **the optimal placement's output has " + count(r.ours_opt[k].nld) +
+                             " NLD edges**");
+        if(r.ours_opt[k].ok() && r.ours_opt[k].folds > r.D_folds)
+          problems.push_back(where + ": **the optimal placement's output has " + count(r.ours_opt[k].folds) +
+                             " folded edges, D " + count(r.D_folds) + "**");
         if(a.ok() && !a.deterministic)
           problems.push_back(where + ": ours' runs did not all remove the same vertices");
         if(r.naive[k].ok() && r.naive[k].nld != 0)
@@ -1263,6 +1269,66 @@ void write_report(std::ostream& out, const std::vector<Named_result>& results, i
           << " — met on " << met << " of " << n << " pairs; median ratio " << ratio(median(ratios))
           << "× (missed: " << list(missed) << "). The tuned route ended within 1 % of the target on " << within
           << " of " << n << " pairs.\n";
+    }
+    {
+      // The optimal placement against the targets, and the exact-N / Delaunay check of both.
+      std::vector<double> h_gh, h_tuned, t_gh;
+      std::vector<std::string> tuned_missed, time_missed2;
+      int n = 0, tuned_met = 0, time_met = 0, exact_he = 0, exact_opt = 0, dm_he = 0, dm_opt = 0;
+      std::vector<std::string> short_he, short_opt;
+      for(const Named_result& nr : results) {
+        if(!nr.r.ok())
+          continue;
+        for(int k = 0; k < NUM_TARGETS; ++k) {
+          const Method_result& a = nr.r.ours_opt[k];
+          const Method_result& h = nr.r.ours[k];
+          const Method_result& b = nr.r.gh[k];
+          const Method_result& c = nr.r.tuned[k];
+          const std::string where = nr.name + " " + count(nr.r.targets[k]);
+          if(h.ok()) {
+            exact_he += h.vertices == nr.r.targets[k] ? 1 : 0;
+            dm_he += h.nld == 0 ? 1 : 0;
+            if(h.vertices != nr.r.targets[k])
+              short_he.push_back(where + " (" + count(h.vertices) + ")");
+          }
+          if(!a.ok() || !b.ok() || !c.ok())
+            continue;
+          ++n;
+          exact_opt += a.vertices == nr.r.targets[k] ? 1 : 0;
+          dm_opt += a.nld == 0 ? 1 : 0;
+          if(a.vertices != nr.r.targets[k])
+            short_opt.push_back(where + " (" + count(a.vertices) + ")");
+          h_gh.push_back(safe_ratio(a.hausdorff, b.hausdorff));
+          const double ht = safe_ratio(a.hausdorff, c.hausdorff);
+          h_tuned.push_back(ht);
+          if(ht <= 1.)
+            ++tuned_met;
+          else
+            tuned_missed.push_back(where + " " + ratio(ht) + "×");
+          const double tr = safe_ratio(a.median_seconds, b.median_seconds);
+          t_gh.push_back(tr);
+          if(tr <= target_time_ratio)
+            ++time_met;
+          else
+            time_missed2.push_back(where + " " + ratio(tr) + "×");
+        }
+      }
+      const double med = h_gh.empty() ? std::numeric_limits<double>::quiet_NaN() : median(h_gh);
+      out << "5. With `Placement::OPTIMAL`: Hausdorff ≤ " << ratio(target_hausdorff_ratio)
+          << "× GH on D (median over the pairs): " << verdict(med <= target_hausdorff_ratio) << " — median "
+          << ratio(med) << "× over " << n << " pairs.\n";
+      out << "6. With `Placement::OPTIMAL`: Hausdorff ≤ 1.0× the tuned naive route on every pair: "
+          << verdict(n > 0 && tuned_met == n) << " — met on " << tuned_met << " of " << n << "; median "
+          << ratio(h_tuned.empty() ? std::numeric_limits<double>::quiet_NaN() : median(h_tuned))
+          << "× (missed: " << list(tuned_missed) << ").\n";
+      out << "7. With `Placement::OPTIMAL`: time ≤ " << ratio(target_time_ratio) << "× GH's on every pair: "
+          << verdict(n > 0 && time_met == n) << " — met on " << time_met << " of " << n << "; median "
+          << ratio(t_gh.empty() ? std::numeric_limits<double>::quiet_NaN() : median(t_gh))
+          << "× (missed: " << list(time_missed2) << ").\n";
+      out << "8. Every output exactly Delaunay (0 NLD edges) at exactly N vertices: half-edge "
+          << verdict(dm_he == exact_he && short_he.empty()) << " (" << dm_he << " Delaunay, " << exact_he
+          << " at N; short: " << list(short_he) << "); optimal " << verdict(dm_opt == n && short_opt.empty()) << " ("
+          << dm_opt << " Delaunay, " << exact_opt << " at N of " << n << "; short: " << list(short_opt) << ").\n";
     }
     out << "\nFailures and oddities: ";
     if(problems.empty())
@@ -1441,13 +1507,14 @@ int main(int argc, char** argv)
     std::cerr << "report written to " << out_path << "\n";
   }
 
-  // Exit status: 0 when every mesh ran and every output of ours is a Delaunay mesh without more
-  // folded edges than D.
+  // Exit status: 0 when every mesh ran and every output of ours (both placements) is a Delaunay
+  // mesh without more folded edges than D.
   for(const Named_result& nr : results) {
     if(!nr.load_error.empty() || !nr.r.ok())
       return 2;
     for(int k = 0; k < NUM_TARGETS; ++k)
-      if(!nr.r.ours[k].ok() || nr.r.ours[k].nld != 0 || nr.r.ours[k].folds > nr.r.D_folds)
+      if(!nr.r.ours[k].ok() || nr.r.ours[k].nld != 0 || nr.r.ours[k].folds > nr.r.D_folds ||
+         !nr.r.ours_opt[k].ok() || nr.r.ours_opt[k].nld != 0 || nr.r.ours_opt[k].folds > nr.r.D_folds)
         return 2;
   }
   return 0;

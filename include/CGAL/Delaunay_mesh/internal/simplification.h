@@ -44,7 +44,6 @@
 #include <algorithm>
 #include <array>
 #include <cstddef>
-#include <cstdlib>
 #include <limits>
 #include <vector>
 
@@ -415,22 +414,14 @@ private:
   Placement placement_;
   std::vector<Vertex_record> records_;
   std::vector<Candidate> candidates_; // scratch
-#ifdef DM_SIMPLIFY_EXPERIMENTS
-  static std::size_t knob(const char* name, std::size_t fallback)
-  {
-    const char* s = std::getenv(name);
-    return s ? std::size_t(std::atoi(s)) : fallback;
-  }
-  static std::size_t max_moved_tests() { static const std::size_t n = knob("DM_MAX_MOVED", 4); return n; }
-  static std::size_t type_II_candidates() { static const std::size_t n = knob("DM_TYPE2", 2); return n; }
-  static bool rank_type_II() { static const bool b = knob("DM_RANK2", 0) != 0; return b; }
-#else
   // Placement::OPTIMAL: moved targets tested per evaluation, the least errors first (the others
   // rarely pass where these fail, and each test is twice the work of a half-edge one)
   static constexpr std::size_t max_moved_tests() { return 4; }
+  // Type II on the two half-edge collapses of least quadric error, only where no type-I collapse
+  // exists (measured against trying every neighbour, and against letting type II compete with
+  // type I on the error with the flips' term: mixed on camel and fandisk, see benchmark/RESULTS.md)
   static constexpr std::size_t type_II_candidates() { return 2; }
   static constexpr bool rank_type_II() { return false; }
-#endif
 };
 
 } // namespace internal
