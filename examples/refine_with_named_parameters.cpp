@@ -136,8 +136,7 @@ int main(int argc, char** argv)
   }
   const DM::Refinement_statistics flat =
       DM::refine_to_delaunay_mesh(disk, DMP::cosine_of_maximum_angle(std::cos(0.01 * 3.14159265358979323846 / 180.)));
-  std::cout << "
-the tilted fan of 400 triangles, faces within 0.01 degree coplanar: " << flat.splits << " splits, "
+  std::cout << "\nthe tilted fan of 400 triangles, faces within 0.01 degree coplanar: " << flat.splits << " splits, "
             << flat.flips << " flips; the output is within " << flat.largest_surface_deviation
             << " of the input (largest move of one flip: " << flat.largest_flip_deviation << ")\n";
   if(!DM::is_delaunay_mesh(disk))

@@ -1047,9 +1047,9 @@ private:
             ": the split point of an edge of length " + length_in_ulps(length(va, vb), va, vb) +
             ", rounded to doubles, is collinear with the apex of a triangle whose height over that edge is " +
             length_in_ulps(height, va, vb) + rounding_note() +
-            ": it would make a zero-area triangle. An exact-constructions kernel stores the exact point instead; on "
-            "triangles this thin the split parameter needed can still be finer than a double, and the splits need "
-            "not end: bound them with maximum_number_of_splits");
+            ": it would make a zero-area triangle. An exact-constructions kernel stores the exact point instead, and "
+            "can split at the exact foot of an apex, which no double parameter expresses (a single cap triangle takes "
+            "one split then)");
       }
     }
     typename Undo_journal<TriangleMesh>::Split change;
