@@ -745,7 +745,8 @@ int simplify(const Simplify_options& o)
   if(!o.stats.empty())
     outputs.write(o.stats, [&](std::ofstream& os) {
       dm_tool::write_simplification_json(os, o.input, o.output, o.kernel, report.file_vertices, refined_first,
-                                         splits, o.target, o.max_error, written, s);
+                                         splits, o.target, o.max_error, written, s,
+                                         o.placement == DM::Placement::OPTIMAL ? "optimal" : "half-edge");
       return bool(os);
     });
   outputs.commit();

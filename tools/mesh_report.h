@@ -265,12 +265,14 @@ inline void write_simplification_json(std::ostream& os, const std::string& input
                                       const std::string& kernel, std::size_t file_vertices, bool refined_first,
                                       std::size_t refinement_splits, std::size_t target, double maximum_error,
                                       const std::vector<std::pair<std::size_t, std::string> >& levels,
-                                      const CGAL::Delaunay_mesh::Simplification_statistics& s)
+                                      const CGAL::Delaunay_mesh::Simplification_statistics& s,
+                                      const std::string& placement = "half-edge")
 {
   nlohmann::ordered_json j;
   j["input"] = input;
   j["output"] = output;
   j["kernel"] = kernel;
+  j["placement"] = placement;
   j["file_vertices"] = file_vertices;
   j["refined_first"] = refined_first;
   j["refinement_splits"] = refinement_splits;
@@ -283,6 +285,7 @@ inline void write_simplification_json(std::ostream& os, const std::string& input
   j["output_vertices"] = s.output_vertices;
   j["type_I_removals"] = s.type_I_removals;
   j["type_II_removals"] = s.type_II_removals;
+  j["relocations"] = s.relocations;
   j["final_error"] = s.final_error;
   j["stop"] = describe(s.stop);
   j["seconds"] = s.seconds;
