@@ -127,7 +127,8 @@ enum class Placement
   /// the best point of the segment [v, w], else w; the first of them whose collapse keeps the mesh
   /// Delaunay and unfolded, decided by the exact predicates on the double coordinates stored for
   /// the new point. A vertex on a boundary or feature line moves only along its edge of that line,
-  /// a fixed vertex or a corner of lines never; type-II removals stay half-edge collapses. Vertices
+  /// a fixed vertex or a corner of lines never; type-II removals stay half-edge collapses, and
+  /// compete with the type-I collapse of the same vertex on their error with the flips' term. Vertices
   /// may thus get new points (with double coordinates, recorded in `Removal::point`).
   OPTIMAL
 };

@@ -417,11 +417,12 @@ private:
   // Placement::OPTIMAL: moved targets tested per evaluation, the least errors first (the others
   // rarely pass where these fail, and each test is twice the work of a half-edge one)
   static constexpr std::size_t max_moved_tests() { return 4; }
-  // Type II on the two half-edge collapses of least quadric error, only where no type-I collapse
-  // exists (measured against trying every neighbour, and against letting type II compete with
-  // type I on the error with the flips' term: mixed on camel and fandisk, see benchmark/RESULTS.md)
+  // Type II on the two half-edge collapses of least quadric error. With Placement::HALF_EDGE only
+  // where no type-I collapse exists (the paper's rule); with Placement::OPTIMAL it competes with
+  // type I on the error with the flips' term (measured against the paper's rule and against
+  // trying every neighbour, see benchmark/RESULTS.md, "Issue 14, item 3").
   static constexpr std::size_t type_II_candidates() { return 2; }
-  static constexpr bool rank_type_II() { return false; }
+  bool rank_type_II() const { return placement_ == Placement::OPTIMAL; }
 };
 
 } // namespace internal
