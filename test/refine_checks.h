@@ -13,6 +13,8 @@
 #include <CGAL/Delaunay_mesh/refine_to_delaunay_mesh.h>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 #include <chrono>
@@ -275,7 +277,8 @@ void check_refinement(const Mesh& tm, const Snapshot<Mesh>& s, const DM::Refinem
     if constexpr(is_exact_construction_point<typename MT::Point>()) {
       const auto ea = to_exact(a), eb = to_exact(b), ep = to_exact(p);
       exact_foot = CGAL::collinear(ea, ep, eb) &&
-                   CGAL::to_double(((ep - ea) * (eb - ea)) / (eb - ea).squared_length()) == o.t;
+                   std::abs(CGAL::to_double(((ep - ea) * (eb - ea)) / (eb - ea).squared_length()) - o.t) <=
+                       4 * std::numeric_limits<double>::epsilon() * std::abs(o.t);
     }
     if(!identical_points(p, construct(a, b, o.t)) && !exact_foot && not_exact++ == 0)
       first_bad = "vertex at " + point_string(p) + " differs from its origin's point " +

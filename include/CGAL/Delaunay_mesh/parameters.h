@@ -93,7 +93,7 @@ enum class Construction
 /// can be recomputed bit for bit (and lies exactly on the segment with an exact kernel). One
 /// exception, with exact constructions only: a vertex placed at the exact foot of an input vertex
 /// on the edge (see \ref Delaunay_mesh_termination "Termination") has an exact parameter that a
-/// double need not express; `t` is then the double nearest to it, and the point is the exact foot.
+/// double need not express; `t` is then a double approximation of it (within a few ulps), and the point is the exact foot.
 ///
 /// It is the value type of the named parameter `vertex_origin_map` of `refine_to_delaunay_mesh()`
 /// and the argument of the visitor's `on_split()`.

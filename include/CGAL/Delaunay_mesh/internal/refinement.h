@@ -817,10 +817,10 @@ private:
   /// Exact constructions only: when the split point of the rule leaves NLD edges (exact
   /// look-ahead), the foot of an apex that is an input vertex on the input edge, constructed
   /// exactly (its parameter is a number of the kernel, not a double), if it lies strictly inside
-  /// the sub-edge and leaves fewer NLD edges. The foot makes the angles at the new vertex in the
+  /// the sub-edge and leaves none of the six edges of the split NLD. The foot makes the angles at the new vertex in the
   /// apex's triangle right: on a cap (an apex close to the edge) it is the one point that makes
-  /// both wings Delaunay, and a double parameter cannot express it. `t` is then the double nearest
-  /// to the foot's parameter (for the rules and Split_vertex_origin).
+  /// both wings Delaunay, and a double parameter cannot express it. `t` is then a double
+  /// approximation of the foot's parameter (for the rules and Split_vertex_origin).
   /// How many of the two halves and the four wings of a split of the edge of `h` at the point `p`
   /// would be NLD, by the traits' exact predicates; 100 if `p` would make a zero-area triangle.
   int nld_after_split_at(halfedge_descriptor h, const Point_3& p) const
@@ -892,7 +892,8 @@ private:
       if(!CGAL::collinear_are_strictly_ordered_along_line(pa, x, pb))
         continue;
       const int n = nld_after_split_at(h, x);
-      if(n < best) {
+      if(n == 0 && n < best) { // only a foot that leaves nothing NLD (measured: taking any better
+                               // foot adds splits on the anisotropic torus)
         best = n;
         foot = x;
         t = td;
