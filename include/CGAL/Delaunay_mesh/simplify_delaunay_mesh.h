@@ -9,6 +9,7 @@
 
 #include <CGAL/Delaunay_mesh/exceptions.h>
 #include <CGAL/Delaunay_mesh/internal/local_delaunay.h>
+#include <CGAL/Delaunay_mesh/internal/mesh_operations.h>
 #include <CGAL/Delaunay_mesh/internal/named_parameters.h>
 #include <CGAL/Delaunay_mesh/internal/simplification.h>
 #include <CGAL/Delaunay_mesh/internal/validation.h>
@@ -191,16 +192,11 @@ Simplification_statistics simplify_delaunay_mesh(TriangleMesh& tm,
   const Placement placement = choose_parameter(get_parameter(np, internal_np::placement), Placement::HALF_EDGE);
 
   internal::check_input_mesh(tm, vpm, traits);
-  std::size_t i = 0, n_vertices = 0;
-  for(const auto e : edges(tm)) {
-    if(internal::delaunay_sign(internal::face_halfedge(e, tm), tm, vpm, traits) == CGAL::NEGATIVE)
-      throw Invalid_input(Input_problem::NOT_A_DELAUNAY_MESH, i,
-                          "simplify_delaunay_mesh() needs a Delaunay mesh (see refine_to_delaunay_mesh())");
-    ++i;
-  }
-  for(const auto v : vertices(tm))
-    if(halfedge(v, tm) != GT::null_halfedge())
-      ++n_vertices;
+  internal::for_each_nld_edge(tm, vpm, traits, [](const auto&, std::size_t i) -> bool {
+    throw Invalid_input(Input_problem::NOT_A_DELAUNAY_MESH, i,
+                        "simplify_delaunay_mesh() needs a Delaunay mesh (see refine_to_delaunay_mesh())");
+  });
+  const std::size_t n_vertices = internal::number_of_vertices_with_faces(tm);
   if(target < 4 || target > n_vertices)
     throw std::invalid_argument("Delaunay_mesh: the target of " + std::to_string(target) +
                                 " vertices is not between 4 and the " + std::to_string(n_vertices) +
@@ -258,13 +254,8 @@ std::size_t replay_simplification(TriangleMesh& tm, const Simplification_sequenc
   typedef boost::graph_traits<TriangleMesh> GT;
   typedef internal::Mutable_mesh_geometry<TriangleMesh, NamedParameters> G;
   auto vpm = G::vertex_point_map(tm, np);
-  std::vector<typename GT::vertex_descriptor> vertex;
-  std::size_t live = 0;
-  for(const auto v : vertices(tm)) {
-    vertex.push_back(v);
-    if(halfedge(v, tm) != GT::null_halfedge())
-      ++live;
-  }
+  std::vector<typename GT::vertex_descriptor> vertex(vertices(tm).begin(), vertices(tm).end());
+  std::size_t live = internal::number_of_vertices_with_faces(tm);
   const auto edge_between = [&](std::size_t a, std::size_t b) {
     if(a >= vertex.size() || b >= vertex.size())
       throw std::invalid_argument("Delaunay_mesh: replay_simplification(): a vertex of the sequence is not in the mesh");

@@ -2,7 +2,8 @@
  * Copyright (c) 2026 The Delaunay_mesh developers.
  * SPDX-License-Identifier: LGPL-3.0-or-later
  *
- * The two local operations of the refinement, on CGAL's Euler operations.
+ * The two local operations of the refinement, on CGAL's Euler operations, and the count of the
+ * vertices that have faces.
  *
  *   split (a, b) at s:                 flip (p, q) to (r, s):
  *
@@ -22,6 +23,8 @@
 #include <CGAL/boost/graph/helpers.h>
 
 #include <boost/graph/graph_traits.hpp>
+
+#include <cstddef>
 
 namespace CGAL {
 namespace Delaunay_mesh {
@@ -60,6 +63,18 @@ split_edge_and_triangulate(typename boost::graph_traits<TriangleMesh>::halfedge_
     on_new_edge(edge(h_sd, tm), nullptr);
   }
   return h_as;
+}
+
+/// The vertices of `tm` that have faces (isolated vertices are not part of the surface; a
+/// `Surface_mesh` may also hold removed ones, which `vertices(tm)` does not list).
+template <class TriangleMesh>
+std::size_t number_of_vertices_with_faces(const TriangleMesh& tm)
+{
+  std::size_t n = 0;
+  for(const auto v : vertices(tm))
+    if(halfedge(v, tm) != boost::graph_traits<TriangleMesh>::null_halfedge())
+      ++n;
+  return n;
 }
 
 } // namespace internal
