@@ -9,7 +9,7 @@
 // For every mesh (read once into a Surface_mesh<Epick>), it measures
 //   - the input: V, E, the NLD edges by class, the time of copying the mesh (copy_face_graph into a
 //     fresh Surface_mesh), the floor any in-place refinement is compared with;
-//   - the split rules {adaptive (default), geometry-aware (paper), Dyer, midpoint}, stack order,
+//   - the split rules {adaptive (default), geometry-aware (paper), Dyer, midpoint}, each with its default order (adaptive: priority; the others: stack),
 //     on Surface_mesh<Epick>: splits, flips, splits per non-flippable NLD edge (boundary NLD edges
 //     counted with them), time;
 //   - the default configuration (adaptive, stack) on Surface_mesh<Epeck> and on
@@ -99,7 +99,7 @@ const char* const default_meshes[] = {
 const char* const target_meshes[] = {"armadillo", "camel", "cow", "homer", "man",
                                      "ChineseDragon-10kv", "lion-head", "triceratops"};
 
-const double target_splits_per_nld = 1.8;
+const double target_splits_per_nld = 2.3; // issue 9: the level of the paper's Table 1
 const double target_geometry_over_dyer = 0.25;
 const double target_refine_over_copy = 10.;
 const double target_epeck_over_epick = 5.;
@@ -489,7 +489,7 @@ void write_report(std::ostream& out, const std::vector<Mesh_result>& results, in
                         p.ok() ? ms(p.median_seconds) : failed_cell(p),
                         a.ok() && p.ok() ? ratio(safe_ratio(p.median_seconds, a.median_seconds)) : "–"});
     }
-    out << "## Kernels and mesh types (default rule + stack)\n\n";
+    out << "## Kernels and mesh types (default rule and order)\n\n";
     out << "Surface_mesh<Epeck> and Polyhedron_3<Epick> refine a copy (copy_face_graph) of the loaded "
            "Surface_mesh<Epick>, made before the timed call.\n\n";
     t.print(out);
@@ -506,7 +506,7 @@ void write_report(std::ostream& out, const std::vector<Mesh_result>& results, in
       t.rows.push_back({r.name, ms(r.copy_seconds), a.ok() ? ms(a.median_seconds) : failed_cell(a),
                         a.ok() ? ratio(safe_ratio(a.median_seconds, r.copy_seconds)) : "–"});
     }
-    out << "## Refinement against copying the mesh (default rule + stack, Surface_mesh<Epick>)\n\n";
+    out << "## Refinement against copying the mesh (default rule and order, Surface_mesh<Epick>)\n\n";
     out << "The copy is `CGAL::copy_face_graph()` into a fresh Surface_mesh<Epick> (median of " << repeat
         << " runs).\n\n";
     t.print(out);
@@ -594,7 +594,7 @@ void write_report(std::ostream& out, const std::vector<Mesh_result>& results, in
     out << "Split targets over " << (sizeof(target_meshes) / sizeof(target_meshes[0])) << " meshes (";
     for(std::size_t i = 0; i < sizeof(target_meshes) / sizeof(target_meshes[0]); ++i)
       out << (i ? ", " : "") << target_meshes[i];
-    out << "), default configuration (default rule + stack):\n\n";
+    out << "), default configuration (default rule and order):\n\n";
     if(!missing.empty()) {
       out << "- (not measured: ";
       for(std::size_t i = 0; i < missing.size(); ++i)
@@ -611,7 +611,7 @@ void write_report(std::ostream& out, const std::vector<Mesh_result>& results, in
     const double overall = safe_ratio(double(geo_splits), double(dyer_splits));
     out << "2. Default rule ≤ " << percent(target_geometry_over_dyer) << " of the Dyer rule's splits: "
         << verdict_if(gd_complete, overall <= target_geometry_over_dyer) << " — overall " << percent(overall) << " ("
-        << geo_splits << " / " << dyer_splits << " splits, stack order), met on " << gd_met << " of " << n_gd
+        << geo_splits << " / " << dyer_splits << " splits, each rule with its default order), met on " << gd_met << " of " << n_gd
         << " meshes (per mesh: ";
     for(std::size_t i = 0; i < per_mesh_gd.size(); ++i)
       out << (i ? ", " : "") << per_mesh_gd[i];
@@ -646,7 +646,7 @@ void write_report(std::ostream& out, const std::vector<Mesh_result>& results, in
       return s.empty() ? std::string("none") : s;
     };
     const double rc_med = median(rc), ee_med = median(ee);
-    out << "\nTime targets over all " << rc.size() << " measured meshes (default rule + stack):\n\n";
+    out << "\nTime targets over all " << rc.size() << " measured meshes (default rule and order):\n\n";
     out << "3. Refine (Surface_mesh<Epick>) ≤ " << ratio(target_refine_over_copy) << "× the copy: median "
         << verdict_if(!rc.empty(), rc_med <= target_refine_over_copy) << " (" << ratio(rc_med)
         << "×); per mesh " << verdict_if(!rc.empty(), rc_missed.empty()) << ", met on "

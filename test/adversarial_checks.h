@@ -345,8 +345,9 @@ void high_valence(const std::string& tag)
 
 /// Termination: a zigzag rim out of the plane (a double cone of valence 120, height 0.05) makes the
 /// splits of the paper's rule cascade (beyond 25,000 splits); the default rule finishes: about
-/// 15,000 splits with a visitor (the local rule alone), about 1,800 without (its last resort). On the same cone of valence 1200 the default rule does not finish yet (beyond
-/// 240,000 splits): there the cap stops it and the input comes back exactly (issue 9, open).
+/// 11,500 splits with a visitor (the local rule alone), about 1,800 without (its last resort). On
+/// the same cone of valence 1200 a cap below what the default rule needs stops it, and the input
+/// comes back exactly (that it finishes without a cap: `cascade_1200_finishes()`).
 template <class Mesh>
 void cascade_finishes(const std::string& tag)
 {
@@ -385,6 +386,24 @@ void cascade_finishes(const std::string& tag)
     else
       CHECK(Surface_state<Mesh>(tm) == before);
   }
+}
+
+/// Termination on the zigzag cone of valence 1200, height 0.05 (issue 9): the local rule is stopped
+/// at 8 splits per NLD edge, the last resort's Dyer run finishes and bounds the others. Measured:
+/// 270,602 splits with Epick (about 16 s), 289,587 with Epeck (about 73 s, too long for a test:
+/// benchmark/RESULTS.md); before, the default rule did not finish. Delaunay, the surface kept.
+template <class Mesh>
+void cascade_1200_finishes(const std::string& tag)
+{
+  Mesh tm = build_mesh<Mesh>(double_cone(1200, 0.05, 0.01));
+  const Snapshot<Mesh> s = take_snapshot(tm);
+  const auto st = DM::refine_to_delaunay_mesh(tm); // no cap
+  INFO(tag << " zigzag double cone, 1200 sectors: " << st.splits << " splits");
+  CHECK(st.splits > 0);
+  CHECK(st.splits < 400000);
+  CHECK(DM::is_delaunay_mesh(tm));
+  CHECK(exact_delaunay_report(tm).nld() == 0);
+  check_surface_kept(tm, s, tag + " zigzag double cone, 1200 sectors");
 }
 
 /// Resource safety: the paper's rule (GEOMETRY_AWARE, kept as it is) still cascades on that cone.

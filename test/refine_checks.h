@@ -373,12 +373,22 @@ void refine_all_variants(const Mesh& tm, const std::string& what)
                                                            {DM::Split_rule::GEOMETRY_AWARE, " GEOMETRY_AWARE"},
                                                            {DM::Split_rule::DYER, " DYER"},
                                                            {DM::Split_rule::MIDPOINT, " MIDPOINT"}};
-  const DM::Processing_order orders[2] = {DM::Processing_order::STACK, DM::Processing_order::QUEUE};
+  const std::pair<DM::Processing_order, const char*> orders[3] = {{DM::Processing_order::STACK, " STACK"},
+                                                                   {DM::Processing_order::QUEUE, " QUEUE"},
+                                                                   {DM::Processing_order::PRIORITY, " PRIORITY"}};
   for(const auto& rule : rules)
-    for(auto order : orders) {
+    for(const auto& order : orders) {
       Mesh copy = tm;
-      const std::string name = what + rule.second + (order == DM::Processing_order::QUEUE ? " QUEUE" : " STACK");
-      refine_and_check(copy, name, DMP::split_rule(rule.first, DMP::processing_order(order)));
+      const std::string name = what + rule.second + order.second;
+      const auto st = refine_and_check(copy, name, DMP::split_rule(rule.first, DMP::processing_order(order.first)));
+      // the default order: PRIORITY for the adaptive rule, STACK for the others (same run, same splits)
+      if(order.first == (rule.first == DM::Split_rule::ADAPTIVE ? DM::Processing_order::PRIORITY
+                                                                : DM::Processing_order::STACK)) {
+        Mesh again = tm;
+        const auto by_default = refine_and_check(again, name + " (default order)", DMP::split_rule(rule.first));
+        CHECK(by_default.splits == st.splits);
+        CHECK(by_default.flips == st.flips);
+      }
     }
 }
 
@@ -629,7 +639,7 @@ void hand_built_toy_model(const std::string& tag)
   CHECK(st.splits >= 1);
   CHECK(st.boundary_splits == 0);
 
-  for(auto order : {DM::Processing_order::STACK, DM::Processing_order::QUEUE}) {
+  for(auto order : {DM::Processing_order::STACK, DM::Processing_order::QUEUE, DM::Processing_order::PRIORITY}) {
     Mesh copy = build_mesh<Mesh>(toy_model());
     refine_and_check(copy, tag + " toy model, order " + std::to_string(int(order)), DMP::processing_order(order));
   }

@@ -23,4 +23,5 @@ TEST_CASE("adversarial SM/Epick: genus 6", "[adversarial][sm][epick]") { A::high
 TEST_CASE("adversarial SM/Epick: already Delaunay, nothing changes", "[adversarial][sm][epick]") { A::already_delaunay<Mesh>(TAG); }
 TEST_CASE("adversarial SM/Epick: planar everywhere, flips only", "[adversarial][sm][epick]") { A::planar_everywhere<Mesh>(TAG); }
 TEST_CASE("adversarial SM/Epick: a zigzag double cone (120 sectors) finishes with the default rule", "[adversarial][termination][sm][epick]") { A::cascade_finishes<Mesh>(TAG); }
+TEST_CASE("adversarial SM/Epick: the zigzag double cone of 1200 sectors finishes with the default rule", "[adversarial][termination][sm][epick]") { A::cascade_1200_finishes<Mesh>(TAG); }
 TEST_CASE("adversarial SM/Epick: the split cap stops the paper's rule on a cascade, input restored", "[adversarial][split-limit][sm][epick]") { A::split_cap_on_an_exploding_mesh<Mesh>(TAG); }

@@ -62,11 +62,14 @@ const char* const help_text =
     "                         (within 5*2^-53*|coordinate| of their input edge);\n"
     "                         epeck: constructed exactly and rounded to the nearest\n"
     "                         doubles as they are made (half an ulp at most)\n"
-    "  --rule geometry|dyer|adaptive|midpoint\n"
-    "                         split rule: Liu et al. 2015 (default), Dyer et al. 2007,\n"
-    "                         the library's default (look-ahead; its last resort needs\n"
-    "                         no visitor, so not here) or the midpoint in I_s\n"
-    "  --order stack|queue    order of the work list of edges to split (default: stack)\n"
+    "  --rule adaptive|geometry|dyer|midpoint\n"
+    "                         split rule: the library's default (adaptive: look-ahead;\n"
+    "                         the tool reports progress through a visitor, so the\n"
+    "                         library's whole-mesh last resort does not run here),\n"
+    "                         Liu et al. 2015, Dyer et al. 2007 or the midpoint in I_s\n"
+    "  --order stack|queue|priority\n"
+    "                         order of the work list of edges to split (default: the\n"
+    "                         rule's, priority for adaptive, stack for the others)\n"
     "  --construction edge-refinement|geodesic-voronoi|naive-sampling\n"
     "                         Liu et al. 2015: Algorithm 2, splits of NLD edges (default);\n"
     "                         Algorithm 1, samples until every geodesic Voronoi cell of the\n"
@@ -201,7 +204,7 @@ struct Arguments
 
 struct Refine_options
 {
-  std::string input, output, stats, colored_ply, kernel = "epick", rule = "geometry", order = "stack";
+  std::string input, output, stats, colored_ply, kernel = "epick", rule = "adaptive", order;
   std::size_t max_splits = (std::numeric_limits<std::size_t>::max)();
   double coplanar_angle = 0.; // degrees; 0: off
   std::string construction = "edge-refinement"; // or geodesic-voronoi, naive-sampling
@@ -270,8 +273,9 @@ DM::Voronoi_refinement_statistics refine_mesh(Mesh& mesh, const Refine_options& 
                       o.kernel == "epeck",
                       DMP::maximum_number_of_splits(
                           o.max_splits,
-                          DMP::processing_order(o.order == "queue" ? DM::Processing_order::QUEUE
-                                                                    : DM::Processing_order::STACK,
+                          DMP::processing_order(o.order == "queue"      ? DM::Processing_order::QUEUE
+                                                : o.order == "priority" ? DM::Processing_order::PRIORITY
+                                                                        : DM::Processing_order::STACK,
                                                 DMP::split_rule(o.rule == "dyer"       ? DM::Split_rule::DYER
                                                                 : o.rule == "adaptive" ? DM::Split_rule::ADAPTIVE
                                                                 : o.rule == "midpoint" ? DM::Split_rule::MIDPOINT
@@ -511,8 +515,10 @@ int run_refine(int argc, char** argv)
     throw usage_error("--colored-ply needs a file ending in .ply, not '" + o.colored_ply + "'");
   if(o.rule != "geometry" && o.rule != "dyer" && o.rule != "adaptive" && o.rule != "midpoint")
     throw usage_error("--rule must be geometry, dyer, adaptive or midpoint, not '" + o.rule + "'");
-  if(o.order != "stack" && o.order != "queue")
-    throw usage_error("--order must be stack or queue, not '" + o.order + "'");
+  if(o.order.empty()) // the library's default order of the rule
+    o.order = o.rule == "adaptive" ? "priority" : "stack";
+  if(o.order != "stack" && o.order != "queue" && o.order != "priority")
+    throw usage_error("--order must be stack, queue or priority, not '" + o.order + "'");
   o.construction = a.get("--construction", o.construction);
   if(o.construction != "edge-refinement" && o.construction != "geodesic-voronoi" && o.construction != "naive-sampling")
     throw usage_error("--construction must be edge-refinement, geodesic-voronoi or naive-sampling, not '" +

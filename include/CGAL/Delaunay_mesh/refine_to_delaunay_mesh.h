@@ -35,82 +35,106 @@ namespace Delaunay_mesh {
 
 namespace internal {
 
-/// The last resort of `Split_rule::ADAPTIVE` (see \ref Delaunay_mesh_split_rules): the local rule
-/// runs first. When its splits cascade — more than `cascade_splits_per_nld_edge` splits per NLD edge
-/// of the input to split, a thing of CAD meshes with long thin fans, never of the organic meshes
-/// measured — or when it stops at the rounding limit of an inexact kernel, the mesh is given back
-/// (undo journal) and two other runs are tried, each capped at one split fewer than the best so far:
-/// the adaptive rule protecting small angles at input vertices by Dyer points, and Dyer's rule.
-/// The smallest result is kept (re-run if it was not the last one made). Only with the default
-/// visitor: a visitor of the caller's sees exactly one run, that of the local rule.
+/// The last resort of `Split_rule::ADAPTIVE` (see \ref Delaunay_mesh_split_rules), with the
+/// default visitor. The local rule runs first, and is stopped (the mesh given back by the undo
+/// journal) as soon as it makes more than `cascade_splits_per_nld_edge` splits per NLD edge of the
+/// input to split — its splits cascade, a thing of CAD meshes with long thin fans and of zigzag
+/// cones, never of the organic meshes measured — or when it stops at the rounding limit of an
+/// inexact kernel. Then, in this order: the local rule with the stack order (unless the caller's
+/// order is the stack), stopped in the same way; Dyer's rule; the adaptive rule protecting small
+/// angles at input vertices by Dyer points; the local rule again, unstopped; each capped at one
+/// split fewer than the best so far. The smallest result is kept (re-run if it was not the last one
+/// made). Every run is finite: the stopped ones by their stop, Dyer's by Dyer et al.'s argument (or
+/// by the best before it), the others by the cap of the best so far; only if no run before them
+/// finished (Dyer's
+/// at the rounding limit without a cap of the caller's do the other two stop at
+/// `trial_splits_per_nld_edge` splits per NLD edge. A visitor of the caller's sees exactly one run, that of the local rule, unstopped.
 constexpr double cascade_splits_per_nld_edge = 8.;
+constexpr double trial_splits_per_nld_edge = 64.;
 
 template <class Refinement, class TriangleMesh, class VPM, class Traits, class Visitor, class OriginMap>
 Refinement_statistics adaptive_portfolio(TriangleMesh& tm, VPM vpm, const Traits& traits, Visitor visitor,
                                          OriginMap origin_map, const Refinement_options& user)
 {
+  if(!std::is_same<Visitor, Default_refinement_visitor>::value) { // one run, seen by the visitor
+    Refinement only(tm, vpm, traits, visitor, origin_map, user);
+    return only.run();
+  }
   CGAL::Real_timer timer;
   timer.start();
-  Refinement_options local = user;
-  local.keep_journal = true;
-  std::exception_ptr local_failure;
-  Refinement_statistics best;
-  bool have_best = false;
+  std::exception_ptr failure;
   {
+    Refinement_options local = user;
+    local.cascade_splits_per_nld_edge = cascade_splits_per_nld_edge;
     Refinement first(tm, vpm, traits, visitor, origin_map, local);
     try {
-      best = first.run();
-      have_best = true;
+      return first.run();
     } catch(const Precision_limit_reached&) {
-      local_failure = std::current_exception(); // rolled back; the others may do without it
-    }
-    // A visitor of the caller's sees exactly one run: no last resort then.
-    if(have_best && !std::is_same<Visitor, Default_refinement_visitor>::value)
-      return best;
-    if(!have_best && !std::is_same<Visitor, Default_refinement_visitor>::value)
-      std::rethrow_exception(local_failure);
-    if(have_best) {
-      const double to_split = double(best.nld_before.non_flippable + best.nld_before.boundary);
-      if(double(best.splits) <= cascade_splits_per_nld_edge * to_split)
-        return best; // the journal goes with `first`
-      first.undo();
+      failure = std::current_exception(); // rolled back; the others may do without it
+    } catch(const Cascade_detected&) {    // rolled back
     }
   }
-  // The trials: {protect_angle, rule}; 10 degrees of protection.
-  const std::pair<double, Split_rule> trials[2] = {{10. * 3.14159265358979323846 / 180., Split_rule::ADAPTIVE},
-                                                   {0., Split_rule::DYER}};
-  int best_trial = -1; // -1: the local rule
+  // The trials: {rule, order, protect_angle, stopped at 8 N}; 10 degrees of protection. The first
+  // one changes only the order: the stack follows a cascade where it starts, which on regular
+  // meshes (the cylinders of anisotropy_benchmark) keeps the splits consistent.
+  struct Trial
+  {
+    Split_rule rule;
+    Processing_order order;
+    double protect_angle;
+    bool stopped;
+  };
+  const Trial trials[4] = {{Split_rule::ADAPTIVE, Processing_order::STACK, 0., true},
+                           {Split_rule::DYER, Processing_order::STACK, 0., false},
+                           {Split_rule::ADAPTIVE, user.order, 10. * 3.14159265358979323846 / 180., false},
+                           {Split_rule::ADAPTIVE, user.order, 0., false}};
+  const int n_trials = user.order == Processing_order::STACK ? 3 : 4; // the caller's stack: no first trial
+  const Trial* const first_trial = trials + (4 - n_trials);
+  Refinement_statistics best;
+  int best_trial = -1;
   bool best_is_in_the_mesh = false;
-  for(int i = 0; i < 2; ++i) {
+  for(int k = 0; k < n_trials; ++k) {
+    const Trial& t = first_trial[k];
+    const bool last = k + 1 == n_trials;
     Refinement_options o = user;
-    o.rule = trials[i].second;
-    o.protect_angle = trials[i].first;
-    o.keep_journal = true;
-    if(have_best)
+    o.rule = t.rule;
+    o.order = t.order;
+    o.protect_angle = t.protect_angle;
+    o.keep_journal = !last;
+    if(best_trial >= 0)
       o.maximum_number_of_splits = (std::min)(o.maximum_number_of_splits, best.splits == 0 ? 0 : best.splits - 1);
+    if(t.stopped)
+      o.cascade_splits_per_nld_edge = cascade_splits_per_nld_edge;
+    else if(t.rule != Split_rule::DYER && best_trial < 0 &&
+            user.maximum_number_of_splits == (std::numeric_limits<std::size_t>::max)())
+      o.cascade_splits_per_nld_edge = trial_splits_per_nld_edge; // Dyer's run failed, and no cap bounds these
+    const int i = int(&t - trials);
     Refinement trial(tm, vpm, traits, visitor, origin_map, o);
     try {
-      const Refinement_statistics st = trial.run();
-      best = st;
-      have_best = true;
+      best = trial.run();
       best_trial = i;
-      if(i == 1) {
-        best_is_in_the_mesh = true; // the last one: keep it
-        break;
-      }
-      trial.undo();
-    } catch(const Split_limit_exceeded&) { // no better than the best so far, or the user's cap
+      best_is_in_the_mesh = last;
+      if(!last)
+        trial.undo();
+    } catch(const Split_limit_exceeded&) { // no better than the best so far, or the caller's cap
+      if(best_trial < 0 && last)
+        throw;
     } catch(const Precision_limit_reached&) {
+      if(!failure)
+        failure = std::current_exception();
+    } catch(const Cascade_detected&) {
     }
   }
-  if(!have_best)
-    std::rethrow_exception(local_failure);
+  if(best_trial < 0) {
+    if(failure)
+      std::rethrow_exception(failure);
+    throw Split_limit_exceeded(user.maximum_number_of_splits);
+  }
   if(!best_is_in_the_mesh) {
     Refinement_options o = user;
-    if(best_trial >= 0) {
-      o.rule = trials[best_trial].second;
-      o.protect_angle = trials[best_trial].first;
-    }
+    o.rule = trials[best_trial].rule;
+    o.order = trials[best_trial].order;
+    o.protect_angle = trials[best_trial].protect_angle;
     Refinement final_run(tm, vpm, traits, visitor, origin_map, o);
     best = final_run.run();
   }

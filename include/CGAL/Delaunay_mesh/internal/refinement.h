@@ -71,7 +71,15 @@ struct Refinement_options
   bool keep_journal = false;       // after success, keep the undo journal for undo()
   double cosine_of_maximum_angle = 0.; // > 0: near-planar regions (planar_regions.h), issue 10
   bool work_bound = true;              // the safety net (Work_limit_reached), off with a split cap
+  /// > 0: stop (roll back, throw `Cascade_detected`) past this many splits per NLD edge of the
+  /// input to split (non-flippable and boundary), at least one
+  double cascade_splits_per_nld_edge = 0.;
 };
+
+/// Thrown by `Delaunay_refinement::run()` (after its roll-back) when the splits pass
+/// `Refinement_options::cascade_splits_per_nld_edge`; caught by the last resort of the adaptive rule.
+struct Cascade_detected
+{};
 
 template <class TriangleMesh, class VertexPointMap, class Traits, class Visitor, class OriginMap>
 class Delaunay_refinement
@@ -177,6 +185,10 @@ private:
       else if(work_.size() > queued)
         ++(is_border_edge(halfedge(e, tm_), tm_) ? stats_.nld_before.boundary : stats_.nld_before.non_flippable);
     }
+    if(options_.cascade_splits_per_nld_edge > 0.)
+      cascade_limit_ = (std::max)(std::size_t(1), std::size_t(options_.cascade_splits_per_nld_edge *
+                                                              double(stats_.nld_before.non_flippable +
+                                                                     stats_.nld_before.boundary)));
     try {
       flip_until_locally_delaunay();
       work_through_the_list();
@@ -1021,6 +1033,8 @@ private:
   {
     if(stats_.splits >= options_.maximum_number_of_splits)
       throw Split_limit_exceeded(options_.maximum_number_of_splits);
+    if(stats_.splits >= cascade_limit_)
+      throw Cascade_detected();
     const Input_edge& ie = input_edges_[e_in];
     const double t_a = parameter_on(source(h, tm_), e_in), t_b = parameter_on(target(h, tm_), e_in);
     if(!(t > (std::min)(t_a, t_b) && t < (std::max)(t_a, t_b)))
@@ -1102,6 +1116,7 @@ private:
   Face_int_map region_;
 
   double scale_ = 1.; // a power of two, see xyz()
+  std::size_t cascade_limit_ = (std::numeric_limits<std::size_t>::max)(); // see Cascade_detected
   std::size_t pool_exhausted_splits_ = 0; // splits past the guard with no candidate left in the sub-edge
   Undo_journal<TriangleMesh> journal_;
   std::vector<Input_edge> input_edges_;

@@ -236,8 +236,9 @@ inline int nld_edges_after_split(const Butterfly& w, double x)
 /// best-scored candidate whose stored point makes no zero-area triangle is taken (the profile's
 /// exact test, with rounded points). Candidates closer than 2 % of L to an end are not considered.
 /// (Until 2026-12-17 the count used the traits' exact predicates on the stored point for every
-/// candidate: on the 116 libcgal-demo triangle meshes this chose the same points but for rounding
-/// near ties, with 0.05 % more splits in total, and took about half of the refinement's time.) With `protect_angle` > 0 (the
+/// candidate: on 28 of the libcgal-demo meshes (the CAD ones and those of the targets) it chose the
+/// same points but for rounding near ties, with 0.06 % more splits in total, and took about half
+/// of the refinement's time.) With `protect_angle` > 0 (the
 /// driver's last resort, never the first run), the Dyer points of a sub-edge at an input vertex
 /// whose angle is smaller get 3 off their score.
 ///
