@@ -275,6 +275,8 @@ DM::Voronoi_refinement_statistics refine_mesh(Mesh& mesh, const Refine_options& 
                           o.max_splits,
                           DMP::processing_order(o.order == "queue"      ? DM::Processing_order::QUEUE
                                                 : o.order == "priority" ? DM::Processing_order::PRIORITY
+                                                : o.order == "stack"    ? DM::Processing_order::STACK
+                                                : o.rule == "adaptive"  ? DM::Processing_order::PRIORITY // the rule's
                                                                         : DM::Processing_order::STACK,
                                                 DMP::split_rule(o.rule == "dyer"       ? DM::Split_rule::DYER
                                                                 : o.rule == "adaptive" ? DM::Split_rule::ADAPTIVE

@@ -544,8 +544,9 @@ no_outputs "simplify over an existing OUT"
 expect 0 "simplify --kernel epeck" -- "$tool" simplify "$data/elephant.off" el_epeck_500.off --vertices 500 --kernel epeck
 contains out.txt "refined first"
 expect 0 "  the result is a Delaunay mesh" -- "$tool" check el_epeck_500.off
+expect 0 "refine --kernel epeck with the default rule and order" -- "$tool" refine "$data/elephant.off" el_epeck_default.off --kernel epeck
 expect 0 "  its vertices are those of refine --kernel epeck, bit for bit" -- \
-  "$same" --subset el_epeck_geometry_stack.off el_epeck_500.off
+  "$same" --subset el_epeck_default.off el_epeck_500.off
 expect 0 "simplify the refined elephant with --kernel epeck" -- "$tool" simplify elephant.off el_epeck_s.off --vertices 500 --kernel epeck
 cmp -s el_epeck_s.off el_500.off || fail "epeck and epick simplifications of the same Delaunay mesh differ"
 expect 0 "simplify to PLY with levels" -- "$tool" simplify elephant.off el_s.ply --vertices 500 --levels 1000
