@@ -32,8 +32,9 @@ enum class Split_rule
   /// distances \f$ 2^k \f$ from the ends of the input edge (Dyer's rings) — by a look-ahead: how
   /// many of the six edges the split makes or changes would be NLD afterwards, and how unbalanced
   /// the halves are. After a bounded number of splits outside the candidate pools on one input
-  /// edge, only the pools' candidates (eq. 1-2 of Liu et al. 2015) are used there, which bounds the
-  /// work (see \ref Delaunay_mesh_termination "Termination").
+  /// edge, only the pools' candidates (eq. 1-2 of Liu et al. 2015) are used there; runs whose splits
+  /// cascade are stopped and replaced by a last resort whose runs are all bounded (see
+  /// \ref Delaunay_mesh_termination "Termination"). Its default order is `Processing_order::PRIORITY`.
   ADAPTIVE,
   /// Liu et al. 2015, Algorithm 2: unfold the butterfly of the edge, intersect the interval
   /// \f$ I_0 \f$ (both halves Delaunay) with as many of \f$ I_1 \dots I_4 \f$ (neighbour edges stay

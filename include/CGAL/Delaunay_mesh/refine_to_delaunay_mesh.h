@@ -167,16 +167,18 @@ Refinement_statistics adaptive_portfolio(TriangleMesh& tm, VPM vpm, const Traits
 /// stores, and lies within rounding of the input surface.
 ///
 /// The split rule is `Split_rule::ADAPTIVE` unless `split_rule` says otherwise: candidate points of
-/// the edge weighed by an exact look-ahead (how many of the six edges the split makes or changes would
-/// be NLD), with a last resort on meshes where the splits cascade (two more runs, the smallest result
-/// kept; see \ref Delaunay_mesh_split_rules "Split rules").
+/// the edge weighed by a look-ahead (how many of the six edges the split makes or changes would be
+/// NLD), its work list ordered by `Processing_order::PRIORITY`, with a last resort on runs whose
+/// splits cascade (the first run stopped at 8 splits per NLD edge to split, then up to four more
+/// runs, the smallest result kept; see \ref Delaunay_mesh_split_rules "Split rules").
 ///
 /// Termination (\ref Delaunay_mesh_termination "Termination"): with `ADAPTIVE` and `MIDPOINT`, after
 /// 8 splits of one input edge at points outside its candidate pool (eq. 1-2), that edge is split only
-/// at pool candidates, each usable once, while a sub-edge to split holds one; this bounds the splits
-/// by the paper's bound plus 9 per input edge. Past that (a sub-edge with no candidate left), Dyer's
-/// power-of-two rule is used, outside the bound; `GEOMETRY_AWARE` is not bounded.
-/// `parameters::maximum_number_of_splits()` is the safety net in every case.
+/// at pool candidates, each usable once, while a sub-edge to split holds one; past that (a sub-edge
+/// with no candidate left), Dyer's power-of-two rule is used. With the default visitor every run of
+/// `ADAPTIVE` is moreover bounded: by its stop, by Dyer's rule (which terminates) or by the best run
+/// before it. `GEOMETRY_AWARE` is not bounded. `parameters::maximum_number_of_splits()` is the
+/// safety net in every case.
 ///
 /// \tparam TriangleMesh a model of `MutableFaceGraph`
 /// \tparam NamedParameters a sequence of named parameters
