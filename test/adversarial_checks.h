@@ -390,7 +390,7 @@ void cascade_finishes(const std::string& tag)
 
 /// Termination on the zigzag cone of valence 1200, height 0.05 (issue 9): the local rule is stopped
 /// at 8 splits per NLD edge, the last resort's Dyer run finishes and bounds the others. Measured:
-/// 270,602 splits with Epick (about 16 s), 289,587 with Epeck (about 73 s, too long for a test:
+/// 270,602 splits with Epick (16-22 s), 289,587 with Epeck (73-304 s, too long for a test:
 /// benchmark/RESULTS.md); before, the default rule did not finish. Delaunay, the surface kept.
 template <class Mesh>
 void cascade_1200_finishes(const std::string& tag)

@@ -735,6 +735,8 @@ private:
     };
     Split_profile profile{w, parameter_on(a, e_in), parameter_on(b, e_in), is_input_vertex(a),
                           is_input_vertex(b), ie.length, ie.pool, ie.off_pool_splits};
+    const std::function<int(double)> look_ahead = [this, h, e_in](double t) { return exact_look_ahead(h, e_in, t); };
+    profile.exact_look_ahead = &look_ahead;
     if(stores_rounded_points())
       profile.makes_degenerate_triangle = &degenerate;
     switch(options_.rule) {
@@ -766,6 +768,53 @@ private:
           return true;
       }
     return false;
+  }
+
+  /// The exact look-ahead of a split of the edge of `h` at parameter `t` of input edge `e_in`: how
+  /// many of the two halves and the four wings would be NLD, by the traits' exact predicates on the
+  /// point that `split_point()` would store; 100 if that point would make a degenerate triangle
+  /// (possible only with rounded points).
+  int exact_look_ahead(halfedge_descriptor h, std::int32_t e_in, double t) const
+  {
+    const Point_3 p = split_point(input_edges_[e_in], t);
+    const auto cot_sum = traits_.cotangent_sum_sign_3_object();
+    const auto cot = traits_.cotangent_sign_3_object();
+    const auto collinear = traits_.collinear_3_object();
+    const Point_3& pa = get(vpm_, source(h, tm_));
+    const Point_3& pb = get(vpm_, target(h, tm_));
+    int n = 0;
+    const halfedge_descriptor sides[2] = {h, opposite(h, tm_)};
+    const Point_3* apex[2] = {nullptr, nullptr};
+    for(int i = 0; i < 2; ++i)
+      if(!is_border(sides[i], tm_)) {
+        apex[i] = &get(vpm_, target(next(sides[i], tm_), tm_));
+        if(collinear(pa, p, *apex[i]) || collinear(p, pb, *apex[i]))
+          return 100;
+      }
+    // the halves (a, p) and (p, b)
+    for(int half = 0; half < 2; ++half) {
+      const Point_3& u = half == 0 ? pa : p;
+      const Point_3& v = half == 0 ? p : pb;
+      const CGAL::Sign sg = (apex[0] && apex[1]) ? cot_sum(u, v, *apex[0], *apex[1])
+                                                 : cot(u, v, apex[0] ? *apex[0] : *apex[1]);
+      if(sg == CGAL::NEGATIVE)
+        ++n;
+    }
+    // the wings: the other two edges of each triangle at h, seen from p and from across
+    for(int i = 0; i < 2; ++i) {
+      if(!apex[i])
+        continue;
+      for(const halfedge_descriptor g : {next(sides[i], tm_), prev(sides[i], tm_)}) {
+        const Point_3& u = get(vpm_, source(g, tm_));
+        const Point_3& v = get(vpm_, target(g, tm_));
+        const halfedge_descriptor go = opposite(g, tm_);
+        const CGAL::Sign sg = is_border(go, tm_) ? cot(u, v, p)
+                                                 : cot_sum(u, v, p, get(vpm_, target(next(go, tm_), tm_)));
+        if(sg == CGAL::NEGATIVE)
+          ++n;
+      }
+    }
+    return n;
   }
 
   /// The termination guard of the bounded rules (all but GEOMETRY_AWARE, kept as the paper's rule

@@ -50,6 +50,11 @@ struct Split_profile
   /// would be collinear with a, c or with b, d (a zero-area triangle), by the traits' exact
   /// predicates on that point. Null when points are stored exactly (never degenerate then).
   const std::function<bool(double)>* makes_degenerate_triangle = nullptr;
+  /// The exact look-ahead, if the driver offers one: for a parameter t on e, how many of the six
+  /// edges a split at the point stored for t would make or change are NLD, by the traits' exact
+  /// predicates on the points that would be stored (a large number if that point would make a
+  /// degenerate triangle).
+  const std::function<int(double)>* exact_look_ahead = nullptr;
 
   double L() const { return butterfly.L; }
   /// The parameter on e of the point at distance x from a.
@@ -231,14 +236,13 @@ inline int nld_edges_after_split(const Butterfly& w, double x)
 ///    a common input vertex then land on common circles around it, and the triangles between two
 ///    circles are isosceles trapezoids, cocircular, thus locally Delaunay.
 /// The score of x is the number of the six edges the split makes or changes that would be NLD
-/// afterwards, judged in the unfolded plane (`nld_edges_after_split()`), plus
+/// afterwards — by the driver's exact look-ahead on the point that would be stored when the profile
+/// offers one, else in the unfolded plane (`nld_edges_after_split()`) — plus
 /// 0.4 (0.5 - min(x, L - x) / L): the fewest NLD edges first, then the most balanced halves. The
 /// best-scored candidate whose stored point makes no zero-area triangle is taken (the profile's
 /// exact test, with rounded points). Candidates closer than 2 % of L to an end are not considered.
-/// (Until 2026-12-17 the count used the traits' exact predicates on the stored point for every
-/// candidate: on 28 of the libcgal-demo meshes (the CAD ones and those of the targets) it chose the
-/// same points but for rounding near ties, with 0.06 % more splits in total, and took about half
-/// of the refinement's time.) With `protect_angle` > 0 (the
+/// (Scoring in the unfolded plane only chose the same points on 28 libcgal-demo meshes, 0.06 % fewer
+/// splits, in about half the time, but cascaded on the needle pair of fuzz/regressions with Epeck.) With `protect_angle` > 0 (the
 /// driver's last resort, never the first run), the Dyer points of a sub-edge at an input vertex
 /// whose angle is smaller get 3 off their score.
 ///
@@ -313,7 +317,9 @@ struct Adaptive_split_rule
     for(int i = 0; i < n; ++i) {
       const double x = c[std::size_t(i)];
       const double balance = (std::min)(x, L - x) / L; // (0, 0.5]
-      score[std::size_t(i)] = double(nld_edges_after_split(w, x)) + 0.4 * (0.5 - balance) - bonus[std::size_t(i)];
+      const int nld = p.exact_look_ahead ? (*p.exact_look_ahead)(parameter_between(p.t_a, p.t_b, x / L))
+                                         : nld_edges_after_split(w, x);
+      score[std::size_t(i)] = double(nld) + 0.4 * (0.5 - balance) - bonus[std::size_t(i)];
       rank[std::size_t(i)] = i;
     }
     std::stable_sort(rank.begin(), rank.begin() + n,
