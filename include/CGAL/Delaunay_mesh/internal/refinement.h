@@ -776,45 +776,7 @@ private:
   /// (possible only with rounded points).
   int exact_look_ahead(halfedge_descriptor h, std::int32_t e_in, double t) const
   {
-    const Point_3 p = split_point(input_edges_[e_in], t);
-    const auto cot_sum = traits_.cotangent_sum_sign_3_object();
-    const auto cot = traits_.cotangent_sign_3_object();
-    const auto collinear = traits_.collinear_3_object();
-    const Point_3& pa = get(vpm_, source(h, tm_));
-    const Point_3& pb = get(vpm_, target(h, tm_));
-    int n = 0;
-    const halfedge_descriptor sides[2] = {h, opposite(h, tm_)};
-    const Point_3* apex[2] = {nullptr, nullptr};
-    for(int i = 0; i < 2; ++i)
-      if(!is_border(sides[i], tm_)) {
-        apex[i] = &get(vpm_, target(next(sides[i], tm_), tm_));
-        if(collinear(pa, p, *apex[i]) || collinear(p, pb, *apex[i]))
-          return 100;
-      }
-    // the halves (a, p) and (p, b)
-    for(int half = 0; half < 2; ++half) {
-      const Point_3& u = half == 0 ? pa : p;
-      const Point_3& v = half == 0 ? p : pb;
-      const CGAL::Sign sg = (apex[0] && apex[1]) ? cot_sum(u, v, *apex[0], *apex[1])
-                                                 : cot(u, v, apex[0] ? *apex[0] : *apex[1]);
-      if(sg == CGAL::NEGATIVE)
-        ++n;
-    }
-    // the wings: the other two edges of each triangle at h, seen from p and from across
-    for(int i = 0; i < 2; ++i) {
-      if(!apex[i])
-        continue;
-      for(const halfedge_descriptor g : {next(sides[i], tm_), prev(sides[i], tm_)}) {
-        const Point_3& u = get(vpm_, source(g, tm_));
-        const Point_3& v = get(vpm_, target(g, tm_));
-        const halfedge_descriptor go = opposite(g, tm_);
-        const CGAL::Sign sg = is_border(go, tm_) ? cot(u, v, p)
-                                                 : cot_sum(u, v, p, get(vpm_, target(next(go, tm_), tm_)));
-        if(sg == CGAL::NEGATIVE)
-          ++n;
-      }
-    }
-    return n;
+    return nld_after_split_at(h, split_point(input_edges_[e_in], t));
   }
 
   /// The termination guard of the bounded rules (all but GEOMETRY_AWARE, kept as the paper's rule
@@ -875,13 +837,6 @@ private:
     insert_vertex(h, e_in, decision.t);
   }
 
-  /// Exact constructions only: when the split point of the rule leaves NLD edges (exact
-  /// look-ahead), the foot of an apex that is an input vertex on the input edge, constructed
-  /// exactly (its parameter is a number of the kernel, not a double), if it lies strictly inside
-  /// the sub-edge and leaves none of the six edges of the split NLD. The foot makes the angles at the new vertex in the
-  /// apex's triangle right: on a cap (an apex close to the edge) it is the one point that makes
-  /// both wings Delaunay, and a double parameter cannot express it. `t` is then a double
-  /// approximation of the foot's parameter (for the rules and Split_vertex_origin).
   /// How many of the two halves and the four wings of a split of the edge of `h` at the point `p`
   /// would be NLD, by the traits' exact predicates; 100 if `p` would make a zero-area triangle.
   int nld_after_split_at(halfedge_descriptor h, const Point_3& p) const
@@ -924,6 +879,13 @@ private:
     return n;
   }
 
+  /// Exact constructions only: when the split point of the rule leaves NLD edges (exact
+  /// look-ahead), the foot of an apex that is an input vertex on the input edge, constructed
+  /// exactly (its parameter is a number of the kernel, not a double), if it lies strictly inside
+  /// the sub-edge and leaves none of the six edges of the split NLD. The foot makes the angles at the new vertex in the
+  /// apex's triangle right: on a cap (an apex close to the edge) it is the one point that makes
+  /// both wings Delaunay, and a double parameter cannot express it. `t` is then a double
+  /// approximation of the foot's parameter (for the rules and Split_vertex_origin).
   bool exact_foot(halfedge_descriptor h, std::int32_t e_in, double t_rule, Point_3& foot, double& t) const
   {
     typedef typename CGAL::Kernel_traits<Point_3>::Kernel K;
