@@ -116,7 +116,12 @@ void check_split_point_storage(const Soup& soup, bool round, const std::string& 
     if(p == x)
       ++exactly_on_edge;
     if(is_exact_construction_point<Point>() && !round) {
-      CHECK(p == x);
+      // exactly on its input edge, strictly between its ends: at a + t (b - a), or (issue 10) at
+      // the exact foot of an apex, whose parameter o.t is then the double nearest to the exact one
+      CHECK(CGAL::collinear(a, p, b));
+      CHECK(CGAL::collinear_are_strictly_ordered_along_line(a, p, b));
+      const double t_exact = CGAL::to_double(((p - a) * (b - a)) / (b - a).squared_length());
+      CHECK((p == x || std::abs(t_exact - o.t) <= 4 * std::numeric_limits<double>::epsilon() * std::abs(o.t)));
       continue;
     }
     for(int i = 0; i < 3; ++i) {

@@ -183,19 +183,29 @@ TEST_CASE("fuzz: a needle pair on which the paper's rule runs away finishes with
   CHECK(st.splits < 50000);
 }
 
-TEST_CASE("fuzz: the paper's rule on that needle pair hits the split cap with Epeck, input restored (resource safety)",
+TEST_CASE("fuzz: the paper's rule on that needle pair with Epeck: finishes; a split cap it reaches restores the input",
           "[fuzz][regression][split-limit]")
 {
   typedef CGAL::Surface_mesh<dmt::Epeck::Point_3> EMesh;
   EMesh tm = read_off<dmt::Epeck>("slow-needle-epeck-split-cascade.off");
   const dmt::Surface_state<EMesh> before(tm);
   const std::size_t cap = 3000;
+  // Its splits cascaded until the cap before exact constructions could split at the exact foot of
+  // an apex (issue 10); now they end.
+  {
+    EMesh refined = tm;
+    const auto st =
+        DM::refine_to_delaunay_mesh(refined, DMP::maximum_number_of_splits(cap, DMP::split_rule(DM::Split_rule::GEOMETRY_AWARE)));
+    CHECK(st.splits < cap);
+    CHECK(dmt::exact_delaunay_report(refined).delaunay());
+  }
+  // Resource safety: a cap below what it needs throws, with the input given back.
   bool thrown = false;
   try {
-    DM::refine_to_delaunay_mesh(tm, DMP::maximum_number_of_splits(cap, DMP::split_rule(DM::Split_rule::GEOMETRY_AWARE)));
+    DM::refine_to_delaunay_mesh(tm, DMP::maximum_number_of_splits(0, DMP::split_rule(DM::Split_rule::GEOMETRY_AWARE)));
   } catch(const DM::Split_limit_exceeded& e) {
     thrown = true;
-    CHECK(e.limit() == cap);
+    CHECK(e.limit() == 0);
   }
   CHECK(thrown);
   CHECK(dmt::Surface_state<EMesh>(tm) == before);
