@@ -52,22 +52,6 @@
 #include <string>
 #include <vector>
 
-#ifndef DELAUNAY_MESH_DATA_DIR
-#define DELAUNAY_MESH_DATA_DIR "data/meshes"
-#endif
-#ifndef DELAUNAY_MESH_SOURCE_DIR
-#define DELAUNAY_MESH_SOURCE_DIR "."
-#endif
-#ifndef DELAUNAY_MESH_BENCHMARK_BINARY_DIR
-#define DELAUNAY_MESH_BENCHMARK_BINARY_DIR "."
-#endif
-#ifndef DELAUNAY_MESH_BENCHMARK_REVISION
-#define DELAUNAY_MESH_BENCHMARK_REVISION "unknown"
-#endif
-#ifndef DELAUNAY_MESH_BENCHMARK_BUILD_TYPE
-#define DELAUNAY_MESH_BENCHMARK_BUILD_TYPE ""
-#endif
-
 #include "benchmark_support.h"
 
 namespace {

@@ -7,6 +7,23 @@
 #ifndef DELAUNAY_MESH_BENCHMARK_SUPPORT_H
 #define DELAUNAY_MESH_BENCHMARK_SUPPORT_H
 
+// Set by benchmark/CMakeLists.txt; these fallbacks let a program be compiled by hand.
+#ifndef DELAUNAY_MESH_DATA_DIR
+#define DELAUNAY_MESH_DATA_DIR "data/meshes"
+#endif
+#ifndef DELAUNAY_MESH_SOURCE_DIR
+#define DELAUNAY_MESH_SOURCE_DIR "."
+#endif
+#ifndef DELAUNAY_MESH_BENCHMARK_BINARY_DIR
+#define DELAUNAY_MESH_BENCHMARK_BINARY_DIR "."
+#endif
+#ifndef DELAUNAY_MESH_BENCHMARK_REVISION
+#define DELAUNAY_MESH_BENCHMARK_REVISION "unknown"
+#endif
+#ifndef DELAUNAY_MESH_BENCHMARK_BUILD_TYPE
+#define DELAUNAY_MESH_BENCHMARK_BUILD_TYPE ""
+#endif
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>

@@ -49,16 +49,6 @@
 #include <string>
 #include <vector>
 
-#ifndef DELAUNAY_MESH_DATA_DIR
-#define DELAUNAY_MESH_DATA_DIR "data/meshes"
-#endif
-#ifndef DELAUNAY_MESH_BENCHMARK_REVISION
-#define DELAUNAY_MESH_BENCHMARK_REVISION "unknown"
-#endif
-#ifndef DELAUNAY_MESH_BENCHMARK_BUILD_TYPE
-#define DELAUNAY_MESH_BENCHMARK_BUILD_TYPE ""
-#endif
-
 #include "benchmark_support.h"
 #include "near_planar_inputs.h"
 

@@ -70,19 +70,6 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#ifndef DELAUNAY_MESH_DATA_DIR
-#define DELAUNAY_MESH_DATA_DIR "data/meshes"
-#endif
-#ifndef DELAUNAY_MESH_SOURCE_DIR
-#define DELAUNAY_MESH_SOURCE_DIR "."
-#endif
-#ifndef DELAUNAY_MESH_BENCHMARK_REVISION
-#define DELAUNAY_MESH_BENCHMARK_REVISION "unknown"
-#endif
-#ifndef DELAUNAY_MESH_BENCHMARK_BUILD_TYPE
-#define DELAUNAY_MESH_BENCHMARK_BUILD_TYPE ""
-#endif
-
 #include "benchmark_support.h"
 
 namespace {

@@ -31,16 +31,6 @@
 #include <string>
 #include <vector>
 
-#ifndef DELAUNAY_MESH_DATA_DIR
-#define DELAUNAY_MESH_DATA_DIR "data/meshes"
-#endif
-#ifndef DELAUNAY_MESH_BENCHMARK_BUILD_TYPE
-#define DELAUNAY_MESH_BENCHMARK_BUILD_TYPE ""
-#endif
-#ifndef DELAUNAY_MESH_BENCHMARK_REVISION
-#define DELAUNAY_MESH_BENCHMARK_REVISION "unknown"
-#endif
-
 namespace {
 
 using namespace dm_bench;
