@@ -45,10 +45,10 @@ namespace internal {
 /// angles at input vertices by Dyer points; the local rule again, unstopped; each capped at one
 /// split fewer than the best so far. The smallest result is kept (re-run if it was not the last one
 /// made). Every run is finite: the stopped ones by their stop, Dyer's by Dyer et al.'s argument (or
-/// by the best before it), the others by the cap of the best so far; only if no run before them
-/// finished (Dyer's
-/// at the rounding limit without a cap of the caller's do the other two stop at
-/// `trial_splits_per_nld_edge` splits per NLD edge. A visitor of the caller's sees exactly one run, that of the local rule, unstopped.
+/// by the best before it), the others by the cap of the best so far. If no run before them finished
+/// (Dyer's stopped at the rounding limit) and the caller set no cap, the last two stop at
+/// `trial_splits_per_nld_edge` splits per NLD edge. A visitor of the caller's sees exactly one run,
+/// that of the local rule, unstopped. A `Work_limit_reached` of any run ends the call.
 constexpr double cascade_splits_per_nld_edge = 8.;
 constexpr double trial_splits_per_nld_edge = 64.;
 
