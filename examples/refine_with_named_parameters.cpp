@@ -141,5 +141,34 @@ int main(int argc, char** argv)
             << " of the input (largest move of one flip: " << flat.largest_flip_deviation << ")\n";
   if(!DM::is_delaunay_mesh(disk))
     return 1;
+
+  // 5. A visitor that accepts restarts. When the splits of the adaptive rule cascade (CAD meshes
+  //    with long thin fans), its last resort undoes the run and tries other rules, keeping the
+  //    smallest result. A visitor that declares on_restart() is told each time and sees every run;
+  //    any other visitor (Counting_visitor above) sees one run, without that last resort.
+  struct Restartable_visitor : Counting_visitor
+  {
+    std::shared_ptr<std::size_t> runs = std::make_shared<std::size_t>(1);
+    void on_restart() // the operations reported so far were undone: the mesh is the input again
+    {
+      *counts = Counts();
+      ++*runs;
+    }
+  };
+  const std::string cad_path = argc > 2 ? argv[2] : DELAUNAY_MESH_DATA_DIR "/pinion.off";
+  Mesh cad;
+  if(CGAL::IO::read_polygon_mesh(cad_path, cad) && CGAL::is_triangle_mesh(cad)) {
+    Mesh one_run = cad;
+    Counting_visitor plain;
+    const DM::Refinement_statistics s1 = DM::refine_to_delaunay_mesh(one_run, DMP::visitor(plain));
+    Restartable_visitor restartable;
+    const DM::Refinement_statistics s2 = DM::refine_to_delaunay_mesh(cad, DMP::visitor(restartable));
+    std::cout << "\n" << cad_path << ": " << s1.splits << " splits with a visitor that sees one run, " << s2.splits
+              << " with one that accepts restarts (" << *restartable.runs << " runs)\n";
+    // What the restartable visitor saw since its last on_restart() is the result.
+    if(restartable.counts->splits != s2.splits || restartable.counts->flips != s2.flips || s2.splits > s1.splits ||
+       !DM::is_delaunay_mesh(cad) || !DM::is_delaunay_mesh(one_run))
+      return 1;
+  }
   return DM::is_delaunay_mesh(mesh) ? 0 : 1;
 }

@@ -39,9 +39,10 @@ struct Mesh_types
 };
 
 /// Counts the callbacks and records every split; its state lives behind a pointer (visitors are
-/// copied).
+/// copied). It has no `on_restart()`: the refinement shows it exactly one run (with the adaptive
+/// rule, the local rule without its last resort).
 template <class VD>
-struct Recording_visitor : public DM::Default_refinement_visitor
+struct One_run_recording_visitor : public DM::Default_refinement_visitor
 {
   struct Log
   {
@@ -49,9 +50,10 @@ struct Recording_visitor : public DM::Default_refinement_visitor
     std::size_t last_progress_splits = 0;
     bool progress_monotone = true;
     std::vector<std::pair<VD, DM::Split_vertex_origin<VD> > > split_log;
+    std::size_t restarts = 0; // on_restart() calls (Recording_visitor)
   };
   Log* log = nullptr;
-  explicit Recording_visitor(Log* l) : log(l) {}
+  explicit One_run_recording_visitor(Log* l) : log(l) {}
 
   template <class H>
   void on_flip(H) { ++log->flips; }
@@ -67,6 +69,22 @@ struct Recording_visitor : public DM::Default_refinement_visitor
     if(splits < log->last_progress_splits)
       log->progress_monotone = false;
     log->last_progress_splits = splits;
+  }
+};
+
+/// The same with `on_restart()`: the refinement may undo a run and start another under it (the last
+/// resort of the adaptive rule, near-planar regions given back); the log then starts again, so it
+/// holds the run whose result is returned.
+template <class VD>
+struct Recording_visitor : public One_run_recording_visitor<VD>
+{
+  typedef typename One_run_recording_visitor<VD>::Log Log;
+  explicit Recording_visitor(Log* l) : One_run_recording_visitor<VD>(l) {}
+  void on_restart()
+  {
+    const std::size_t restarts = this->log->restarts + 1;
+    *this->log = Log();
+    this->log->restarts = restarts;
   }
 };
 
@@ -350,7 +368,7 @@ DM::Refinement_statistics refine_and_check(Mesh& tm, const std::string& what, co
     REQUIRE_NOTHROW(st = DM::refine_to_delaunay_mesh(tm, DMP::vertex_origin_map(omap, base_np).visitor(visitor)));
   }
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::cout << "  " << what << ": V " << s.topo.vertices << " -> " << num_vertices(tm) << ", NLD before "
+  std::cout << "  " << what << ": V " << s.topo.vertices << " -> " << vertices(tm).size() << ", NLD before "
             << st.nld_before.flippable << "/" << st.nld_before.non_flippable << "/" << st.nld_before.boundary
             << " (flippable/non-flippable/boundary), splits " << st.splits << " (boundary " << st.boundary_splits
             << ", candidate misses " << st.candidate_misses << "), flips " << st.flips << ", " << secs << " s"
@@ -394,9 +412,9 @@ void refine_all_variants(const Mesh& tm, const std::string& what)
 
 /// An anisotropic torus (400 x 8 vertices, radii 3 and 1: triangles of aspect ratio about 12 on the
 /// outer equator, 25 on the inner one): the default rule finishes on both kernels, without a rounding
-/// failure, Delaunay, input vertices kept. Measured with a visitor (the local rule alone): about
-/// 10 V splits on either kernel — more than the 4 V that issue 9 asks for; the bound below is a
-/// regression bound.
+/// failure, Delaunay, input vertices kept. Measured with the tests' visitor, which accepts restarts
+/// (so the last resort runs): 8,002 splits = 2.5 V on either kernel, a DM of 3.5 V (the local rule
+/// alone, with a visitor that sees one run: about 10 V splits); the bound is a regression bound.
 template <class Mesh>
 void anisotropic_torus(const std::string& tag)
 {
@@ -404,19 +422,54 @@ void anisotropic_torus(const std::string& tag)
   const std::size_t V = topology(tm).vertices;
   const auto st = refine_and_check(tm, tag + " anisotropic torus 400x8");
   INFO(tag << " anisotropic torus: " << st.splits << " splits on " << V << " vertices");
-  CHECK(st.splits <= 12 * V);
+  CHECK(st.splits <= 3 * V);
   CHECK(topology(tm).euler() == 0);
 }
 
 /// A CAD mesh (long thin fans): the default rule finishes, Delaunay, input vertices kept, with at
-/// most `max_splits` splits (a regression bound, measured with Epick plus a margin).
+/// most `max_splits` splits (a regression bound, measured with Epick plus a margin). The visitor of
+/// refine_and_check() accepts restarts: it gets the default visitor's result, last resort included
+/// (same splits and flips); a visitor without on_restart() gets one run, never fewer splits.
 template <class Mesh>
 void cad_mesh(const std::string& file, const std::string& tag, std::size_t max_splits)
 {
-  Mesh tm = load_mesh<Mesh>(file);
+  const Mesh input = load_mesh<Mesh>(file);
+  Mesh tm = input;
   const auto st = refine_and_check(tm, tag + " " + file);
   INFO(tag << " " << file << ": " << st.splits << " splits");
   CHECK(st.splits <= max_splits);
+
+  Mesh by_default = input;
+  const auto st_default = DM::refine_to_delaunay_mesh(by_default);
+  CHECK(st_default.splits == st.splits);
+  CHECK(st_default.flips == st.flips);
+
+  Mesh one_run = input;
+  typename One_run_recording_visitor<typename Mesh_types<Mesh>::VD>::Log log;
+  One_run_recording_visitor<typename Mesh_types<Mesh>::VD> visitor(&log);
+  const auto st_one = DM::refine_to_delaunay_mesh(one_run, DMP::visitor(visitor));
+  INFO("one run: " << st_one.splits << " splits");
+  CHECK(log.restarts == 0);
+  CHECK(log.splits == st_one.splits);
+  CHECK(st_one.splits >= st.splits);
+  CHECK(DM::is_delaunay_mesh(one_run));
+}
+
+/// On pinion the last resort fires (the local rule's splits cascade): a visitor with on_restart() is
+/// told, and what it saw after the last restart is the returned run.
+template <class Mesh>
+void last_resort_restarts_the_visitor(const std::string& tag)
+{
+  Mesh tm = load_mesh<Mesh>("pinion.off");
+  typename Recording_visitor<typename Mesh_types<Mesh>::VD>::Log log;
+  Recording_visitor<typename Mesh_types<Mesh>::VD> visitor(&log);
+  const auto st = DM::refine_to_delaunay_mesh(tm, DMP::visitor(visitor));
+  INFO(tag << " pinion: " << st.splits << " splits, " << log.restarts << " restarts");
+  CHECK(log.restarts >= 1);
+  CHECK(log.splits == st.splits);
+  CHECK(log.flips == st.flips);
+  CHECK(st.splits <= 1000); // Dyer's rule: 469; the local rule alone: 5,752
+  CHECK(DM::is_delaunay_mesh(tm));
 }
 
 // ------------------------------------------------------------------------------------------------

@@ -647,13 +647,14 @@ Read_report read_triangle_mesh(const std::string& path, Mesh& mesh)
 /// The output soup of `mesh` (a `Surface_mesh` read by `read_triangle_mesh()` with `report`, then
 /// possibly refined): the file's vertices in the file's order (isolated ones included), then the
 /// vertices added to the mesh; points rounded to the nearest double, which is exact for every
-/// point read from the file.
+/// point read from the file. Vertices the refinement removed again (an undone run; a `Surface_mesh`
+/// keeps them as removed elements, which `num_vertices()` counts) are not written.
 template <class Mesh>
 void to_double_soup(const Mesh& mesh, const Read_report& report, std::vector<Double_point>& points,
                     Triangles& triangles)
 {
   const std::size_t input = report.file_index.size();
-  points.assign(report.file_vertices + (num_vertices(mesh) - input), Double_point(0, 0, 0));
+  points.assign(report.file_vertices + (std::size_t(vertices(mesh).size()) - input), Double_point(0, 0, 0));
   for(const auto& iso : report.isolated)
     points[iso.first] = iso.second;
   std::map<typename Mesh::Vertex_index, std::size_t> index;

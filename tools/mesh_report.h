@@ -126,9 +126,16 @@ public:
     const int width = 20;
     const int done = peak_ == 0 ? width : int(width * (1. - double(pending) / double(peak_)));
     const std::string bar = std::string(std::size_t(done), '#') + std::string(std::size_t(width - done), '.');
-    std::fprintf(stderr, "\r  refining [%s] %zu splits, %zu edges pending, %.1f s   ", bar.c_str(), splits,
-                 pending, std::chrono::duration<double>(now - start_).count());
+    std::fprintf(stderr, "\r  refining (run %d) [%s] %zu splits, %zu edges pending, %.1f s   ", run_, bar.c_str(),
+                 splits, pending, std::chrono::duration<double>(now - start_).count());
     std::fflush(stderr);
+  }
+
+  /// a new run of the refinement starts on the input (the last resort of the adaptive rule)
+  void restart()
+  {
+    peak_ = 0;
+    ++run_;
   }
 
   void finish()
@@ -143,6 +150,7 @@ private:
   bool enabled_;
   bool shown_ = false;
   std::size_t peak_ = 0;
+  int run_ = 1;
   Clock::time_point start_, last_;
 };
 
@@ -155,12 +163,19 @@ struct Split_record
 /// The refinement visitor of the tool: forwards progress to a shared `Progress_line` (visitors are
 /// copied, so the state lives behind a pointer) and, if `splits` is set, records every inserted
 /// vertex with its input edge (for `--colored-ply`; the descriptors must convert to indices, as
-/// those of `Surface_mesh` do).
+/// those of `Surface_mesh` do). It has `on_restart()`, so the library may undo a run and start
+/// another (the last resort of the adaptive rule): the records of the undone run are dropped.
 struct Progress_visitor : CGAL::Delaunay_mesh::Default_refinement_visitor
 {
   std::shared_ptr<Progress_line> line = std::make_shared<Progress_line>();
   std::shared_ptr<std::vector<Split_record> > splits;
   void on_progress(std::size_t done, std::size_t pending) { line->update(done, pending); }
+  void on_restart()
+  {
+    line->restart();
+    if(splits)
+      splits->clear();
+  }
   template <class VertexDescriptor>
   void on_split(VertexDescriptor v, const CGAL::Delaunay_mesh::Split_vertex_origin<VertexDescriptor>& origin)
   {

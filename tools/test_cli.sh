@@ -350,6 +350,25 @@ expect 0 "stats elephant-with-holes.off" -- "$tool" stats "$data/elephant-with-h
 contains out.txt "boundary cycles:"
 contains out.txt "components:        1"
 
+# The adaptive rule's last resort runs under the tool's visitor (it declares on_restart()): on
+# pinion, a CAD mesh, the first run cascades and is undone, and the result is no larger than Dyer's
+# rule's. The vertices of the undone runs are not written: the output has the input's vertices and
+# one per split, none isolated.
+for kernel in epick epeck; do
+  expect 0 "refine pinion.off --kernel $kernel (the last resort)" -- \
+    "$tool" refine "$data/pinion.off" "pinion_$kernel.off" --kernel "$kernel" --stats "pinion_$kernel.json"
+  adaptive=$(sed -n 's/^ *"splits": \([0-9]*\).*/\1/p' "pinion_$kernel.json")
+  expect 0 "refine pinion.off --kernel $kernel --rule dyer" -- \
+    "$tool" refine "$data/pinion.off" "pinion_dyer.off" --kernel "$kernel" --rule dyer --stats pinion_dyer.json
+  dyer=$(sed -n 's/^ *"splits": \([0-9]*\).*/\1/p' pinion_dyer.json)
+  [[ -n $adaptive && -n $dyer && $adaptive -le $dyer ]] ||
+    fail "pinion --kernel $kernel: $adaptive splits with the default rule, more than Dyer's $dyer"
+  expect 0 "  pinion_$kernel.off is a Delaunay mesh" -- "$tool" check "pinion_$kernel.off"
+  expect 0 "  its input vertices are bit-exact" -- "$same" "$data/pinion.off" "pinion_$kernel.off"
+  expect 0 "  stats" -- "$tool" stats "pinion_$kernel.off"
+  contains out.txt "vertices:          $((650 + adaptive)) (0 isolated)"
+done
+
 # Isolated vertices (used by no face) are not part of the surface: kept, at their place in the file.
 printf 'OFF\n5 1 0\n0 0 0\n0.1 0.2 0.3\n2 0 0\n1 0.25 0\n-7 8 9\n3 0 2 3\n' >isolated.off
 expect 0 "refine a mesh with isolated vertices" -- "$tool" refine isolated.off isolated_dm.off

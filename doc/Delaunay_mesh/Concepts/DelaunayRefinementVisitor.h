@@ -25,4 +25,14 @@ public:
   /// called every 256 splits and once at the end (with `pending` = 0), with the number of splits so
   /// far and the number of edges in the work list
   void on_progress(std::size_t splits, std::size_t pending);
+  /// *Optional.* Called when the refinement has undone everything the other callbacks reported (the
+  /// mesh and the `vertex_origin_map` are the input's again) and starts another run; the callbacks
+  /// that follow describe that run. With `Split_rule::ADAPTIVE` a visitor that has it gets the last
+  /// resort (a cascading run undone and other rules tried, the smallest result kept); without it,
+  /// the visitor sees exactly one run of the local rule (no last resort). With
+  /// `cosine_of_maximum_angle()` it is also called when a near-planar region is given back and the
+  /// run restarts; a visitor without it then sees the undone operations as well, without notice.
+  /// `Default_refinement_visitor` does not have it, so that visitors derived from it keep seeing one
+  /// run unless they declare it.
+  void on_restart();
 };

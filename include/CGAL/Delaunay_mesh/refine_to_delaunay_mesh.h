@@ -47,8 +47,11 @@ namespace internal {
 /// made). Every run is finite: the stopped ones by their stop, Dyer's by Dyer et al.'s argument (or
 /// by the best before it), the others by the cap of the best so far. If no run before them finished
 /// (Dyer's stopped at the rounding limit) and the caller set no cap, the last two stop at
-/// `trial_splits_per_nld_edge` splits per NLD edge. A visitor of the caller's sees exactly one run,
-/// that of the local rule, unstopped. A `Work_limit_reached` of any run ends the call.
+/// `trial_splits_per_nld_edge` splits per NLD edge. A visitor of the caller's without
+/// `on_restart()` sees exactly one run, that of the local rule, unstopped; one with it sees every
+/// run, each announced by `on_restart()` (the operations it was told of before were undone). A run
+/// stopped by the safety net (`Work_limit_reached`) or at the rounding limit counts as not finished:
+/// the next one is tried, and the first such exception is thrown if no run finishes.
 constexpr double cascade_splits_per_nld_edge = 8.;
 constexpr double trial_splits_per_nld_edge = 64.;
 
@@ -56,7 +59,7 @@ template <class Refinement, class TriangleMesh, class VPM, class Traits, class V
 Refinement_statistics adaptive_portfolio(TriangleMesh& tm, VPM vpm, const Traits& traits, Visitor visitor,
                                          OriginMap origin_map, const Refinement_options& user)
 {
-  if(!std::is_same<Visitor, Default_refinement_visitor>::value) { // one run, seen by the visitor
+  if(!Accepts_restarts<Visitor>::value) { // one run, seen by the visitor
     Refinement only(tm, vpm, traits, visitor, origin_map, user);
     return only.run();
   }
@@ -71,6 +74,8 @@ Refinement_statistics adaptive_portfolio(TriangleMesh& tm, VPM vpm, const Traits
       return first.run();
     } catch(const Precision_limit_reached&) {
       failure = std::current_exception(); // rolled back; the others may do without it
+    } catch(const Work_limit_reached&) {
+      failure = std::current_exception(); // rolled back; the others are bounded otherwise
     } catch(const Cascade_detected&) {    // rolled back
     }
   }
@@ -109,6 +114,7 @@ Refinement_statistics adaptive_portfolio(TriangleMesh& tm, VPM vpm, const Traits
             user.maximum_number_of_splits == (std::numeric_limits<std::size_t>::max)())
       o.cascade_splits_per_nld_edge = trial_splits_per_nld_edge; // Dyer's run failed, and no cap bounds these
     const int i = int(&t - trials);
+    notify_restart(visitor);
     Refinement trial(tm, vpm, traits, visitor, origin_map, o);
     try {
       best = trial.run();
@@ -120,6 +126,9 @@ Refinement_statistics adaptive_portfolio(TriangleMesh& tm, VPM vpm, const Traits
       if(best_trial < 0 && last)
         throw;
     } catch(const Precision_limit_reached&) {
+      if(!failure)
+        failure = std::current_exception();
+    } catch(const Work_limit_reached&) {
       if(!failure)
         failure = std::current_exception();
     } catch(const Cascade_detected&) {
@@ -135,6 +144,7 @@ Refinement_statistics adaptive_portfolio(TriangleMesh& tm, VPM vpm, const Traits
     o.rule = trials[best_trial].rule;
     o.order = trials[best_trial].order;
     o.protect_angle = trials[best_trial].protect_angle;
+    notify_restart(visitor);
     Refinement final_run(tm, vpm, traits, visitor, origin_map, o);
     best = final_run.run();
   }

@@ -10,6 +10,8 @@
 #include <CGAL/Delaunay_mesh/refinement_statistics.h>
 
 #include <cstddef>
+#include <type_traits>
+#include <utility>
 
 namespace CGAL {
 namespace Delaunay_mesh {
@@ -18,6 +20,9 @@ namespace Delaunay_mesh {
 /// The default visitor of `refine_to_delaunay_mesh()`: every callback does nothing. Derive from it
 /// and hide the callbacks you need. A visitor is passed by value: keep its state behind a pointer
 /// or reference.
+///
+/// It has no `on_restart()`: a visitor derived from it sees exactly one run of the refinement
+/// unless it declares `void on_restart()` itself (see `DelaunayRefinementVisitor`).
 ///
 /// \cgalModels `DelaunayRefinementVisitor`
 ///
@@ -34,6 +39,41 @@ struct Default_refinement_visitor
   /// called from time to time: `splits` done so far, `pending` edges still in the work list
   void on_progress(std::size_t /*splits*/, std::size_t /*pending*/) {}
 };
+
+namespace internal {
+
+/// Whether the visitor declares the optional callback `on_restart()` of `DelaunayRefinementVisitor`.
+template <class Visitor, class = void>
+struct Has_on_restart : std::false_type
+{};
+template <class Visitor>
+struct Has_on_restart<Visitor, decltype(std::declval<Visitor&>().on_restart(), void())> : std::true_type
+{};
+
+/// Whether the refinement may undo a run and start another under this visitor: the default visitor
+/// sees nothing, and one with `on_restart()` is told.
+template <class Visitor>
+struct Accepts_restarts
+    : std::integral_constant<bool, std::is_same<Visitor, Default_refinement_visitor>::value ||
+                                       Has_on_restart<Visitor>::value>
+{};
+
+template <class Visitor>
+void notify_restart(Visitor& visitor, std::true_type /*has on_restart*/)
+{
+  visitor.on_restart();
+}
+template <class Visitor>
+void notify_restart(Visitor&, std::false_type)
+{}
+/// Calls `visitor.on_restart()` if the visitor has it.
+template <class Visitor>
+void notify_restart(Visitor& visitor)
+{
+  notify_restart(visitor, Has_on_restart<Visitor>());
+}
+
+} // namespace internal
 
 } // namespace Delaunay_mesh
 } // namespace CGAL

@@ -152,6 +152,7 @@ public:
         region_reference_.clear();
         pool_exhausted_splits_ = 0;
         ++near_planar_retries_;
+        notify_restart(visitor_); // what it was told of is undone
       }
     }
   }
