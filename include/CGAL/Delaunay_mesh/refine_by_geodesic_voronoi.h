@@ -12,6 +12,7 @@
 #include <CGAL/Delaunay_mesh/Delaunay_mesh_traits_3.h>
 #include <CGAL/Delaunay_mesh/exceptions.h>
 #include <CGAL/Delaunay_mesh/internal/named_parameters.h>
+#include <CGAL/Delaunay_mesh/internal/refinement_parameters.h>
 #include <CGAL/Delaunay_mesh/internal/sample_insertion.h>
 #include <CGAL/Delaunay_mesh/internal/validation.h>
 #include <CGAL/Delaunay_mesh/internal/voronoi_sampling.h>
@@ -170,12 +171,9 @@ Voronoi_refinement_statistics refine_to_delaunay_mesh_by_voronoi(TriangleMesh& t
 {
   using parameters::choose_parameter;
   using parameters::get_parameter;
-  typedef boost::graph_traits<TriangleMesh> GT;
-  typedef internal::Mutable_mesh_geometry<TriangleMesh, NamedParameters> G;
-  typedef typename G::Vertex_point_map Vertex_point_map;
-  typedef typename G::Traits Traits;
-  typedef Split_vertex_origin<typename GT::vertex_descriptor> Origin;
-  typedef CGAL::Constant_property_map<typename GT::vertex_descriptor, Origin> No_origin_map;
+  typedef internal::Refinement_parameters<TriangleMesh, NamedParameters> P;
+  typedef typename P::Vertex_point_map Vertex_point_map;
+  typedef typename P::Traits Traits;
 
   Voronoi_refinement_statistics stats;
   stats.construction = choose_parameter(get_parameter(np, internal_np::construction), Construction::GEODESIC_VORONOI);
@@ -188,13 +186,12 @@ Voronoi_refinement_statistics refine_to_delaunay_mesh_by_voronoi(TriangleMesh& t
 
   CGAL::Real_timer timer;
   timer.start();
-  const Vertex_point_map vpm = G::vertex_point_map(tm, np);
-  const Traits traits = G::traits(np);
-  auto visitor = choose_parameter<Default_refinement_visitor>(get_parameter(np, CGAL::internal_np::visitor));
-  auto origin_map = choose_parameter<No_origin_map>(get_parameter(np, internal_np::vertex_origin_map));
-  const std::size_t cap = choose_parameter(get_parameter(np, internal_np::maximum_number_of_splits),
-                                           (std::numeric_limits<std::size_t>::max)());
-  const bool round = choose_parameter(get_parameter(np, internal_np::round_split_points), false);
+  const Vertex_point_map vpm = P::vertex_point_map(tm, np);
+  const Traits traits = P::traits(np);
+  auto visitor = P::visitor(np);
+  auto origin_map = P::origin_map(np);
+  const std::size_t cap = P::maximum_number_of_splits(np);
+  const bool round = P::round_split_points(np);
 
   internal::check_input_mesh(tm, vpm, traits); // throws before anything is modified
   stats.input_vertices = std::size_t(vertices(tm).size());

@@ -10,6 +10,7 @@
 #include <CGAL/Delaunay_mesh/Delaunay_mesh_traits_3.h>
 #include <CGAL/Delaunay_mesh/exceptions.h>
 #include <CGAL/Delaunay_mesh/internal/named_parameters.h>
+#include <CGAL/Delaunay_mesh/internal/refinement_parameters.h>
 #include <CGAL/Delaunay_mesh/internal/refinement.h>
 #include <CGAL/Delaunay_mesh/internal/validation.h>
 #include <CGAL/Delaunay_mesh/is_delaunay_mesh.h>
@@ -323,27 +324,22 @@ Refinement_statistics refine_to_delaunay_mesh(TriangleMesh& tm,
 {
   using parameters::choose_parameter;
   using parameters::get_parameter;
-  typedef boost::graph_traits<TriangleMesh> GT;
-  typedef internal::Mutable_mesh_geometry<TriangleMesh, NamedParameters> G;
-  typedef typename G::Vertex_point_map Vertex_point_map;
-  typedef typename G::Traits Traits;
-  typedef Split_vertex_origin<typename GT::vertex_descriptor> Origin;
-  typedef CGAL::Constant_property_map<typename GT::vertex_descriptor, Origin> No_origin_map;
+  typedef internal::Refinement_parameters<TriangleMesh, NamedParameters> P;
+  typedef typename P::Vertex_point_map Vertex_point_map;
+  typedef typename P::Traits Traits;
 
-  const Vertex_point_map vpm = G::vertex_point_map(tm, np);
-  const Traits traits = G::traits(np);
-  auto visitor = choose_parameter<Default_refinement_visitor>(get_parameter(np, CGAL::internal_np::visitor));
-  auto origin_map = choose_parameter<No_origin_map>(get_parameter(np, internal_np::vertex_origin_map));
+  const Vertex_point_map vpm = P::vertex_point_map(tm, np);
+  const Traits traits = P::traits(np);
+  auto visitor = P::visitor(np);
+  auto origin_map = P::origin_map(np);
 
   internal::Refinement_options options;
   options.rule = choose_parameter(get_parameter(np, internal_np::split_rule), Split_rule::ADAPTIVE);
   options.order = choose_parameter(get_parameter(np, internal_np::processing_order),
                                    options.rule == Split_rule::ADAPTIVE ? Processing_order::PRIORITY
                                                                         : Processing_order::STACK);
-  options.maximum_number_of_splits =
-      choose_parameter(get_parameter(np, internal_np::maximum_number_of_splits),
-                       (std::numeric_limits<std::size_t>::max)());
-  options.round_split_points = choose_parameter(get_parameter(np, internal_np::round_split_points), false);
+  options.maximum_number_of_splits = P::maximum_number_of_splits(np);
+  options.round_split_points = P::round_split_points(np);
   options.work_bound = options.maximum_number_of_splits == (std::numeric_limits<std::size_t>::max)(); // no cap
   options.cosine_of_maximum_angle =
       choose_parameter(get_parameter(np, internal_np::cosine_of_maximum_angle), 0.);
