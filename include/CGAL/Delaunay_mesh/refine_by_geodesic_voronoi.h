@@ -172,8 +172,6 @@ Voronoi_refinement_statistics refine_to_delaunay_mesh_by_voronoi(TriangleMesh& t
   using parameters::choose_parameter;
   using parameters::get_parameter;
   typedef internal::Refinement_parameters<TriangleMesh, NamedParameters> P;
-  typedef typename P::Vertex_point_map Vertex_point_map;
-  typedef typename P::Traits Traits;
 
   Voronoi_refinement_statistics stats;
   stats.construction = choose_parameter(get_parameter(np, internal_np::construction), Construction::GEODESIC_VORONOI);
@@ -186,6 +184,8 @@ Voronoi_refinement_statistics refine_to_delaunay_mesh_by_voronoi(TriangleMesh& t
 
   CGAL::Real_timer timer;
   timer.start();
+  typedef typename P::Vertex_point_map Vertex_point_map;
+  typedef typename P::Traits Traits;
   const Vertex_point_map vpm = P::vertex_point_map(tm, np);
   const Traits traits = P::traits(np);
   auto visitor = P::visitor(np);

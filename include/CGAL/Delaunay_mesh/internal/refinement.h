@@ -28,6 +28,7 @@
 #include <CGAL/Delaunay_mesh/internal/planar_regions.h>
 #include <CGAL/Delaunay_mesh/internal/rounding.h>
 #include <CGAL/Delaunay_mesh/internal/split_rules.h>
+#include <CGAL/Delaunay_mesh/internal/split_vertex.h>
 #include <CGAL/Delaunay_mesh/internal/undo_journal.h>
 #include <CGAL/Delaunay_mesh/internal/validation.h>
 #include <CGAL/Delaunay_mesh/parameters.h>
@@ -95,11 +96,7 @@ class Delaunay_refinement
       CGAL::Algebraic_structure_traits<typename CGAL::Kernel_traits<Point_3>::Kernel::FT>::Is_exact::value;
 
   /// A vertex inserted on input edge `input_edge` at parameter `t`; -1 for input vertices.
-  struct Vertex_data
-  {
-    std::int32_t input_edge = -1;
-    double t = 0.;
-  };
+  typedef Split_vertex_data Vertex_data;
   /// The input edge an edge lies on (-1 for edges created by flips or spokes), and whether it
   /// is in the work list S.
   struct Edge_data
@@ -1079,30 +1076,16 @@ private:
             "one split then)");
       }
     }
-    typename Undo_journal<TriangleMesh>::Split change;
-    const halfedge_descriptor h_as = split_edge_and_triangulate(
+    const vertex_descriptor s = journal_.split_edge(
         h, p, tm_, vpm_,
         [this](face_descriptor f_new, face_descriptor f_old) { put(region_, f_new, get(region_, f_old)); },
-        [this, &change](edge_descriptor e_new, const edge_descriptor* e_old) {
+        [this](edge_descriptor e_new, const edge_descriptor* e_old) {
           Edge_data d;
           d.input_edge = e_old ? get(edge_data_, *e_old).input_edge : -1;
           put(edge_data_, e_new, d);
-          if(!e_old)
-            change.add_spoke(e_new);
         });
-    const vertex_descriptor s = target(h_as, tm_);
-    change.s = s;
-    change.a = source(h_as, tm_);
-    journal_.split(change);
-    Vertex_data vd;
-    vd.input_edge = e_in;
-    vd.t = t;
-    put(vertex_data_, s, vd);
-    Split_vertex_origin<vertex_descriptor> origin;
-    origin.source = ie.source;
-    origin.target = ie.target;
-    origin.t = t;
-    put(origin_map_, s, origin);
+    const Split_vertex_origin<vertex_descriptor> origin =
+        record_split_vertex(s, e_in, ie.source, ie.target, t, vertex_data_, origin_map_);
     ++stats_.splits;
     if(on_boundary)
       ++stats_.boundary_splits;

@@ -25,6 +25,7 @@
 #include <CGAL/Delaunay_mesh/internal/mesh_operations.h>
 #include <CGAL/Delaunay_mesh/internal/planar_regions.h>
 #include <CGAL/Delaunay_mesh/internal/rounding.h>
+#include <CGAL/Delaunay_mesh/internal/split_vertex.h>
 #include <CGAL/Delaunay_mesh/internal/undo_journal.h>
 #include <CGAL/Delaunay_mesh/internal/voronoi_sampling.h>
 #include <CGAL/Delaunay_mesh/parameters.h>
@@ -69,11 +70,7 @@ class Sample_insertion
   static constexpr bool exact_constructions =
       CGAL::Algebraic_structure_traits<typename CGAL::Kernel_traits<Point_3>::Kernel::FT>::Is_exact::value;
 
-  struct Vertex_data
-  {
-    std::int32_t input_edge = -1;
-    double t = 0.;
-  };
+  typedef Split_vertex_data Vertex_data;
   typedef typename boost::property_map<TriangleMesh, CGAL::dynamic_vertex_property_t<Vertex_data> >::type Vertex_data_map;
   typedef typename boost::property_map<TriangleMesh, CGAL::dynamic_edge_property_t<std::int32_t> >::type Edge_int_map;
   typedef typename boost::property_map<TriangleMesh, CGAL::dynamic_face_property_t<std::int32_t> >::type Face_int_map;
@@ -266,28 +263,14 @@ private:
             "make a zero-area triangle); an exact-constructions kernel stores the exact point instead");
     }
     const bool on_boundary = is_border_edge(h, tm_);
-    typename Undo_journal<TriangleMesh>::Split change;
-    const halfedge_descriptor h_as = split_edge_and_triangulate(
+    const vertex_descriptor s = journal_.split_edge(
         h, p, tm_, vpm_,
         [this](face_descriptor f_new, face_descriptor f_old) { put(region_, f_new, get(region_, f_old)); },
-        [this, &change](edge_descriptor e_new, const edge_descriptor* e_old) {
+        [this](edge_descriptor e_new, const edge_descriptor* e_old) {
           put(edge_input_, e_new, e_old ? get(edge_input_, *e_old) : std::int32_t(-1));
-          if(!e_old)
-            change.add_spoke(e_new);
         });
-    const vertex_descriptor s = target(h_as, tm_);
-    change.s = s;
-    change.a = source(h_as, tm_);
-    journal_.split(change);
-    Vertex_data vd;
-    vd.input_edge = e_in;
-    vd.t = t;
-    put(vertex_data_, s, vd);
-    Split_vertex_origin<vertex_descriptor> origin;
-    origin.source = ie.source;
-    origin.target = ie.target;
-    origin.t = t;
-    put(origin_map_, s, origin);
+    const Split_vertex_origin<vertex_descriptor> origin =
+        record_split_vertex(s, e_in, ie.source, ie.target, t, vertex_data_, origin_map_);
     if(on_boundary)
       ++result_.boundary_splits;
     visitor_.on_split(s, origin);

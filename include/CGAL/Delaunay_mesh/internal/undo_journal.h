@@ -8,6 +8,8 @@
 #ifndef CGAL_DELAUNAY_MESH_INTERNAL_UNDO_JOURNAL_H
 #define CGAL_DELAUNAY_MESH_INTERNAL_UNDO_JOURNAL_H
 
+#include <CGAL/Delaunay_mesh/internal/mesh_operations.h>
+
 #include <CGAL/assertions.h>
 #include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/helpers.h>
@@ -27,6 +29,7 @@ class Undo_journal
 {
   typedef boost::graph_traits<TriangleMesh> GT;
   typedef typename GT::vertex_descriptor vertex_descriptor;
+  typedef typename GT::halfedge_descriptor halfedge_descriptor;
   typedef typename GT::edge_descriptor edge_descriptor;
 
 public:
@@ -61,6 +64,25 @@ public:
     c.kind = Kind::SPLIT;
     c.split = s;
     changes_.push_back(c);
+  }
+
+  /// Splits the edge of `h` at `p` with `split_edge_and_triangulate()` (whose `on_new_face` and
+  /// `on_new_edge` callbacks these are) and records the split. Returns the new vertex.
+  template <class VertexPointMap, class Point, class OnNewFace, class OnNewEdge>
+  vertex_descriptor split_edge(halfedge_descriptor h, const Point& p, TriangleMesh& tm, VertexPointMap& vpm,
+                               OnNewFace on_new_face, OnNewEdge on_new_edge)
+  {
+    Split change;
+    const halfedge_descriptor h_as =
+        split_edge_and_triangulate(h, p, tm, vpm, on_new_face, [&](edge_descriptor e_new, const edge_descriptor* e_old) {
+          on_new_edge(e_new, e_old);
+          if(!e_old)
+            change.add_spoke(e_new); // s-c or s-d
+        });
+    change.s = target(h_as, tm);
+    change.a = source(h_as, tm);
+    split(change);
+    return change.s;
   }
 
   /// Undoes every change, last first, and forgets them: a flip by flipping the edge back (a
