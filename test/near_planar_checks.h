@@ -163,12 +163,21 @@ DM::Refinement_statistics refine_checked(const near_planar::Triangles& input, co
   return st;
 }
 
+/// Counts the splits (a visitor also makes the default rule a single run).
+struct Split_counter : DM::Default_refinement_visitor
+{
+  std::size_t* n = nullptr;
+  template <class V>
+  void on_split(V, const DM::Split_vertex_origin<V>&) { ++*n; }
+};
+
 /// Cap and needle: with exact constructions, one split each (the exact foot), rotated or not;
 /// with doubles, the unrotated needle in one split, and the rotated ones end with a Delaunay mesh
-/// or a documented exception, the input restored. `with_safety_net`: also the default rule on a
-/// rotated cap with doubles, which ends at the work bound (a few seconds).
+/// or a documented exception, the input restored. `with_rounded_points`: also the default rule on
+/// the rotated cap and needle with rounded split points, which stops at their sharp corners after
+/// a few splits (Precision_limit_reached, see below).
 template <class Mesh>
-void cap_and_needle(const std::string& tag, bool with_safety_net)
+void cap_and_needle(const std::string& tag, bool with_rounded_points)
 {
   constexpr bool exact = is_exact_construction_point<typename Mesh_types<Mesh>::Point>();
   {
@@ -202,29 +211,40 @@ void cap_and_needle(const std::string& tag, bool with_safety_net)
       }
     }
   }
-  if(!exact && with_safety_net) {
-    // the default rule splits on where no double point ends the cascade: the work bound stops it
-    Mesh tm = build_mesh<Mesh>(to_soup(near_planar::rotated(near_planar::cap(), 1)));
-    const Surface_state<Mesh> state(tm);
-    bool stopped = false;
-    try {
-      DM::refine_to_delaunay_mesh(tm);
-      CHECK(exact_delaunay_report(tm).nld() == 0);
-    } catch(const DM::Work_limit_reached& e) {
-      stopped = true;
-      INFO(e.what());
-      CHECK(e.work() == (std::size_t(1) << 22) + (std::size_t(1) << 11) * 3);
-      CHECK(std::string(e.what()).find("safety net") != std::string::npos);
-      CHECK(std::string(e.what()).find("ulps of its coordinates") != std::string::npos);
-      CHECK(std::string(e.what()).find("use an exact kernel") == std::string::npos);
-    } catch(const DM::Precision_limit_reached& e) {
-      stopped = true;
-      INFO(e.what());
-    }
-    CHECK(stopped);
-    if(stopped)
+  // Rounded split points on the rotated cap and needle with the default rule (and the stored
+  // points rounded with exact constructions too): their corners (angles 2.7e-10 and 3.3e-15 rad)
+  // need neighbours at distances equal within r theta^2, far below the rounding of a split point,
+  // so the refinement stops with Precision_limit_reached after a few splits (before: the cap
+  // cascaded for 490,000 splits to the safety net), names the corner and points to exact points;
+  // the input is restored.
+  if(with_rounded_points)
+    for(const bool is_cap : {true, false}) {
+      Mesh tm = build_mesh<Mesh>(to_soup(near_planar::rotated(is_cap ? near_planar::cap() : near_planar::needle(), 1)));
+      const Surface_state<Mesh> state(tm);
+      const std::string what = tag + (is_cap ? " rotated cap" : " rotated needle") + ", rounded points";
+      bool stopped = false;
+      std::size_t splits = 0;
+      Split_counter counter;
+      counter.n = &splits;
+      try {
+        DM::refine_to_delaunay_mesh(tm, DMP::round_split_points(true).visitor(counter));
+      } catch(const DM::Precision_limit_reached& e) {
+        stopped = true;
+        INFO(what << ": " << e.what());
+        const std::string m = e.what();
+        CHECK(m.find("boundary corner") != std::string::npos);
+        CHECK(m.find("ulps of its coordinates") != std::string::npos);
+        CHECK(m.find(exact ? "Without round_split_points" : "An exact-constructions kernel") != std::string::npos);
+      }
+      INFO(what << ": " << splits << " splits");
+      CHECK(stopped);
+      CHECK(splits <= 8);
       CHECK(Surface_state<Mesh>(tm) == state);
-  }
+      if(!exact) { // the default portfolio too (the visitor above makes it a single run)
+        CHECK_THROWS_AS(DM::refine_to_delaunay_mesh(tm), DM::Precision_limit_reached);
+        CHECK(Surface_state<Mesh>(tm) == state);
+      }
+    }
 }
 
 /// The planar inputs with and without the tolerance: unrotated, the tolerance changes nothing;

@@ -18,7 +18,7 @@ TEST_CASE("SM/Epeck Normals_within_angle_3 is exact", "[near-planar][predicates]
 }
 TEST_CASE("SM/Epeck cap and needle", "[near-planar][degenerate]")
 {
-  dmt::near_planar_tests::cap_and_needle<Mesh>(TAG, false);
+  dmt::near_planar_tests::cap_and_needle<Mesh>(TAG, true);
 }
 TEST_CASE("SM/Epeck planar inputs with the tolerance", "[near-planar][tolerance]")
 {

@@ -138,8 +138,11 @@ private:
 /// split point rounded to doubles (a kernel that constructs in double, or
 /// `parameters::round_split_points()`) would make a zero-area triangle, an NLD edge inside a planar
 /// region can be neither flipped (rounded points make its quadrilateral non-convex) nor split, the
-/// flips inside a planar region do not end, or no double parameter is left strictly inside a
-/// sub-edge that has to be split. `what()` says which, where (a point near the place), and the
+/// flips inside a planar region do not end, no double parameter is left strictly inside a
+/// sub-edge that has to be split, or a split next to a sharp boundary corner leaves an edge there
+/// NLD while the corner needs its neighbours at distances equal within less than the rounding of
+/// a split point (\ref Delaunay_mesh_termination "Termination": a cap or needle triangle in general
+/// position; exact split points end there). `what()` says which, where (a point near the place), and the
 /// sizes involved (lengths, and how many ulps of the coordinates they are). The mesh is given back
 /// as it came in.
 ///

@@ -287,12 +287,16 @@ Refinement_statistics adaptive_portfolio(TriangleMesh& tm, VPM vpm, const Traits
 ///         cause, the place and the sizes involved in `what()`. With points rounded to doubles (a
 ///         kernel that constructs in double, or `round_split_points(true)`): a rounded split point
 ///         collinear with an apex (a zero-area triangle), an NLD edge inside a planar region that
-///         rounded points make unflippable, or flips inside a planar region that do not end (more
-///         than 16 E + 1024 in one round, E the number of edges). With any kernel: no double
-///         parameter left strictly inside a sub-edge to split (the splits cascade towards one
-///         point of an input edge, or the point needed is closer to an end than 2^-53 of the
-///         edge). An exact-constructions kernel avoids the first three, but on the inputs that
-///         cause them its splits need not end: bound them with `maximum_number_of_splits()`.
+///         rounded points make unflippable, flips inside a planar region that do not end (more
+///         than 16 E + 1024 in one round, E the number of edges), or a split next to a sharp
+///         boundary corner that leaves an edge there NLD where the corner's neighbours need
+///         distances equal within less than the rounding (a cap or needle triangle in general
+///         position; exact points end there, see \ref Delaunay_mesh_termination "Termination").
+///         With any kernel: no double parameter left strictly inside a sub-edge to split (the
+///         splits cascade towards one point of an input edge, or the point needed is closer to
+///         an end than 2^-53 of the edge). An exact-constructions kernel avoids the first four,
+///         but on the inputs that cause the first three its splits need not end: bound them with
+///         `maximum_number_of_splits()`.
 /// \throws std::runtime_error when an NLD edge inside a planar region cannot be flipped because
 ///         the coplanar faces there overlap or touch (the surface is not embedded), or a stored
 ///         split point is farther from its input edge than the bound of its construction (a traits

@@ -115,6 +115,7 @@ class Delaunay_refinement
   typedef typename boost::property_map<TriangleMesh, CGAL::dynamic_vertex_property_t<Vertex_data> >::type Vertex_data_map;
   typedef typename boost::property_map<TriangleMesh, CGAL::dynamic_edge_property_t<Edge_data> >::type Edge_data_map;
   typedef typename boost::property_map<TriangleMesh, CGAL::dynamic_face_property_t<std::int32_t> >::type Face_int_map;
+  typedef typename boost::property_map<TriangleMesh, CGAL::dynamic_vertex_property_t<double> >::type Vertex_double_map;
 
 public:
   Delaunay_refinement(TriangleMesh& tm, VertexPointMap vpm, const Traits& traits, Visitor visitor,
@@ -122,7 +123,8 @@ public:
     : tm_(tm), vpm_(vpm), traits_(traits), visitor_(visitor), origin_map_(origin_map), options_(options),
       vertex_data_(get(CGAL::dynamic_vertex_property_t<Vertex_data>(), tm)),
       edge_data_(get(CGAL::dynamic_edge_property_t<Edge_data>(), tm)),
-      region_(get(CGAL::dynamic_face_property_t<std::int32_t>(), tm))
+      region_(get(CGAL::dynamic_face_property_t<std::int32_t>(), tm)),
+      corner_angle_(get(CGAL::dynamic_vertex_property_t<double>(), tm))
   {}
 
   Refinement_statistics run()
@@ -361,6 +363,24 @@ private:
       input_edges_[k].pool = candidates_.pool(lengths[k]);
       input_edges_[k].length = lengths[k];
     }
+
+    // The sharp boundary corners, where rounded split points may not be able to end (see
+    // check_corners_after_split()).
+    has_corners_ = false;
+    if(stores_rounded_points())
+      for(const vertex_descriptor v : vertices(tm_)) {
+        put(corner_angle_, v, 0.);
+        if(halfedge(v, tm_) == GT::null_halfedge() || !CGAL::is_border(v, tm_))
+          continue;
+        double angle = 0.;
+        for(const halfedge_descriptor g : CGAL::halfedges_around_target(v, tm_))
+          if(!is_border(g, tm_))
+            angle += angle_at(v, source(g, tm_), target(next(g, tm_), tm_));
+        if(angle < 0.5 * 3.14159265358979323846) {
+          put(corner_angle_, v, angle);
+          has_corners_ = true;
+        }
+      }
 
     // Planar regions (face ids are in region_ right now).
     std::size_t n_regions = compute_planar_regions(tm_, vpm_, traits_, region_, region_);
@@ -705,6 +725,17 @@ private:
     os.precision(2);
     os << length << " (" << length / ulp << " ulps of its coordinates)";
     return os.str();
+  }
+
+  /// The angle at `v` between the directions to `p` and `q`, in double (atan2 of the cross and dot
+  /// products: accurate for tiny angles too).
+  double angle_at(vertex_descriptor v, vertex_descriptor p, vertex_descriptor q) const
+  {
+    const std::array<double, 3> o = xyz(v), a = xyz(p), b = xyz(q);
+    const double ux = a[0] - o[0], uy = a[1] - o[1], uz = a[2] - o[2];
+    const double vx = b[0] - o[0], vy = b[1] - o[1], vz = b[2] - o[2];
+    return std::atan2(std::hypot(uy * vz - uz * vy, uz * vx - ux * vz, ux * vy - uy * vx),
+                      ux * vx + uy * vy + uz * vz);
   }
 
   double length(vertex_descriptor a, vertex_descriptor b) const
@@ -1098,6 +1129,66 @@ private:
         examine(edge(prev(g, tm_), tm_));
     }
     flip_until_locally_delaunay();
+    if(has_corners_)
+      check_corners_after_split(s, ie, t);
+  }
+
+  /// Rounded split points only. Let v be a boundary vertex whose angle theta (the sum of its input
+  /// faces' angles) is below pi/2, and T_1..T_k the triangles around v in a Delaunay mesh, from one
+  /// boundary edge of v to the other. The two boundary edges of v need opposite angles <= pi/2, each
+  /// edge from v inside needs its two opposite angles to sum to <= pi; the far angles of the T_i sum
+  /// to k pi - theta, so each of these k + 1 inequalities holds within theta of equality: the angles
+  /// at v's neighbours are within theta of pi/2, and their distances from v agree within about
+  /// w = r theta^2, r the distance of a neighbour (each angle moves by d / (r theta) when a
+  /// neighbour moves by d along its edge). A split point is stored off its exact place by up to the
+  /// rounding bound of its construction; when w is below that bound, the neighbours of v meet the
+  /// window only by coincidence (odds about w / bound for each rounded point tried), and every
+  /// change of the triangles around v puts a new rounded point next to it. So once a split has put
+  /// the rounded point `s` next to such a corner and an edge at the corner is still NLD (after the
+  /// flips), this stops with Precision_limit_reached instead of letting the splits cascade (a single
+  /// rotated cap triangle: 490,000 splits to the safety net). With exact points (an
+  /// exact-constructions kernel) the exact foot of an apex meets the window: a cap takes one split.
+  void check_corners_after_split(vertex_descriptor s, const Input_edge& ie, double t) const
+  {
+    for(const halfedge_descriptor g : CGAL::halfedges_around_target(s, tm_)) {
+      const vertex_descriptor v = source(g, tm_);
+      const double theta = get(corner_angle_, v);
+      if(!(theta > 0.))
+        continue;
+      const double r = length(v, s);
+      const double window = r * theta * theta;
+      const Split_point_deviation rounding(unscaled_xyz(s), unscaled_xyz(ie.source), unscaled_xyz(ie.target), t,
+                                           options_.round_split_points);
+      if(!(window < rounding.bound))
+        continue;
+      for(const halfedge_descriptor h : CGAL::halfedges_around_target(v, tm_))
+        if(delaunay_sign(face_halfedge(edge(h, tm_), tm_), tm_, vpm_, traits_) == CGAL::NEGATIVE)
+          throw_sharp_corner(v, s, theta, window, rounding.bound);
+    }
+  }
+
+  [[noreturn]] void throw_sharp_corner(vertex_descriptor v, vertex_descriptor s, double theta, double window,
+                                       double bound) const
+  {
+    std::ostringstream os;
+    os.precision(2);
+    os << "Delaunay_mesh: the rounding of split points to doubles cannot make a Delaunay mesh at the boundary corner "
+       << near(v, v) << ", whose angle is " << theta
+       << " rad: in a Delaunay mesh the edges at such a corner need opposite angles within that angle of 90 degrees, "
+          "so the distances of its neighbours from it must agree within about r theta^2 = "
+       << length_in_ulps(window, v, s) << " (r = " << length(v, s)
+       << " for the vertex just inserted next to it), less than the rounding of a split point there, up to "
+       << length_in_ulps(bound, v, s) << rounding_note()
+       << ". That split left an edge at the corner NLD, and every further try would need a rounded point to land in "
+          "that window by coincidence, so the refinement stops instead of cascading. ";
+    if(exact_constructions)
+      os << "Without round_split_points, the kernel keeps the exact split points and can split at the exact foot of "
+            "an apex, which ends there (one split for a single cap triangle); those points are not doubles, so they "
+            "cannot be written to a file of doubles as they are";
+    else
+      os << "An exact-constructions kernel (Epeck) keeps the exact split points and can split at the exact foot of "
+            "an apex, which ends there (one split for a single cap triangle)";
+    throw Precision_limit_reached(os.str());
   }
 
   TriangleMesh& tm_;
@@ -1109,8 +1200,12 @@ private:
   Vertex_data_map vertex_data_;
   Edge_data_map edge_data_;
   Face_int_map region_;
+  /// With rounded split points, at an input vertex on the boundary whose angle (the sum of its
+  /// input faces' angles) is below pi/2: that angle; 0 elsewhere (check_corners_after_split()).
+  Vertex_double_map corner_angle_;
 
   double scale_ = 1.; // a power of two, see xyz()
+  bool has_corners_ = false; // a boundary corner below pi/2 and rounded split points (check_corners_after_split())
   std::size_t cascade_limit_ = (std::numeric_limits<std::size_t>::max)(); // see Cascade_detected
   std::size_t pool_exhausted_splits_ = 0; // splits past the guard with no candidate left in the sub-edge
   Undo_journal<TriangleMesh> journal_;
