@@ -20,7 +20,9 @@
 // from the input), and an independent measure of the output's distance from the input (an
 // AABB tree of the input triangles in double, queried at 9 points of every output edge and the
 // centroid of every output face, and where that distance exceeds 1e-9 of the coordinates, also the
-// distance to the input edges, the smaller kept; at most 200,000 edges and faces are sampled).
+// distance to the input edges, the smaller kept; at most 20,000 edges and 20,000 faces are sampled,
+// evenly spread). The time-out covers the refinement and this measure; the time column is the
+// refinement's.
 
 #include <CGAL/Delaunay_mesh/exceptions.h>
 #include <CGAL/Delaunay_mesh/is_delaunay_mesh.h>
@@ -84,6 +86,9 @@ Mesh build(const near_planar::Triangles& t)
   return tm;
 }
 
+/// At most this many edges and faces (each) are sampled by measured_deviation().
+constexpr std::size_t maximum_sampled = 20000;
+
 /// The largest distance from the output (9 points per edge, the centroid of each face) to the input.
 template <class Mesh>
 double measured_deviation(const Mesh& out, const near_planar::Triangles& in)
@@ -122,7 +127,10 @@ double measured_deviation(const Mesh& out, const near_planar::Triangles& in)
     worst = (std::max)(worst, d2);
   };
   const std::size_t ne = out.number_of_edges(), nf = out.number_of_faces();
-  const std::size_t edge_stride = (std::max<std::size_t>)(1, ne / 200000), face_stride = (std::max<std::size_t>)(1, nf / 200000);
+  // At most about 20,000 edges and 20,000 faces: on cheese.off (130,000 splits rotated) the full
+  // measure took 10 s of CPU, more than its refinement, and cut its rows at the time-out.
+  const std::size_t edge_stride = (std::max<std::size_t>)(1, ne / maximum_sampled),
+                    face_stride = (std::max<std::size_t>)(1, nf / maximum_sampled);
   std::size_t i = 0;
   for(const auto e : edges(out)) {
     if(i++ % edge_stride)

@@ -45,7 +45,7 @@ for input in grid elephant_far; do
   done
 done
 # Issue 10: a cap triangle (apex 1e-10 off its long side) and a needle (length 1e6, height 1e-9)
-# under a fixed rotation (general position): rounded points cannot make their sharp corners
+# under a fixed rotation and a translation (general position): rounded points cannot make their sharp corners
 # Delaunay, so refine must end at once with exit 3 and say why (it ran past 120 s with epeck);
 # unrotated, their feet are doubles and one split makes them Delaunay.
 triangle() { # NAME LENGTH HEIGHT ROTATE
@@ -58,7 +58,8 @@ triangle() { # NAME LENGTH HEIGHT ROTATE
     print "OFF"; print "3 1 0";
     for(i = 0; i < 3; ++i) {
       p[0] = x[i]; p[1] = y[i]; p[2] = 0;
-      if(rot) printf "%.17g %.17g %.17g\n", R[0,0]*p[0] + R[0,1]*p[1], R[1,0]*p[0] + R[1,1]*p[1], R[2,0]*p[0] + R[2,1]*p[1];
+      if(rot) printf "%.17g %.17g %.17g\n", R[0,0]*p[0] + R[0,1]*p[1] + 0.3 * L, R[1,0]*p[0] + R[1,1]*p[1] - 0.7 * L,
+                     R[2,0]*p[0] + R[2,1]*p[1] + 0.2 * L;
       else printf "%.17g %.17g %.17g\n", p[0], p[1], p[2];
     }
     print "3 0 1 2" }' > $1.off
