@@ -9,9 +9,13 @@
 
 typedef CGAL::Surface_mesh<dmt::Epick::Point_3> Mesh;
 
-TEST_CASE("Surface_mesh/Epick a cap in general position: the rounded split point and the apex's height",
+TEST_CASE("Surface_mesh/Epick a cap in general position: its sharp corner, the window and the rounding",
           "[messages][sm][epick]")
 {
+  // issue 10: the corners of a single cap triangle (angles about 4e-10 rad) need neighbours at
+  // distances equal within r theta^2, far below the rounding of a split point: the first split
+  // next to one stops it (before, the splits cascaded until a rounded point was collinear with
+  // the apex)
   dmt::Soup cap;
   cap.add(0., 0., 0.);
   cap.add(1., 0., 0.);
@@ -19,8 +23,9 @@ TEST_CASE("Surface_mesh/Epick a cap in general position: the rounded split point
   cap.tri(0, 1, 2);
   for(unsigned seed : {5u, 6u, 7u}) {
     const std::string m = dmt::precision_limit_message<Mesh>(dmt::rotated_and_translated(cap, seed, {{0., 0., 0.}}), "cap");
-    CHECK(m.find("collinear with the apex") != std::string::npos);
-    CHECK(m.find("height over that edge") != std::string::npos);
+    CHECK(m.find("boundary corner") != std::string::npos);
+    CHECK(m.find("r theta^2") != std::string::npos);
+    CHECK(m.find("An exact-constructions kernel (Epeck) keeps the exact split points") != std::string::npos);
   }
 }
 
