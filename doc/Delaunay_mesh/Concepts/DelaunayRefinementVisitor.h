@@ -25,7 +25,7 @@ public:
   /// called every 256 splits and once at the end (with `pending` = 0), with the number of splits so
   /// far and the number of edges in the work list
   void on_progress(std::size_t splits, std::size_t pending);
-  /// *Optional.* Called when the refinement has undone everything the other callbacks reported (the
+  /// \em Optional. Called when the refinement has undone everything the other callbacks reported (the
   /// mesh and the `vertex_origin_map` are the input's again) and starts another run; the callbacks
   /// that follow describe that run. With `Split_rule::ADAPTIVE` a visitor that has it gets the last
   /// resort (a cascading run undone and other rules tried, the smallest result kept); without it,
