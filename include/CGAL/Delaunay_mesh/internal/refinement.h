@@ -868,7 +868,13 @@ private:
 
   /// How many of the two halves and the four wings of a split of the edge of `h` at the point `p`
   /// would be NLD, by the traits' exact predicates; 100 if `p` would make a zero-area triangle.
-  int nld_after_split_at(halfedge_descriptor h, const Point_3& p) const
+  /// The count stops at `limit` (the caller wants to know only whether it is below). The wings of
+  /// side `last_side` (0: the triangle of `h`, 1: the other one) are examined last: with an exact
+  /// foot of that side's apex their angles at `p` are right, so their predicates cannot be
+  /// decided on the interval approximations, and the exact evaluation they need is skipped when
+  /// another edge reaches the limit first. The order does not change a count that stays below
+  /// the limit.
+  int nld_after_split_at(halfedge_descriptor h, const Point_3& p, int limit = 6, int last_side = 1) const
   {
     const auto cot_sum = traits_.cotangent_sum_sign_3_object();
     const auto cot = traits_.cotangent_sign_3_object();
@@ -884,7 +890,7 @@ private:
           return 100;
       }
     int n = 0;
-    for(int half = 0; half < 2; ++half) { // the halves (a, p) and (p, b)
+    for(int half = 0; half < 2 && n < limit; ++half) { // the halves (a, p) and (p, b)
       const Point_3& u = half == 0 ? pa : p;
       const Point_3& v = half == 0 ? p : pb;
       const CGAL::Sign sg = (apex[0] && apex[1]) ? cot_sum(u, v, *apex[0], *apex[1])
@@ -892,10 +898,12 @@ private:
       if(sg == CGAL::NEGATIVE)
         ++n;
     }
-    for(int i = 0; i < 2; ++i) { // the wings, seen from p and from across
+    for(const int i : {1 - last_side, last_side}) { // the wings, seen from p and from across
       if(!apex[i])
         continue;
       for(const halfedge_descriptor g : {next(sides[i], tm_), prev(sides[i], tm_)}) {
+        if(n >= limit)
+          return n;
         const Point_3& u = get(vpm_, source(g, tm_));
         const Point_3& v = get(vpm_, target(g, tm_));
         const halfedge_descriptor go = opposite(g, tm_);
@@ -919,9 +927,8 @@ private:
   {
     typedef typename CGAL::Kernel_traits<Point_3>::Kernel K;
     typedef typename K::FT FT;
-    int best = nld_after_split_at(h, split_point(input_edges_[e_in], t_rule));
-    if(best == 0)
-      return false;
+    if(nld_after_split_at(h, split_point(input_edges_[e_in], t_rule), 1) == 0)
+      return false; // the rule's point leaves nothing NLD
     const Input_edge& ie = input_edges_[e_in];
     const Point_3& A = get(vpm_, ie.source);
     const typename K::Vector_3 AB = get(vpm_, ie.target) - A;
@@ -929,8 +936,8 @@ private:
     const double t_a = parameter_on(source(h, tm_), e_in), t_b = parameter_on(target(h, tm_), e_in);
     const Point_3& pa = get(vpm_, source(h, tm_));
     const Point_3& pb = get(vpm_, target(h, tm_));
-    bool found = false;
-    for(const halfedge_descriptor side : {h, opposite(h, tm_)}) {
+    for(int i = 0; i < 2; ++i) {
+      const halfedge_descriptor side = i == 0 ? h : opposite(h, tm_);
       if(is_border(side, tm_))
         continue;
       const vertex_descriptor c = target(next(side, tm_), tm_);
@@ -943,16 +950,14 @@ private:
       const Point_3 x = A + tf * AB;
       if(!CGAL::collinear_are_strictly_ordered_along_line(pa, x, pb))
         continue;
-      const int n = nld_after_split_at(h, x);
-      if(n == 0 && n < best) { // only a foot that leaves nothing NLD (measured: taking any better
-                               // foot adds splits on the anisotropic torus)
-        best = n;
+      if(nld_after_split_at(h, x, 1, i) == 0) { // only a foot that leaves nothing NLD (measured:
+                                                // taking any better foot adds splits on the anisotropic torus)
         foot = x;
         t = td;
-        found = true;
+        return true;
       }
     }
-    return found;
+    return false;
   }
 
   /// The safety net: says what was done, the largest valence and the shortest edge reached, and
