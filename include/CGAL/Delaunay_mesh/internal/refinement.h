@@ -1149,13 +1149,18 @@ private:
   /// rounding bound of its construction; when w is below that bound, the neighbours of v meet the
   /// window only by coincidence (odds about w / bound for each rounded point tried), and every
   /// change of the triangles around v puts a new rounded point next to it. So once a split has put
-  /// the rounded point `s` next to such a corner and an edge at the corner is still NLD (after the
-  /// flips), this stops with Precision_limit_reached instead of letting the splits cascade (a single
+  /// the rounded point `s` next to such a corner, on one of its boundary edges (where it stays for
+  /// good), and an edge at the corner is still NLD (after the flips), this stops with Precision_limit_reached instead of letting the splits cascade (a single
   /// rotated cap triangle: 490,000 splits to the safety net). With exact points (an
   /// exact-constructions kernel) the exact foot of an apex meets the window: a cap takes one split.
   void check_corners_after_split(vertex_descriptor s, const Input_edge& ie, double t) const
   {
     for(const halfedge_descriptor g : CGAL::halfedges_around_target(s, tm_)) {
+      // only along a boundary edge of the corner: s then stays next to v for good (a boundary
+      // edge is never flipped), so every Delaunay mesh from here on has a rounded neighbour of v
+      // within |vs|
+      if(!is_border_edge(g, tm_))
+        continue;
       const vertex_descriptor v = source(g, tm_);
       const double theta = get(corner_angle_, v);
       if(!(theta > 0.))
