@@ -72,8 +72,10 @@ namespace Delaunay_mesh {
 /// (`Simplification_stop::NO_REMOVABLE_VERTEX`; see \ref Delaunay_mesh_folds "No fold-overs").
 ///
 /// The evaluation is lazy: a vertex enters the priority queue with a lower
-/// bound of its error and is evaluated exactly (removability test included) only when it reaches the
-/// top, so the removals come in the order of least error (up to ties). A `Surface_mesh` keeps the
+/// bound of its error, and at the top of the queue its candidate collapses are tested (removability
+/// test included) in the order of their error, only as long as no other vertex can come first; it
+/// then goes back with the error of its first untested candidate. So the removals come in the order
+/// of least error (up to ties), and most candidates are never tested. A `Surface_mesh` keeps the
 /// removed elements until `collect_garbage()`: count with `tm.number_of_vertices()`, not
 /// `num_vertices(tm)`, and copy or collect the garbage before writing it.
 ///

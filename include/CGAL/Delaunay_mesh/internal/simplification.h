@@ -87,6 +87,13 @@ class Delaunay_simplification
     Xyz pos{{0., 0., 0.}};
     bool exact = false;        // eps is the error of e_v (true) or only a lower bound of it (false)
     std::vector<std::array<vertex_descriptor, 2> > flips; // type II: diagonals to flip after the collapse
+    // evaluate()'s progress through the sorted candidates (reset by restart())
+    std::vector<Candidate> candidates; // of the last bound(), sorted by evaluate()
+    std::size_t next = 0;          // the first untested candidate
+    std::size_t moved_tests = 0;   // moved candidates tested
+    std::size_t half_edges_tried = 0; // half-edge candidates that failed type I (type II tried on them)
+    double ii_eps = std::numeric_limits<double>::infinity(); // the type-II collapse found: error,
+    halfedge_descriptor ii_e;                                 // edge (flips in `flips`)
   };
   typedef typename boost::property_map<TriangleMesh, CGAL::dynamic_vertex_property_t<std::size_t> >::type Id_map;
 
@@ -126,10 +133,12 @@ public:
     }
 
     // Lazy evaluation: a vertex enters the queue with a lower bound of its error (the least
-    // quadric error over its neighbours, without the removability test), and is evaluated exactly
-    // only when it reaches the top. An exact entry at the top is then a true minimum, so the
-    // removals come in the same order as with eager evaluation (up to ties), but vertices that
-    // are never reached are never tested.
+    // quadric error of its candidates, without the removability test). At the top, its candidates
+    // are tested in the order of their error only as long as that error is at most the next key
+    // of the queue; then it is queued again with the error of its first untested candidate, a
+    // tighter lower bound (evaluate()). An exact entry at the top is a true minimum, so the
+    // removals come in the same order as with eager evaluation (up to ties), but a candidate is
+    // tested only when no other vertex can come before it.
     Vertex_queue queue(n);
     std::vector<vertex_descriptor> by_id(n);
     for(const vertex_descriptor v : vertices(tm_))
@@ -166,8 +175,9 @@ public:
         break;
       }
       queue.pop();
+      const double limit = queue.empty() ? std::numeric_limits<double>::infinity() : queue.top_key();
       if(!r.exact) {
-        evaluate(v);
+        evaluate(v, limit);
         if(record(v).eps < std::numeric_limits<double>::infinity())
           push(v);
         continue;
@@ -181,7 +191,8 @@ public:
               ? is_type_I_collapse(g, tm_, vpm_, traits_, is_fixed(), is_feature(), r.moved ? &new_point : nullptr)
               : is_type_II_collapse(g, tm_, vpm_, traits_, is_fixed(), is_feature(), r.flips, d2);
       if(!still_valid) {
-        evaluate(v);
+        bound(v); // its candidates again, from the start
+        evaluate(v, limit);
         if(record(v).eps < std::numeric_limits<double>::infinity())
           push(v);
         continue;
@@ -199,7 +210,8 @@ public:
       removal.moved = r.moved;
       if(r.moved)
         removal.point = r.pos;
-      const std::vector<std::array<vertex_descriptor, 2> > flips = r.flips;
+      const std::vector<std::array<vertex_descriptor, 2> > flips =
+          (r.type == 2) ? r.flips : std::vector<std::array<vertex_descriptor, 2> >();
       std::vector<vertex_descriptor> old_ring;
       for(const vertex_descriptor u : CGAL::vertices_around_target(v, tm_))
         old_ring.push_back(u);
@@ -276,34 +288,21 @@ private:
     return [this](edge_descriptor e) { return bool(get(ecm_, e)); };
   }
 
-  /// A lower bound of eps_v: the least quadric error over the neighbours.
+  /// A lower bound of eps_v: the least quadric error of its candidates (type_I_candidates(), kept
+  /// in the record for evaluate(); a type-II removal's error is that of its collapse plus a
+  /// non-negative term).
   void bound(vertex_descriptor v)
   {
     Vertex_record& r = record(v);
     r.exact = false;
+    restart(r);
     r.eps = std::numeric_limits<double>::infinity();
+    r.candidates.clear();
     if(r.fixed)
       return;
-    if(placement_ == Placement::OPTIMAL) {
-      // the least error over all the points of type_I_candidates(), whether w may move or not
-      const Xyz pv = xyz(v);
-      for(const vertex_descriptor w : CGAL::vertices_around_target(v, tm_)) {
-        const Quadric Q = r.Q + record(w).Q;
-        const Xyz pw = xyz(w);
-        Xyz x;
-        if(Q.optimum(x)) {
-          r.eps = (std::min)(r.eps, Q.error(x));
-          continue;
-        }
-        const double t = Q.segment_optimum(pw, pv);
-        r.eps = (std::min)(r.eps, (std::min)(Q.error(pw), Q.error(Xyz{{pw[0] + t * (pv[0] - pw[0]),
-                                                                       pw[1] + t * (pv[1] - pw[1]),
-                                                                       pw[2] + t * (pv[2] - pw[2])}})));
-      }
-      return;
-    }
-    for(const vertex_descriptor w : CGAL::vertices_around_target(v, tm_))
-      r.eps = (std::min)(r.eps, (r.Q + record(w).Q).error(xyz(w)));
+    type_I_candidates(v, r.candidates);
+    for(const Candidate& c : r.candidates)
+      r.eps = (std::min)(r.eps, c.error);
   }
 
   /// The type-I candidates of v (every target of every edge of v), unsorted.
@@ -335,24 +334,30 @@ private:
   }
 
   /// e_v and eps_v: the type-I collapse of v of least quadric error; if there is none, the first
-  /// type-II collapse among the two of least quadric error (Algorithm 3, lines 2-11); or none.
-  void evaluate(vertex_descriptor v)
+  /// type-II collapse among the two half-edge collapses of least quadric error (Algorithm 3, lines
+  /// 2-11); or none. With rank_type_II(), a type-II collapse is taken also when its error with the
+  /// flips' term is below that of the best type-I collapse.
+  ///
+  /// Resumable: the candidates are tested in the order of their quadric error, and only while
+  /// that error is at most `limit` (the least key of the other vertices in the queue). If the
+  /// test stops there, v keeps its place in the list (record `next`) and is queued again with the
+  /// error of its first untested candidate (or the type-II one found, if lower): a lower bound of
+  /// eps_v, since every candidate before it failed. The mesh around v has not changed when it is
+  /// resumed (any change calls bound(), which starts the list again).
+  void evaluate(vertex_descriptor v, double limit)
   {
     Vertex_record& r = record(v);
-    r.exact = true;
-    r.eps = std::numeric_limits<double>::infinity();
+    r.exact = false;
     r.type = 1;
     r.moved = false;
-    r.flips.clear();
-    if(r.fixed)
+    if(r.fixed) {
+      r.exact = true;
+      r.eps = std::numeric_limits<double>::infinity();
       return;
-    type_I_candidates(v, candidates_);
-    // least error first; on ties, the half-edge collapse (kind 0) first
-    if(placement_ == Placement::HALF_EDGE)
-      std::sort(candidates_.begin(), candidates_.end(),
-                [](const Candidate& a, const Candidate& b) { return a.error < b.error; });
-    else
-      std::stable_sort(candidates_.begin(), candidates_.end(), [](const Candidate& a, const Candidate& b) {
+    }
+    std::vector<Candidate>& candidates = r.candidates;
+    if(r.next == 0) // least error first; on ties, the half-edge collapse (kind 0) first
+      std::stable_sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
         return a.error < b.error || (a.error == b.error && a.kind < b.kind);
       });
     const auto is_valid = [this](const Candidate& c) {
@@ -361,46 +366,55 @@ private:
       const Point p(c.pos[0], c.pos[1], c.pos[2]); // the coordinates that would be stored
       return is_type_I_collapse(c.g, tm_, vpm_, traits_, is_fixed(), is_feature(), &p);
     };
-    std::size_t moved_tests = 0;
-    bool found = false;
-    for(const Candidate& c : candidates_) {
-      if(c.kind != 0 && ++moved_tests > max_moved_tests())
+    double d2 = 0.;
+    for(; r.next < candidates.size(); ++r.next) {
+      const Candidate& c = candidates[r.next];
+      if(rank_type_II() && r.ii_eps <= c.error)
+        break; // the type-II collapse found beats every type-I one left
+      const double key = (std::min)(c.error, r.ii_eps); // with HALF_EDGE, the type-II one is a fallback
+      if(key > limit) { // (never on the first pass of a vertex at the top: then key <= limit)
+        r.eps = key;
+        return;
+      }
+      if(c.kind != 0 && ++r.moved_tests > max_moved_tests())
         continue;
       if(is_valid(c)) {
+        r.exact = true;
         r.eps = c.error;
         r.e = c.g;
         r.moved = (c.kind != 0);
         r.pos = c.pos;
-        found = true;
-        break;
-      }
-    }
-    if(found && !rank_type_II())
-      return;
-    // Type II is tried on the collapses of least quadric error only (the paper takes the least one;
-    // the second one too removes more vertices at little cost); with rank_type_II(), also when a
-    // type-I collapse exists, on the half-edge collapses of lower quadric error than it, and taken
-    // if its error with the flips' term is still lower.
-    double d2 = 0.;
-    std::size_t tried = 0;
-    std::vector<std::array<vertex_descriptor, 2> > flips;
-    for(const Candidate& c : candidates_) {
-      if(c.kind != 0)
-        continue;
-      if(tried++ >= type_II_candidates() || (found && c.error >= r.eps))
-        break;
-      if(is_type_II_collapse(c.g, tm_, vpm_, traits_, is_fixed(), is_feature(), flips, d2)) {
-        const double eps = c.error + (r.lambda + record(target(c.g, tm_)).lambda) * d2;
-        if(found && eps >= r.eps)
-          break;
-        r.eps = eps;
-        r.e = c.g;
-        r.type = 2;
-        r.moved = false;
-        r.flips = flips;
+        r.flips.clear();
         return;
       }
+      // Type II on the half-edge collapses of least quadric error that fail type I (the paper
+      // takes the least one; the second one too removes more vertices at little cost): the first
+      // one that works is kept, and taken if no type-I collapse exists (or, with rank_type_II(),
+      // if no type-I collapse of lower error exists).
+      if(c.kind == 0 && r.half_edges_tried < type_II_candidates()) {
+        ++r.half_edges_tried;
+        if(r.ii_eps == std::numeric_limits<double>::infinity() &&
+           is_type_II_collapse(c.g, tm_, vpm_, traits_, is_fixed(), is_feature(), r.flips, d2)) {
+          r.ii_eps = c.error + (r.lambda + record(target(c.g, tm_)).lambda) * d2;
+          r.ii_e = c.g;
+        }
+      }
     }
+    r.exact = true;
+    r.eps = r.ii_eps;
+    if(r.ii_eps < std::numeric_limits<double>::infinity()) {
+      r.e = r.ii_e;
+      r.type = 2;
+    }
+  }
+
+  /// Forgets how far the candidates of `r` were tested.
+  static void restart(Vertex_record& r)
+  {
+    r.next = 0;
+    r.moved_tests = 0;
+    r.half_edges_tried = 0;
+    r.ii_eps = std::numeric_limits<double>::infinity();
     r.flips.clear();
   }
 
@@ -413,7 +427,6 @@ private:
   Id_map id_;
   Placement placement_;
   std::vector<Vertex_record> records_;
-  std::vector<Candidate> candidates_; // scratch
   // Placement::OPTIMAL: moved targets tested per evaluation, the least errors first (the others
   // rarely pass where these fail, and each test is twice the work of a half-edge one)
   static constexpr std::size_t max_moved_tests() { return 4; }
