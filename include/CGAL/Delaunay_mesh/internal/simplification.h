@@ -305,22 +305,34 @@ private:
       r.eps = (std::min)(r.eps, c.error);
   }
 
-  /// The type-I candidates of v (every target of every edge of v), unsorted.
+  /// The type-I candidates of v (every target of every edge of v along which v may be removed),
+  /// unsorted.
   void type_I_candidates(vertex_descriptor v, std::vector<Candidate>& out)
   {
     out.clear();
     const Vertex_record& r = record(v);
+    const auto on_line = [this](halfedge_descriptor h) { return is_border_edge(h, tm_) || bool(get(ecm_, edge(h, tm_))); };
+    bool v_on_line = false; // then v is removed only along its line (collapse_is_allowed())
+    for(const halfedge_descriptor h : CGAL::halfedges_around_target(v, tm_))
+      if(on_line(h)) {
+        v_on_line = true;
+        break;
+      }
+    const Xyz pv = xyz(v);
     for(const halfedge_descriptor g : CGAL::halfedges_around_source(v, tm_)) {
+      if(v_on_line && !on_line(g))
+        continue; // never allowed: not a candidate
       const vertex_descriptor w = target(g, tm_);
       const Quadric Q = r.Q + record(w).Q;
       const Xyz pw = xyz(w);
       out.push_back(Candidate{Q.error(pw), g, 0, pw});
       if(placement_ != Placement::OPTIMAL)
         continue;
-      bool anywhere = false;
-      if(!may_move(g, tm_, is_fixed(), is_feature(), &anywhere))
+      // may_move(g): w not fixed and on no line the edge does not follow; anywhere if the edge is on
+      // no line (then v is on none either, see above), else along the edge
+      const bool anywhere = !on_line(g);
+      if(!collapse_is_allowed(opposite(g, tm_), tm_, is_fixed(), is_feature()))
         continue;
-      const Xyz pv = xyz(v);
       Xyz x;
       if(anywhere && Q.optimum(x) && x != pw && x != pv)
         out.push_back(Candidate{Q.error(x), g, 2, x});
