@@ -22,6 +22,7 @@
 #include <CGAL/Delaunay_mesh/refinement_visitor.h>
 
 #include <CGAL/Named_function_parameters.h>
+#include <CGAL/assertions.h>
 #include <CGAL/property_map.h>
 #include <CGAL/Real_timer.h>
 
@@ -230,6 +231,7 @@ Voronoi_refinement_statistics refine_to_delaunay_mesh_by_voronoi(TriangleMesh& t
   stats.largest_relative_split_point_deviation = r.largest_relative_deviation;
   visitor.on_progress(stats.splits, 0);
   stats.nld_after = internal::number_of_nld_edges(tm, vpm, traits);
+  CGAL_postcondition(stats.nld_after == 0); // the repair leaves no NLD edge
   stats.seconds = timer.time();
   return stats;
 }

@@ -19,6 +19,7 @@
 #include <CGAL/Delaunay_mesh/validate_input_mesh.h>
 
 #include <CGAL/Named_function_parameters.h>
+#include <CGAL/assertions.h>
 #include <CGAL/property_map.h>
 
 #include <boost/graph/graph_traits.hpp>
@@ -352,11 +353,15 @@ Refinement_statistics refine_to_delaunay_mesh(TriangleMesh& tm,
 
   typedef internal::Delaunay_refinement<TriangleMesh, Vertex_point_map, Traits, decltype(visitor), decltype(origin_map)>
       Refinement;
+  Refinement_statistics result;
   if(options.rule != Split_rule::ADAPTIVE) {
     Refinement refinement(tm, vpm, traits, visitor, origin_map, options);
-    return refinement.run();
+    result = refinement.run();
+  } else {
+    result = internal::adaptive_portfolio<Refinement>(tm, vpm, traits, visitor, origin_map, options);
   }
-  return internal::adaptive_portfolio<Refinement>(tm, vpm, traits, visitor, origin_map, options);
+  CGAL_expensive_postcondition(is_delaunay_mesh(tm, parameters::vertex_point_map(vpm).geom_traits(traits)));
+  return result;
 }
 
 } // namespace Delaunay_mesh
