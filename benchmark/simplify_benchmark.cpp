@@ -562,7 +562,7 @@ struct Level_collector : public DM::Default_simplification_visitor
   Level_collector(std::vector<Mesh>& m, std::vector<std::array<std::size_t, 2> >& t, std::array<std::size_t, 2>& r)
     : meshes(&m), types(&t), running(&r)
   {}
-  void on_removal(const DM::Removal& removal) { ++(*running)[removal.type == 1 ? 0 : 1]; }
+  void on_removal(const DM::Removal& removal) { ++(*running)[removal.type == DM::Removal_type::TYPE_I ? 0 : 1]; }
   template <class TM>
   void on_level(std::size_t, const TM& tm)
   {

@@ -67,8 +67,13 @@ int main(int argc, char** argv)
   const DM::Simplification_statistics s = DM::simplify_delaunay_mesh(mesh, DMP::levels(levels).visitor(checker));
   std::cout << "  " << s.input_vertices << " -> " << s.output_vertices << " vertices: " << s.type_I_removals
             << " type-I and " << s.type_II_removals << " type-II removals, last error " << s.final_error << "\n";
+  // Each recorded removal says its kind: a type-I collapse, or a type-II collapse with its flips.
+  std::size_t type_II = 0;
+  for(const DM::Removal& r : sequence.removals)
+    if(r.type == DM::Removal_type::TYPE_II)
+      ++type_II;
   if(*checker.failures != 0 || s.stop != DM::Simplification_stop::TARGET_REACHED ||
-     sequence.removals.size() != V - V / 10) {
+     sequence.removals.size() != V - V / 10 || type_II != s.type_II_removals) {
     std::cerr << "error: a level was wrong or missing\n";
     return 1;
   }

@@ -251,18 +251,18 @@ void check_simplification(const Mesh& tm, const Simplification_input& in, const 
   std::size_t type1 = 0, type2 = 0, bad_type = 0, twice = 0, onto_removed = 0, self = 0, n_moved = 0;
   std::set<std::size_t> removed;
   for(const DM::Removal& r : seq.removals) {
-    if(r.type == 1) {
+    if(r.type == DM::Removal_type::TYPE_I) {
       ++type1;
       if(!r.flips.empty())
         ++bad_type;
-    } else if(r.type == 2) {
+    } else if(r.type == DM::Removal_type::TYPE_II) {
       ++type2;
     } else {
       ++bad_type;
     }
     if(r.moved) {
       ++n_moved;
-      if(r.type != 1)
+      if(r.type != DM::Removal_type::TYPE_I)
         ++bad_type; // type II is a half-edge collapse with either placement
     }
     if(r.removed == r.kept)

@@ -74,7 +74,7 @@ struct Feature_watch : public DM::Default_simplification_visitor
         s.first_loss = "removal #" + std::to_string(s.sequence.removals.size()) + " (vertex " +
                        std::to_string(r.removed) + (on_line ? ", on the line" : ", off the line") + " onto " +
                        std::to_string(r.kept) + (s.name_to_position->count(r.kept) ? ", on the line" : ", off the line") +
-                       ", type " + std::to_string(r.type) + ", " + std::to_string(r.flips.size()) + " flips, " +
+                       ", type " + std::to_string(int(r.type)) + ", " + std::to_string(r.flips.size()) + " flips, " +
                        std::to_string(n) + " vertices left): " + std::to_string(s.features) + " feature edges before, " +
                        std::to_string(count) + " after, " + std::to_string(expected) + " expected";
     }

@@ -16,6 +16,14 @@ namespace CGAL {
 namespace Delaunay_mesh {
 
 /// \ingroup PkgDelaunayMeshRef
+/// The two kinds of vertex removal of Liu et al. 2015.
+enum class Removal_type
+{
+  TYPE_I = 1, ///< a half-edge collapse that leaves every edge locally Delaunay (Definition 5)
+  TYPE_II = 2 ///< a collapse followed by edge flips in the hole, which make it Delaunay (Definition 6)
+};
+
+/// \ingroup PkgDelaunayMeshRef
 /// One vertex removal of `simplify_delaunay_mesh()`. Vertices are named by their position in the
 /// order of `vertices(tm)` when the simplification started (isolated vertices included), so a
 /// record stays meaningful on any copy of that mesh.
@@ -26,15 +34,15 @@ struct Removal
 {
   std::size_t removed = 0;  ///< the vertex removed
   std::size_t kept = 0;     ///< the neighbour it was collapsed onto (which keeps its point unless `moved`)
-  /// whether `kept` was moved to `point` (`Placement::OPTIMAL`; never for type 2)
+  /// whether `kept` was moved to `point` (`Placement::OPTIMAL`; never for a type-II removal)
   bool moved = false;
   /// the new point of `kept` when `moved`: the coordinates stored in the mesh, exactly
   std::array<double, 3> point{{0., 0., 0.}};
-  int type = 1;             ///< 1: collapse only (Definition 5); 2: collapse and flips (Definition 6)
-  /// for type 2, the edges flipped after the collapse, in order, each as its two end vertices
+  Removal_type type = Removal_type::TYPE_I; ///< collapse only, or collapse and flips
+  /// for a type-II removal, the edges flipped after the collapse, in order, each as its two end vertices
   /// before the flip
   std::vector<std::array<std::size_t, 2> > flips;
-  double error = 0.;        ///< the priority (quadric error, plus the weighted squared Hausdorff term for type 2)
+  double error = 0.;        ///< the priority (quadric error, plus the weighted squared Hausdorff term for type II)
 };
 
 /// \ingroup PkgDelaunayMeshRef

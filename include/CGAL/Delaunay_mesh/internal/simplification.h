@@ -80,9 +80,9 @@ class Delaunay_simplification
     halfedge_descriptor e;     // e_v, from v to v'
     double eps = std::numeric_limits<double>::infinity();
     bool fixed = false;        // constrained by the user
-    std::size_t name = 0;      // the input vertex this descriptor stands for (see Removal)
+    std::size_t input_index = 0; // the input vertex this descriptor stands for (see Removal)
     double lambda = 0.;        // lambda_v: faces merged into v
-    int type = 1;              // of the removal e_v
+    Removal_type type = Removal_type::TYPE_I; // of the removal e_v
     bool moved = false;        // type I: the kept vertex moves to pos
     Xyz pos{{0., 0., 0.}};
     bool exact = false;        // eps is the error of e_v (true) or only a lower bound of it (false)
@@ -120,7 +120,7 @@ public:
     records_.assign(n, Vertex_record());
     for(const vertex_descriptor v : vertices(tm_)) {
       record(v).fixed = get(vcm_, v);
-      record(v).name = get(id_, v);
+      record(v).input_index = get(id_, v);
     }
     for(const face_descriptor f : faces(tm_)) {
       const halfedge_descriptor h = halfedge(f, tm_);
@@ -187,7 +187,7 @@ public:
       double d2 = 0.;
       const Point new_point = r.moved ? Point(r.pos[0], r.pos[1], r.pos[2]) : Point();
       const bool still_valid =
-          (r.type == 1)
+          (r.type == Removal_type::TYPE_I)
               ? is_type_I_collapse(g, tm_, vpm_, traits_, is_fixed(), is_feature(), r.moved ? &new_point : nullptr)
               : is_type_II_collapse(g, tm_, vpm_, traits_, is_fixed(), is_feature(), r.flips, d2);
       if(!still_valid) {
@@ -203,15 +203,15 @@ public:
       const bool w_fixed = record(w).fixed;
       const double lambda = r.lambda + record(w).lambda;
       Removal removal;
-      removal.removed = r.name;
-      removal.kept = record(w).name;
+      removal.removed = r.input_index;
+      removal.kept = record(w).input_index;
       removal.type = r.type;
       removal.error = r.eps;
       removal.moved = r.moved;
       if(r.moved)
         removal.point = r.pos;
       const std::vector<std::array<vertex_descriptor, 2> > flips =
-          (r.type == 2) ? r.flips : std::vector<std::array<vertex_descriptor, 2> >();
+          (r.type == Removal_type::TYPE_II) ? r.flips : std::vector<std::array<vertex_descriptor, 2> >();
       std::vector<vertex_descriptor> old_ring;
       for(const vertex_descriptor u : CGAL::vertices_around_target(v, tm_))
         old_ring.push_back(u);
@@ -229,19 +229,19 @@ public:
       put(vpm_, kept, pw);
       record(kept).Q = Q;
       record(kept).fixed = w_fixed;
-      record(kept).name = removal.kept;
+      record(kept).input_index = removal.kept;
       record(kept).lambda = lambda;
       for(const auto& f : flips) { // type II: re-triangulate the hole (w may now be named `kept`)
         const vertex_descriptor a = (f[0] == w) ? kept : f[0], b = (f[1] == w) ? kept : f[1];
         const auto hb = halfedge(a, b, tm_);
         CGAL_assertion(hb.second);
         CGAL::Euler::flip_edge(hb.first, tm_);
-        removal.flips.push_back({{record(a).name, record(b).name}});
+        removal.flips.push_back({{record(a).input_index, record(b).input_index}});
       }
       --live;
       if(removal.moved)
         ++stats.relocations;
-      if(removal.type == 1)
+      if(removal.type == Removal_type::TYPE_I)
         ++stats.type_I_removals;
       else
         ++stats.type_II_removals;
@@ -360,7 +360,7 @@ private:
   {
     Vertex_record& r = record(v);
     r.exact = false;
-    r.type = 1;
+    r.type = Removal_type::TYPE_I;
     r.moved = false;
     if(r.fixed) {
       r.exact = true;
@@ -416,7 +416,7 @@ private:
     r.eps = r.ii_eps;
     if(r.ii_eps < std::numeric_limits<double>::infinity()) {
       r.e = r.ii_e;
-      r.type = 2;
+      r.type = Removal_type::TYPE_II;
     }
   }
 
