@@ -185,14 +185,10 @@ Voronoi_refinement_statistics refine_to_delaunay_mesh_by_voronoi(TriangleMesh& t
 
   CGAL::Real_timer timer;
   timer.start();
-  typedef typename P::Vertex_point_map Vertex_point_map;
-  typedef typename P::Traits Traits;
-  const Vertex_point_map vpm = P::vertex_point_map(tm, np);
-  const Traits traits = P::traits(np);
-  auto visitor = P::visitor(np);
-  auto origin_map = P::origin_map(np);
-  const std::size_t cap = P::maximum_number_of_splits(np);
-  const bool round = P::round_split_points(np);
+  P in(tm, np);
+  const typename P::Vertex_point_map& vpm = in.vpm;
+  const typename P::Traits& traits = in.traits;
+  const std::size_t cap = in.maximum_number_of_splits;
 
   internal::check_input_mesh(tm, vpm, traits); // throws before anything is modified
   stats.input_vertices = std::size_t(vertices(tm).size());
@@ -202,7 +198,7 @@ Voronoi_refinement_statistics refine_to_delaunay_mesh_by_voronoi(TriangleMesh& t
   // The sample set S, on the unmodified mesh.
   CGAL::Real_timer sampling_timer;
   sampling_timer.start();
-  internal::Voronoi_sampling<TriangleMesh, Vertex_point_map> sampling(tm, vpm);
+  internal::Voronoi_sampling<TriangleMesh, typename P::Vertex_point_map> sampling(tm, vpm);
   stats.candidate_pool_size = sampling.pool_size();
   stats.rho_v = sampling.candidates().rho_v();
   stats.rho_e = sampling.candidates().rho_e();
@@ -220,8 +216,9 @@ Voronoi_refinement_statistics refine_to_delaunay_mesh_by_voronoi(TriangleMesh& t
   stats.sampling_seconds = sampling_timer.time();
 
   // Its dual: splits, flips, repair (journaled: undone if anything throws).
-  internal::Sample_insertion<TriangleMesh, Vertex_point_map, Traits, decltype(visitor), decltype(origin_map)>
-      insertion(tm, vpm, traits, visitor, origin_map, cap, round);
+  internal::Sample_insertion<TriangleMesh, typename P::Vertex_point_map, typename P::Traits, typename P::Visitor,
+                             typename P::Origin_map>
+      insertion(tm, vpm, traits, in.visitor, in.origin_map, cap, in.round_split_points);
   const internal::Sample_insertion_result r = insertion.run(sampling);
   stats.splits = r.sample_splits + r.repair_splits;
   stats.repair_splits = r.repair_splits;
@@ -229,7 +226,7 @@ Voronoi_refinement_statistics refine_to_delaunay_mesh_by_voronoi(TriangleMesh& t
   stats.flips = r.flips;
   stats.largest_split_point_deviation = r.largest_deviation;
   stats.largest_relative_split_point_deviation = r.largest_relative_deviation;
-  visitor.on_progress(stats.splits, 0);
+  in.visitor.on_progress(stats.splits, 0);
   stats.nld_after = internal::number_of_nld_edges(tm, vpm, traits);
   CGAL_postcondition(stats.nld_after == 0); // the repair leaves no NLD edge
   stats.seconds = timer.time();

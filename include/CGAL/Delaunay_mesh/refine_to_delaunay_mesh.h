@@ -67,7 +67,11 @@ Refinement_statistics adaptive_portfolio(TriangleMesh& tm, VPM vpm, const Traits
   }
   CGAL::Real_timer timer;
   timer.start();
-  std::exception_ptr failure;
+  std::exception_ptr failure; // the first run stopped at the rounding limit or by the safety net
+  const auto keep_first_failure = [&failure] {
+    if(!failure)
+      failure = std::current_exception(); // that run was rolled back; the others may do without it
+  };
   {
     Refinement_options local = user;
     local.cascade_splits_per_nld_edge = cascade_splits_per_nld_edge;
@@ -75,10 +79,10 @@ Refinement_statistics adaptive_portfolio(TriangleMesh& tm, VPM vpm, const Traits
     try {
       return first.run();
     } catch(const Precision_limit_reached&) {
-      failure = std::current_exception(); // rolled back; the others may do without it
+      keep_first_failure();
     } catch(const Work_limit_reached&) {
-      failure = std::current_exception(); // rolled back; the others are bounded otherwise
-    } catch(const Cascade_detected&) {    // rolled back
+      keep_first_failure();
+    } catch(const Cascade_detected&) { // rolled back
     }
   }
   // The trials: {rule, order, protect_angle, stopped at 8 N}; 10 degrees of protection. The first
@@ -128,11 +132,9 @@ Refinement_statistics adaptive_portfolio(TriangleMesh& tm, VPM vpm, const Traits
       if(best_trial < 0 && last)
         throw;
     } catch(const Precision_limit_reached&) {
-      if(!failure)
-        failure = std::current_exception();
+      keep_first_failure();
     } catch(const Work_limit_reached&) {
-      if(!failure)
-        failure = std::current_exception();
+      keep_first_failure();
     } catch(const Cascade_detected&) {
     }
   }
@@ -330,37 +332,32 @@ Refinement_statistics refine_to_delaunay_mesh(TriangleMesh& tm,
   using parameters::choose_parameter;
   using parameters::get_parameter;
   typedef internal::Refinement_parameters<TriangleMesh, NamedParameters> P;
-  typedef typename P::Vertex_point_map Vertex_point_map;
-  typedef typename P::Traits Traits;
-
-  const Vertex_point_map vpm = P::vertex_point_map(tm, np);
-  const Traits traits = P::traits(np);
-  auto visitor = P::visitor(np);
-  auto origin_map = P::origin_map(np);
+  const P in(tm, np);
 
   internal::Refinement_options options;
   options.rule = choose_parameter(get_parameter(np, internal_np::split_rule), Split_rule::ADAPTIVE);
   options.order = choose_parameter(get_parameter(np, internal_np::processing_order),
                                    options.rule == Split_rule::ADAPTIVE ? Processing_order::PRIORITY
                                                                         : Processing_order::STACK);
-  options.maximum_number_of_splits = P::maximum_number_of_splits(np);
-  options.round_split_points = P::round_split_points(np);
+  options.maximum_number_of_splits = in.maximum_number_of_splits;
+  options.round_split_points = in.round_split_points;
   options.work_bound = options.maximum_number_of_splits == (std::numeric_limits<std::size_t>::max)(); // no cap
   options.cosine_of_maximum_angle =
       choose_parameter(get_parameter(np, internal_np::cosine_of_maximum_angle), 0.);
   if(!(options.cosine_of_maximum_angle <= 1.)) // NaN too
     throw std::invalid_argument("Delaunay_mesh: cosine_of_maximum_angle must be in (0, 1] (or <= 0: off)");
 
-  typedef internal::Delaunay_refinement<TriangleMesh, Vertex_point_map, Traits, decltype(visitor), decltype(origin_map)>
+  typedef internal::Delaunay_refinement<TriangleMesh, typename P::Vertex_point_map, typename P::Traits,
+                                        typename P::Visitor, typename P::Origin_map>
       Refinement;
   Refinement_statistics result;
   if(options.rule != Split_rule::ADAPTIVE) {
-    Refinement refinement(tm, vpm, traits, visitor, origin_map, options);
+    Refinement refinement(tm, in.vpm, in.traits, in.visitor, in.origin_map, options);
     result = refinement.run();
   } else {
-    result = internal::adaptive_portfolio<Refinement>(tm, vpm, traits, visitor, origin_map, options);
+    result = internal::adaptive_portfolio<Refinement>(tm, in.vpm, in.traits, in.visitor, in.origin_map, options);
   }
-  CGAL_expensive_postcondition(is_delaunay_mesh(tm, parameters::vertex_point_map(vpm).geom_traits(traits)));
+  CGAL_expensive_postcondition(is_delaunay_mesh(tm, parameters::vertex_point_map(in.vpm).geom_traits(in.traits)));
   return result;
 }
 

@@ -58,19 +58,12 @@ struct Accepts_restarts
                                        Has_on_restart<Visitor>::value>
 {};
 
-template <class Visitor>
-void notify_restart(Visitor& visitor, std::true_type /*has on_restart*/)
-{
-  visitor.on_restart();
-}
-template <class Visitor>
-void notify_restart(Visitor&, std::false_type)
-{}
 /// Calls `visitor.on_restart()` if the visitor has it.
 template <class Visitor>
 void notify_restart(Visitor& visitor)
 {
-  notify_restart(visitor, Has_on_restart<Visitor>());
+  if constexpr(Has_on_restart<Visitor>::value)
+    visitor.on_restart();
 }
 
 } // namespace internal
