@@ -427,32 +427,54 @@ inline bool run_gnuplot(const std::string& script_path)
 
 namespace dm_bench {
 
+/// How a program words the shared options in its --help (the defaults are those of payoff, scale
+/// and voronoi), and whether it has --data at all (its inputs may all be generated).
+struct Command_line_wording
+{
+  bool has_data = true;
+  std::string data = "directory of the libcgal-demo meshes";
+  std::string out = "also write the markdown report to FILE.md";
+  std::string measurement = "one measurement"; ///< what --timeout gives up on
+  std::string no_fork = "measure in this process (a crash ends the benchmark)";
+};
+
 class Command_line
 {
 public:
+  typedef Command_line_wording Wording;
+
   std::string data_dir, out_path;
   int timeout;
   bool use_fork = true;
   std::string text; ///< "program --the --arguments", as the report quotes it
 
-  Command_line(const std::string& program, const std::string& default_data_dir, int default_timeout)
+  Command_line(const std::string& program, const std::string& default_data_dir, int default_timeout,
+               const Wording& wording = Wording())
       : data_dir(default_data_dir), timeout(default_timeout), text(program), options_("Options")
   {
     namespace po = boost::program_options;
-    options_.add_options()("help,h", "print this help")(
-        "data", po::value<std::string>(&data_dir)->value_name("DIR"),
-        ("directory of the libcgal-demo meshes (default " + default_data_dir + ")").c_str())(
-        "out", po::value<std::string>(&out_path)->value_name("FILE.md"), "also write the markdown report to FILE.md")(
+    options_.add_options()("help,h", "print this help");
+    if(wording.has_data)
+      options_.add_options()("data", po::value<std::string>(&data_dir)->value_name("DIR"),
+                             (wording.data + " (default " + default_data_dir + ")").c_str());
+    options_.add_options()("out", po::value<std::string>(&out_path)->value_name("FILE.md"), wording.out.c_str())(
         "timeout", po::value<int>(&timeout)->value_name("SEC"),
-        ("give up on one measurement after SEC seconds (default " + std::to_string(default_timeout) + ", 0: never)")
-            .c_str())("no-fork", "measure in this process (a crash ends the benchmark)");
+        ("give up on " + wording.measurement + " after SEC seconds (default " + std::to_string(default_timeout) +
+         ", 0: never)")
+            .c_str())("no-fork", wording.no_fork.c_str());
   }
 
   /// The program's own options: `own()("name", po::value<T>(&x), "what")...`.
   boost::program_options::options_description_easy_init own() { return options_.add_options(); }
 
-  /// Accept positional arguments (into `positional`), shown in the usage as `what`.
-  void accept_positional(const std::string& what) { positional_usage_ = " " + what; }
+  /// Accept positional arguments (into `positional`), shown in the usage as `what` and, if
+  /// `description` is given, explained under the options.
+  void accept_positional(const std::string& what, const std::string& description = std::string())
+  {
+    positional_usage_ = " " + what;
+    if(!description.empty())
+      positional_help_ = "  " + what + "  " + description + "\n";
+  }
   std::vector<std::string> positional;
 
   /// Whether an option without value (a switch) was given.
@@ -481,11 +503,11 @@ public:
       po::notify(values_);
     } catch(const po::error& e) {
       std::cerr << argv[0] << ": " << e.what() << "\nusage: " << argv[0] << " [options]" << positional_usage_ << "\n"
-                << options_;
+                << options_ << positional_help_;
       std::exit(1);
     }
     if(has("help")) {
-      std::cout << "usage: " << argv[0] << " [options]" << positional_usage_ << "\n" << options_;
+      std::cout << "usage: " << argv[0] << " [options]" << positional_usage_ << "\n" << options_ << positional_help_;
       std::exit(0);
     }
     use_fork = !has("no-fork");
@@ -494,7 +516,7 @@ public:
 private:
   boost::program_options::options_description options_;
   boost::program_options::variables_map values_;
-  std::string positional_usage_;
+  std::string positional_usage_, positional_help_;
 };
 
 } // namespace dm_bench

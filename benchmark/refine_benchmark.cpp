@@ -53,11 +53,6 @@
 #include <string>
 #include <vector>
 
-#include <sched.h>
-#include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include "benchmark_support.h"
 
 namespace {
@@ -114,13 +109,13 @@ const Config configs[NUM_CONFIGS] = {
 // default order, PRIORITY), GEOMETRY_QUEUE the paper's rule, DYER_QUEUE the midpoint rule, these
 // with their default order, the stack.
 
-enum Status { NOT_RUN = 0, OK, EXCEPTION, CRASH, TIMEOUT };
+// The forked child per measurement, its Status and status_word(): benchmark_support.h.
+using namespace dm_bench::child;
 
 // Plain data, so that a child process can send it through a pipe.
 struct Measurement
 {
   int status = NOT_RUN;
-  int signal_number = 0;
   char message[240] = {0};
 
   std::size_t input_vertices = 0, input_edges = 0;
@@ -148,11 +143,6 @@ struct Mesh_result
 };
 
 
-
-void set_message(Measurement& r, const std::string& text)
-{
-  std::snprintf(r.message, sizeof(r.message), "%s", text.c_str());
-}
 
 // Runs `repeat` times: make_copy(fresh mesh), then the timed refine call, then the exact check.
 template <class TriangleMesh, class MakeCopy>
@@ -194,10 +184,10 @@ Measurement measure(const MakeCopy& make_copy, const Config& config, int repeat)
     r.status = OK;
   } catch(const std::exception& e) {
     r.status = EXCEPTION;
-    set_message(r, e.what());
+    set_message(r.message, e.what());
   } catch(...) {
     r.status = EXCEPTION;
-    set_message(r, "unknown exception");
+    set_message(r.message, "unknown exception");
   }
   if(!times.empty()) {
     r.median_seconds = median(times);
@@ -207,101 +197,12 @@ Measurement measure(const MakeCopy& make_copy, const Config& config, int repeat)
   return r;
 }
 
-// Runs `job` in a child process (unless `use_fork` is false) and returns its measurement; a child
-// killed by a signal gives CRASH, one killed by the --timeout alarm gives TIMEOUT.
-template <class Job>
-Measurement isolated(const Job& job, bool use_fork, int timeout_seconds)
-{
-  if(!use_fork)
-    return job();
-
-  int fds[2];
-  if(pipe(fds) != 0) {
-    Measurement r;
-    r.status = EXCEPTION;
-    set_message(r, "pipe() failed");
-    return r;
-  }
-  std::cout.flush();
-  std::cerr.flush();
-  const pid_t pid = fork();
-  if(pid < 0) {
-    close(fds[0]);
-    close(fds[1]);
-    Measurement r;
-    r.status = EXCEPTION;
-    set_message(r, "fork() failed");
-    return r;
-  }
-  if(pid == 0) { // the child
-    close(fds[0]);
-    signal(SIGALRM, SIG_DFL);
-    if(timeout_seconds > 0)
-      alarm(static_cast<unsigned>(timeout_seconds));
-    const Measurement r = job();
-    const char* p = reinterpret_cast<const char*>(&r);
-    std::size_t left = sizeof(r);
-    while(left > 0) {
-      const ssize_t n = write(fds[1], p, left);
-      if(n <= 0)
-        _exit(2);
-      p += n;
-      left -= static_cast<std::size_t>(n);
-    }
-    close(fds[1]);
-    _exit(0);
-  }
-
-  close(fds[1]);
-  Measurement r;
-  char* p = reinterpret_cast<char*>(&r);
-  std::size_t got = 0;
-  while(got < sizeof(r)) {
-    const ssize_t n = read(fds[0], p + got, sizeof(r) - got);
-    if(n <= 0)
-      break;
-    got += static_cast<std::size_t>(n);
-  }
-  close(fds[0]);
-  int wstatus = 0;
-  waitpid(pid, &wstatus, 0);
-  if(got == sizeof(r) && WIFEXITED(wstatus) && WEXITSTATUS(wstatus) == 0)
-    return r;
-
-  Measurement failed;
-  if(WIFSIGNALED(wstatus) && WTERMSIG(wstatus) == SIGALRM) {
-    failed.status = TIMEOUT;
-    set_message(failed, "no result within " + std::to_string(timeout_seconds) + " s");
-  } else if(WIFSIGNALED(wstatus)) {
-    failed.status = CRASH;
-    failed.signal_number = WTERMSIG(wstatus);
-    set_message(failed, std::string("killed by signal ") + std::to_string(WTERMSIG(wstatus)) + " (" +
-                            strsignal(WTERMSIG(wstatus)) + ")");
-  } else {
-    failed.status = CRASH;
-    set_message(failed, "child exited with status " + std::to_string(WEXITSTATUS(wstatus)));
-  }
-  return failed;
-}
-
 // ------------------------------------------------------------------------------------------------
 // Formatting
 
 
 
 std::string percent(double x) { return std::isfinite(x) ? fmt("%.1f %%", 100. * x) : "–"; }
-
-const char* status_word(int status)
-{
-  switch(status) {
-    case NOT_RUN: return "not run";
-    case OK: return "ok";
-    case EXCEPTION: return "EXCEPTION";
-    case CRASH: return "CRASH";
-    case TIMEOUT: return "TIMEOUT";
-  }
-  return "?";
-}
 
 // A table cell for a measurement that did not produce a value.
 std::string failed_cell(const Measurement& m) { return status_word(m.status); }
@@ -698,60 +599,24 @@ void write_report(std::ostream& out, const std::vector<Mesh_result>& results, in
   }
 }
 
-void usage(const char* argv0)
-{
-  std::cerr << "usage: " << argv0
-            << " [--data DIR] [--out FILE.md] [--repeat N] [--timeout SEC] [--no-fork] [mesh names...]\n"
-               "  --data DIR     directory of the libcgal-demo meshes (default " DELAUNAY_MESH_DATA_DIR ")\n"
-               "  --out FILE.md  also write the markdown report to FILE.md\n"
-               "  --repeat N     runs per timing, the median is reported (default 5)\n"
-               "  --timeout SEC  give up on one mesh and configuration after SEC seconds (default 300, 0: never)\n"
-               "  --no-fork      run every measurement in this process (a crash ends the benchmark)\n"
-               "  mesh names     names of DIR/NAME.off (default: the 13 meshes of the report)\n";
-}
-
 } // namespace
 
 int main(int argc, char** argv)
 {
-  std::string data_dir = DELAUNAY_MESH_DATA_DIR;
-  std::string out_path;
+  namespace po = boost::program_options;
+  Command_line::Wording wording;
+  wording.measurement = "one mesh and configuration";
+  wording.no_fork = "run every measurement in this process (a crash ends the benchmark)";
+  Command_line command("refine_benchmark", DELAUNAY_MESH_DATA_DIR, 300, wording);
   int repeat = 5;
-  int timeout = 300;
-  bool use_fork = true;
-  std::vector<std::string> names;
-  std::string command_line = "refine_benchmark";
-  for(int i = 1; i < argc; ++i)
-    command_line += std::string(" ") + argv[i];
-
-  for(int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&]() -> std::string {
-      if(i + 1 >= argc) {
-        usage(argv[0]);
-        std::exit(1);
-      }
-      return argv[++i];
-    };
-    if(a == "--data")
-      data_dir = value();
-    else if(a == "--out")
-      out_path = value();
-    else if(a == "--repeat")
-      repeat = std::atoi(value().c_str());
-    else if(a == "--timeout")
-      timeout = std::atoi(value().c_str());
-    else if(a == "--no-fork")
-      use_fork = false;
-    else if(a == "-h" || a == "--help") {
-      usage(argv[0]);
-      return 0;
-    } else if(!a.empty() && a[0] == '-') {
-      usage(argv[0]);
-      return 1;
-    } else
-      names.push_back(a);
-  }
+  command.own()("repeat", po::value<int>(&repeat)->value_name("N"),
+                "runs per timing, the median is reported (default 5)");
+  command.accept_positional("[mesh names...]", "names of DIR/NAME.off (default: the 13 meshes of the report)");
+  command.parse(argc, argv);
+  const std::string &data_dir = command.data_dir, &out_path = command.out_path, &command_line = command.text;
+  const int timeout = command.timeout;
+  const bool use_fork = command.use_fork;
+  std::vector<std::string> names = command.positional;
   if(repeat < 1) {
     std::cerr << "--repeat must be at least 1\n";
     return 1;
@@ -805,15 +670,15 @@ int main(int argc, char** argv)
       const Config& config = configs[c];
       const double start = now_seconds();
       if(c == EPECK) {
-        r.m[c] = isolated([&]() {
+        r.m[c] = run<Measurement>([&]() {
           return measure<Exact_mesh>([&](Exact_mesh& tm) { CGAL::copy_face_graph(mesh, tm); }, config, repeat);
         }, use_fork, timeout);
       } else if(c == POLYHEDRON) {
-        r.m[c] = isolated([&]() {
+        r.m[c] = run<Measurement>([&]() {
           return measure<Polyhedron>([&](Polyhedron& tm) { CGAL::copy_face_graph(mesh, tm); }, config, repeat);
         }, use_fork, timeout);
       } else {
-        r.m[c] = isolated([&]() {
+        r.m[c] = run<Measurement>([&]() {
           return measure<Mesh>([&](Mesh& tm) { CGAL::copy_face_graph(mesh, tm); }, config, repeat);
         }, use_fork, timeout);
       }

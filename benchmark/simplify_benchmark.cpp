@@ -68,11 +68,6 @@
 #include <string>
 #include <vector>
 
-#include <sched.h>
-#include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include "benchmark_support.h"
 
 namespace {
@@ -106,7 +101,8 @@ const double samples_per_input_area = 20000.;
 enum { NUM_TARGETS = 4, NUM_LEVELS = 8 };
 const char* const target_names[NUM_TARGETS] = {"50 %", "10 %", "2 %", "500"};
 
-enum Status { NOT_RUN = 0, OK, EXCEPTION, CRASH, TIMEOUT };
+// The forked child per mesh, its Status, set_message() and status_word(): benchmark_support.h.
+using namespace dm_bench::child;
 
 // Plain data, so that a child process can send it through a pipe.
 struct Method_result
@@ -173,12 +169,6 @@ struct Mesh_result
 };
 
 
-
-template <std::size_t N>
-void set_message(char (&buffer)[N], const std::string& text)
-{
-  std::snprintf(buffer, N, "%s", text.c_str());
-}
 
 void set_times(Method_result& r, const std::vector<double>& times)
 {
@@ -681,79 +671,6 @@ Mesh_result run_mesh(const Mesh& input, int repeat)
   return r;
 }
 
-// Runs `job` in a child process (unless `use_fork` is false) and returns its result; a child killed
-// by a signal gives CRASH, one killed by the --timeout alarm gives TIMEOUT.
-template <class Result, class Job>
-Result isolated(const Job& job, bool use_fork, int timeout_seconds)
-{
-  if(!use_fork)
-    return job();
-  int fds[2];
-  if(pipe(fds) != 0) {
-    Result r;
-    r.status = EXCEPTION;
-    set_message(r.message, "pipe() failed");
-    return r;
-  }
-  std::cout.flush();
-  std::cerr.flush();
-  const pid_t pid = fork();
-  if(pid < 0) {
-    close(fds[0]);
-    close(fds[1]);
-    Result r;
-    r.status = EXCEPTION;
-    set_message(r.message, "fork() failed");
-    return r;
-  }
-  if(pid == 0) {
-    close(fds[0]);
-    signal(SIGALRM, SIG_DFL);
-    if(timeout_seconds > 0)
-      alarm(static_cast<unsigned>(timeout_seconds));
-    const Result r = job();
-    const char* p = reinterpret_cast<const char*>(&r);
-    std::size_t left = sizeof(r);
-    while(left > 0) {
-      const ssize_t n = write(fds[1], p, left);
-      if(n <= 0)
-        _exit(2);
-      p += n;
-      left -= static_cast<std::size_t>(n);
-    }
-    close(fds[1]);
-    _exit(0);
-  }
-  close(fds[1]);
-  Result r;
-  char* p = reinterpret_cast<char*>(&r);
-  std::size_t got = 0;
-  while(got < sizeof(r)) {
-    const ssize_t n = read(fds[0], p + got, sizeof(r) - got);
-    if(n <= 0)
-      break;
-    got += static_cast<std::size_t>(n);
-  }
-  close(fds[0]);
-  int wstatus = 0;
-  waitpid(pid, &wstatus, 0);
-  if(got == sizeof(r) && WIFEXITED(wstatus) && WEXITSTATUS(wstatus) == 0)
-    return r;
-  Result failed;
-  if(WIFSIGNALED(wstatus) && WTERMSIG(wstatus) == SIGALRM) {
-    failed.status = TIMEOUT;
-    set_message(failed.message, "no result within " + std::to_string(timeout_seconds) + " s");
-  } else if(WIFSIGNALED(wstatus)) {
-    failed.status = CRASH;
-    set_message(failed.message, std::string("killed by signal ") + std::to_string(WTERMSIG(wstatus)) + " (" +
-                                    strsignal(WTERMSIG(wstatus)) + ")");
-  } else {
-    failed.status = CRASH;
-    set_message(failed.message, "child exited with status " + std::to_string(WEXITSTATUS(wstatus)));
-  }
-  return failed;
-}
-
 // ------------------------------------------------------------------------------------------------
 // Formatting
 
@@ -763,18 +680,6 @@ Result isolated(const Job& job, bool use_fork, int timeout_seconds)
 std::string rel(double x) { return x >= 0. ? fmt(x * 1e3 >= 10. ? "%.1f" : "%.3f", x * 1e3) : "–"; }
 std::string signed_count(long long n) { return (n > 0 ? "+" : "") + std::to_string(n); }
 
-
-const char* status_word(int status)
-{
-  switch(status) {
-    case NOT_RUN: return "not run";
-    case OK: return "ok";
-    case EXCEPTION: return "EXCEPTION";
-    case CRASH: return "CRASH";
-    case TIMEOUT: return "TIMEOUT";
-  }
-  return "?";
-}
 
 const char* stop_word(int stop)
 {
@@ -1377,69 +1282,30 @@ void write_plot(const std::vector<Named_result>& results, const std::string& dat
     std::cerr << "plot written to " << png_path << " (data: " << data_path << ")\n";
 }
 
-void usage(const char* argv0)
-{
-  std::cerr << "usage: " << argv0
-            << " [--data DIR] [--out FILE.md] [--png FILE.png] [--plot-data FILE.dat] [--repeat N]"
-               " [--timeout SEC] [--no-fork] [mesh names...]\n"
-               "  --data DIR        directory of the libcgal-demo meshes (default " DELAUNAY_MESH_DATA_DIR ")\n"
-               "  --out FILE.md     also write the markdown report to FILE.md\n"
-               "  --png FILE.png    draw the error curves with gnuplot into FILE.png\n"
-               "  --plot-data FILE  the curve data and gnuplot script (default "
-               DELAUNAY_MESH_BENCHMARK_BINARY_DIR "/simplify_error.dat)\n"
-               "  --repeat N        runs per timing, the median is reported (default 3)\n"
-               "  --timeout SEC     give up on one mesh after SEC seconds (default 300, 0: never)\n"
-               "  --no-fork         run every mesh in this process (a crash ends the benchmark)\n"
-               "  mesh names        names of DIR/NAME.off (default: armadillo camel man fandisk bunny00)\n";
-}
-
 } // namespace
 
 int main(int argc, char** argv)
 {
-  std::string data_dir = DELAUNAY_MESH_DATA_DIR;
-  std::string out_path, png_path;
+  namespace po = boost::program_options;
+  Command_line::Wording wording;
+  wording.measurement = "one mesh";
+  wording.no_fork = "run every mesh in this process (a crash ends the benchmark)";
+  Command_line command("simplify_benchmark", DELAUNAY_MESH_DATA_DIR, 300, wording);
+  std::string png_path;
   std::string plot_data_path = std::string(DELAUNAY_MESH_BENCHMARK_BINARY_DIR) + "/simplify_error.dat";
   int repeat = 3;
-  int timeout = 300;
-  bool use_fork = true;
-  std::vector<std::string> names;
-  std::string command_line = "simplify_benchmark";
-  for(int i = 1; i < argc; ++i)
-    command_line += std::string(" ") + argv[i];
-
-  for(int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&]() -> std::string {
-      if(i + 1 >= argc) {
-        usage(argv[0]);
-        std::exit(1);
-      }
-      return argv[++i];
-    };
-    if(a == "--data")
-      data_dir = value();
-    else if(a == "--out")
-      out_path = value();
-    else if(a == "--png")
-      png_path = value();
-    else if(a == "--plot-data")
-      plot_data_path = value();
-    else if(a == "--repeat")
-      repeat = std::atoi(value().c_str());
-    else if(a == "--timeout")
-      timeout = std::atoi(value().c_str());
-    else if(a == "--no-fork")
-      use_fork = false;
-    else if(a == "-h" || a == "--help") {
-      usage(argv[0]);
-      return 0;
-    } else if(!a.empty() && a[0] == '-') {
-      usage(argv[0]);
-      return 1;
-    } else
-      names.push_back(a);
-  }
+  command.own()("png", po::value<std::string>(&png_path)->value_name("FILE.png"),
+                "draw the error curves with gnuplot into FILE.png")(
+      "plot-data", po::value<std::string>(&plot_data_path)->value_name("FILE"),
+      "the curve data and gnuplot script (default " DELAUNAY_MESH_BENCHMARK_BINARY_DIR "/simplify_error.dat)")(
+      "repeat", po::value<int>(&repeat)->value_name("N"), "runs per timing, the median is reported (default 3)");
+  command.accept_positional("[mesh names...]",
+                            "names of DIR/NAME.off (default: armadillo camel man fandisk bunny00)");
+  command.parse(argc, argv);
+  const std::string &data_dir = command.data_dir, &out_path = command.out_path, &command_line = command.text;
+  const int timeout = command.timeout;
+  const bool use_fork = command.use_fork;
+  std::vector<std::string> names = command.positional;
   if(repeat < 1) {
     std::cerr << "--repeat must be at least 1\n";
     return 1;
@@ -1468,7 +1334,7 @@ int main(int argc, char** argv)
     }
     std::cerr << name << " (" << mesh.number_of_vertices() << " V):" << std::flush;
     const double start = now_seconds();
-    nr.r = isolated<Mesh_result>([&]() { return run_mesh(mesh, repeat); }, use_fork, timeout);
+    nr.r = run<Mesh_result>([&]() { return run_mesh(mesh, repeat); }, use_fork, timeout);
     std::cerr << (nr.r.ok() ? "" : std::string(" ") + status_word(nr.r.status) + " " + nr.r.message) << " "
               << fmt("%.1f", now_seconds() - start) << " s\n";
     results.push_back(nr);
