@@ -21,6 +21,8 @@
 #ifndef CGAL_DELAUNAY_MESH_INTERNAL_BUTTERFLY_H
 #define CGAL_DELAUNAY_MESH_INTERNAL_BUTTERFLY_H
 
+#include <CGAL/Delaunay_mesh/internal/double_coordinates.h>
+
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/number_utils.h>
 
@@ -59,12 +61,6 @@ struct Butterfly
   // at that end; NaN otherwise.
   std::array<double, 4> ring{{std::nan(""), std::nan(""), std::nan(""), std::nan("")}};
 };
-
-inline double squared_distance_3d(const std::array<double, 3>& p, const std::array<double, 3>& q)
-{
-  const double dx = p[0] - q[0], dy = p[1] - q[1], dz = p[2] - q[2];
-  return dx * dx + dy * dy + dz * dz;
-}
 
 /// The point X of the plane with |XP|^2 = dp2 and |XQ|^2 = dq2, on the left of the directed line PQ
 /// if `left`, on its right otherwise.

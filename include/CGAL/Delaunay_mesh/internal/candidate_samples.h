@@ -17,9 +17,18 @@
 #ifndef CGAL_DELAUNAY_MESH_INTERNAL_CANDIDATE_SAMPLES_H
 #define CGAL_DELAUNAY_MESH_INTERNAL_CANDIDATE_SAMPLES_H
 
+#include <CGAL/Delaunay_mesh/internal/double_coordinates.h>
+
+#include <CGAL/boost/graph/iterator.h>
+
+#include <boost/graph/graph_traits.hpp>
+
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
+#include <limits>
+#include <vector>
 
 namespace CGAL {
 namespace Delaunay_mesh {
@@ -110,6 +119,52 @@ private:
   double rho_v_ = 0.;
   double rho_e_ = 0.;
 };
+
+/// The candidate samples of the input edges of a mesh (Algorithm 2, line 1).
+struct Edge_candidates
+{
+  Candidate_samples samples;                       ///< rho_v and rho_e
+  std::vector<double> lengths;                     ///< l_e, in the order of `edges(tm)`
+  std::vector<Candidate_samples::Edge_pool> pools; ///< C_e, in the order of `edges(tm)`
+};
+
+/// C_e for every edge e of `tm`, from l_min (its shortest edge) and theta_min (the smallest angle
+/// of its triangles), all in the double coordinates `xyz(v)`.
+template <class TriangleMesh, class Xyz>
+Edge_candidates candidate_samples_of_edges(const TriangleMesh& tm, const Xyz& xyz)
+{
+  Edge_candidates out;
+  double l_min = (std::numeric_limits<double>::max)();
+  out.lengths.reserve(num_edges(tm));
+  for(const auto e : edges(tm)) {
+    const auto h = halfedge(e, tm);
+    out.lengths.push_back(std::sqrt(squared_distance_3d(xyz(source(h, tm)), xyz(target(h, tm)))));
+    l_min = (std::min)(l_min, out.lengths.back());
+  }
+  // A triangle's smallest angle (at most pi/3) faces its shortest side; its sine is
+  // |u x v| / (|u| |v|) for the two longer sides u, v, so no trigonometry is needed per face.
+  double sin_theta_min = 1.;
+  for(const auto f : faces(tm)) {
+    const auto h = halfedge(f, tm);
+    const std::array<double, 3> p[3] = {xyz(source(h, tm)), xyz(target(h, tm)), xyz(target(next(h, tm), tm))};
+    const double l2[3] = {squared_distance_3d(p[1], p[2]), squared_distance_3d(p[2], p[0]),
+                          squared_distance_3d(p[0], p[1])}; // side i faces p[i]
+    const int i = int(std::min_element(l2, l2 + 3) - l2);
+    const auto& o = p[i];
+    const auto& u = p[(i + 1) % 3];
+    const auto& v = p[(i + 2) % 3];
+    const double ux = u[0] - o[0], uy = u[1] - o[1], uz = u[2] - o[2];
+    const double vx = v[0] - o[0], vy = v[1] - o[1], vz = v[2] - o[2];
+    const double cx = uy * vz - uz * vy, cy = uz * vx - ux * vz, cz = ux * vy - uy * vx;
+    sin_theta_min = (std::min)(sin_theta_min, std::sqrt((cx * cx + cy * cy + cz * cz) /
+                                                        (l2[(i + 1) % 3] * l2[(i + 2) % 3])));
+  }
+  out.samples = Candidate_samples(l_min, std::asin(sin_theta_min));
+  out.pools.reserve(out.lengths.size());
+  for(const double l_e : out.lengths)
+    out.pools.push_back(out.samples.pool(l_e));
+  return out;
+}
 
 } // namespace internal
 } // namespace Delaunay_mesh

@@ -22,6 +22,13 @@ std::array<double, 3> double_coordinates(const Point_3& p)
   return {{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}};
 }
 
+/// |pq|^2 in double precision.
+inline double squared_distance_3d(const std::array<double, 3>& p, const std::array<double, 3>& q)
+{
+  const double dx = p[0] - q[0], dy = p[1] - q[1], dz = p[2] - q[2];
+  return dx * dx + dy * dy + dz * dz;
+}
+
 } // namespace internal
 } // namespace Delaunay_mesh
 } // namespace CGAL

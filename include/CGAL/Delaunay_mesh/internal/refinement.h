@@ -4,13 +4,20 @@
 // The driver of Liu, Xu, Fan, He 2015, Algorithm 2 (geometry-aware NLD edge refinement), extended
 // to meshes with boundary.
 //
-//   1  C_e for every input edge e (eq. 1-2, implicit: candidate_samples.h)
-//   2  flip every flippable NLD edge; push every other NLD edge on the work list S
-//   3  while S is not empty:
+//   1  C_e for every input edge e (eq. 1-2, implicit: candidate_samples.h)      initialize()
+//   2  flip every flippable NLD edge; push every other NLD edge on the work list S collect_nld_edges(),
+//                                                                                flip_region()
+//   3  while S is not empty:                                                     loop()
 //   4    pop ẽ; skip it if it became locally Delaunay; flip it if it became flippable
 //   5    find the input edge e ⊇ ẽ and the split parameter (split rule: I_s and C_e)
+//                                                                                split(): input_edge_of(),
+//                                                                                split_parameter()
 //   6    split ẽ; flip the flippable NLD edges of the planar region around the new vertex (Lawson);
-//        push the non-flippable NLD edges met on the way
+//        push the non-flippable NLD edges met on the way                       insert_vertex(): split_edge(),
+//                                                                                push_new_nld_edges(),
+//                                                                                flip_region()
+//
+// run() calls refine(), which is these steps, once per attempt (see run()).
 //
 // Every decision (Delaunay or not, flippable or not) is taken by exact predicates on the stored
 // coordinates or on the input's planar regions, so the loop ends exactly when the output passes
@@ -127,31 +134,21 @@ public:
       corner_angle_(get(CGAL::dynamic_vertex_property_t<double>(), tm))
   {}
 
+  /// Algorithm 2 (the steps at the top of this file). With near-planar regions, a region whose
+  /// flips get stuck (an NLD edge on no input edge that cannot be flipped, or flips that do not
+  /// end: possible only on faces that are not exactly coplanar) is given back (undo journal) and
+  /// its faces are treated exactly in a new attempt; after `maximum_near_planar_attempts`
+  /// attempts, the whole mesh is.
   Refinement_statistics run()
   {
     CGAL::Real_timer timer;
     timer.start();
     check_input_mesh(tm_, vpm_, traits_); // throws before anything is modified
-    // With near-planar regions, a region whose flips get stuck (an NLD edge on no input edge that
-    // cannot be flipped, or flips that do not end: possible only on faces that are not exactly
-    // coplanar) is given back (undo journal) and its faces are treated exactly in a new attempt;
-    // after `maximum_near_planar_attempts` attempts, the whole mesh is.
     for(int attempt = 1;; ++attempt) {
       try {
-        return attempt_run(timer);
+        return refine(timer);
       } catch(const Near_planar_region_stuck& stuck) { // the mesh is given back already
-        if(attempt >= maximum_near_planar_attempts)
-          options_.cosine_of_maximum_angle = 0.;
-        for(const std::array<double, 9>& key : merged_region_keys_[std::size_t(stuck.region)])
-          excluded_region_keys_.insert(key);
-        stats_ = Refinement_statistics();
-        work_.clear();
-        flips_.clear();
-        input_edges_.clear();
-        region_reference_.clear();
-        pool_exhausted_splits_ = 0;
-        ++near_planar_retries_;
-        notify_restart(visitor_); // what it was told of is undone
+        exclude_region(stuck.region, attempt);
       }
     }
   }
@@ -166,17 +163,45 @@ private:
   };
   static constexpr int maximum_near_planar_attempts = 8;
 
-  Refinement_statistics attempt_run(const CGAL::Real_timer& timer)
+  /// One attempt of Algorithm 2 on the mesh as it came in.
+  Refinement_statistics refine(const CGAL::Real_timer& timer)
   {
-    stats_.input_vertices = std::size_t(vertices(tm_).size()); // not num_vertices(): it counts removed elements of a Surface_mesh
-    stats_.input_edges = std::size_t(edges(tm_).size());
-    examined_ = 0;
-    work_limit_ = options_.work_bound ? (std::size_t(1) << 22) + (std::size_t(1) << 11) * stats_.input_edges
-                                      : (std::numeric_limits<std::size_t>::max)();
-    initialize();
+    initialize();        // line 1: C_e; and the planar regions, within which flips keep the surface
+    collect_nld_edges(); // line 2: the flippable NLD edges to flip, the others in S
+    try {
+      flip_region();     // line 2: Lawson's flips
+      loop();            // lines 3-6
+      measure_split_point_deviations();
+    } catch(...) {
+      roll_back(); // the split cap, the rounding limits of inexact kernels, or the visitor's own
+      throw;
+    }
+    return finish(timer);
+  }
 
-    // Step 2: flip what can be flipped, queue the rest; count the input's NLD edges by class on
-    // the way (region-based flippability equals exact coplanarity on the input).
+  /// After a stuck attempt: its near-planar region is made of exact regions from now on (all of
+  /// them after `maximum_near_planar_attempts`), and the attempt's state is forgotten.
+  void exclude_region(std::int32_t region, int attempt)
+  {
+    if(attempt >= maximum_near_planar_attempts)
+      options_.cosine_of_maximum_angle = 0.;
+    for(const std::array<double, 9>& key : merged_region_keys_[std::size_t(region)])
+      excluded_region_keys_.insert(key);
+    stats_ = Refinement_statistics();
+    work_.clear();
+    flips_.clear();
+    input_edges_.clear();
+    region_reference_.clear();
+    pool_exhausted_splits_ = 0;
+    ++near_planar_retries_;
+    notify_restart(visitor_); // what it was told of is undone
+  }
+
+  /// Line 2: every NLD edge of the input goes to the flip list if it is flippable, to S otherwise
+  /// (examine()); they are counted by class on the way (region-based flippability equals exact
+  /// coplanarity on the input), and the cascade bound is set from them.
+  void collect_nld_edges()
+  {
     for(const edge_descriptor e : edges(tm_)) {
       const std::size_t flippable = flips_.size(), queued = work_.size();
       examine(e);
@@ -189,14 +214,53 @@ private:
       cascade_limit_ = (std::max)(std::size_t(1), std::size_t(options_.cascade_splits_per_nld_edge *
                                                               double(stats_.nld_before.non_flippable +
                                                                      stats_.nld_before.boundary)));
-    try {
-      flip_until_locally_delaunay();
-      work_through_the_list();
-      measure_split_point_deviations();
-    } catch(...) {
-      roll_back(); // the split cap, the rounding limits of inexact kernels, or the visitor's own
-      throw;
+  }
+
+  /// Lines 3-6: while S is not empty, pop an edge; skip it if it became locally Delaunay, flip it
+  /// if it became flippable, split it otherwise.
+  void loop()
+  {
+    std::size_t iterations = 0;
+    while(!work_.empty()) {
+      const edge_descriptor e = pop_work();
+      const halfedge_descriptor h = face_halfedge(e, tm_);
+      if(delaunay_sign(h, tm_, vpm_, traits_) != CGAL::NEGATIVE)
+        continue;
+      if(!is_border_edge(h, tm_) && is_flippable(h)) {
+        flips_.push_back(e);
+        flip_region();
+        continue;
+      }
+      split(h);
+      if((++iterations & 255) == 0)
+        visitor_.on_progress(stats_.splits, work_.size());
     }
+  }
+
+  /// The next edge of S in the order `options_.order`, taken out of S.
+  edge_descriptor pop_work()
+  {
+    edge_descriptor e;
+    if(options_.order == Processing_order::PRIORITY) {
+      std::pop_heap(priority_work_.begin(), priority_work_.end(), lower_priority);
+      e = priority_work_.back().second;
+      priority_work_.pop_back();
+      work_.pop_back(); // work_ only counts the edges then
+    } else if(options_.order == Processing_order::STACK) {
+      e = work_.back();
+      work_.pop_back();
+    } else {
+      e = work_.front();
+      work_.pop_front();
+    }
+    set_queued(e, false);
+    return e;
+  }
+
+  /// The end of a successful attempt: the journal is forgotten (unless kept for undo()), and the
+  /// statistics are completed.
+  Refinement_statistics finish(const CGAL::Real_timer& timer)
+  {
     if(!options_.keep_journal)
       journal_.release();
     visitor_.on_progress(stats_.splits, 0);
@@ -207,39 +271,6 @@ private:
         stats_.largest_surface_deviation = (std::max)(stats_.largest_surface_deviation, region_thickness_[r]);
     stats_.seconds = timer.time();
     return stats_;
-  }
-
-  // Step 3: the work list.
-  void work_through_the_list()
-  {
-    std::size_t iterations = 0;
-    while(!work_.empty()) {
-      edge_descriptor e;
-      if(options_.order == Processing_order::PRIORITY) {
-        std::pop_heap(priority_work_.begin(), priority_work_.end(), lower_priority);
-        e = priority_work_.back().second;
-        priority_work_.pop_back();
-        work_.pop_back(); // work_ only counts the edges then
-      } else if(options_.order == Processing_order::STACK) {
-        e = work_.back();
-        work_.pop_back();
-      } else {
-        e = work_.front();
-        work_.pop_front();
-      }
-      set_queued(e, false);
-      const halfedge_descriptor h = face_halfedge(e, tm_);
-      if(delaunay_sign(h, tm_, vpm_, traits_) != CGAL::NEGATIVE)
-        continue;
-      if(!is_border_edge(h, tm_) && is_flippable(h)) {
-        flips_.push_back(e);
-        flip_until_locally_delaunay();
-        continue;
-      }
-      split(h);
-      if((++iterations & 255) == 0)
-        visitor_.on_progress(stats_.splits, work_.size());
-    }
   }
 
   /// The distance of every new vertex's stored point from the exact point of its input edge it
@@ -308,7 +339,23 @@ private:
     }
   }
 
+  /// Line 1 and the set-up around it: the scale of the double coordinates, the input edges and
+  /// their C_e, the sharp boundary corners, the planar regions.
   void initialize()
+  {
+    stats_.input_vertices = std::size_t(vertices(tm_).size()); // not num_vertices(): it counts removed elements of a Surface_mesh
+    stats_.input_edges = std::size_t(edges(tm_).size());
+    examined_ = 0;
+    work_limit_ = options_.work_bound ? (std::size_t(1) << 22) + (std::size_t(1) << 11) * stats_.input_edges
+                                      : (std::numeric_limits<std::size_t>::max)();
+    choose_scale();
+    collect_input_edges();
+    find_sharp_corners();
+    compute_regions();
+  }
+
+  /// `scale_` (see xyz()).
+  void choose_scale()
   {
     double largest = 0.;
     for(const vertex_descriptor v : vertices(tm_))
@@ -319,75 +366,62 @@ private:
     std::frexp(largest, &exponent);
     if(exponent > 128 || exponent < -128) // else 1: products of up to 4 coordinates are safe
       scale_ = std::ldexp(1., -exponent); // largest * scale_ in [0.5, 1)
+  }
 
-    // Input edges, their lengths and l_min; theta_min, the smallest angle of the input.
-    double l_min = (std::numeric_limits<double>::max)();
-    std::vector<double> lengths;
-    lengths.reserve(num_edges(tm_));
-    input_edges_.reserve(num_edges(tm_));
+  /// The input edges, each with its length and its candidates C_e (candidate_samples.h); every
+  /// edge of the mesh lies on the input edge of the same index.
+  void collect_input_edges()
+  {
+    const Edge_candidates candidates = candidate_samples_of_edges(tm_, [this](vertex_descriptor v) { return xyz(v); });
+    input_edges_.reserve(candidates.lengths.size());
     for(const edge_descriptor e : edges(tm_)) {
       const halfedge_descriptor h = halfedge(e, tm_);
       Input_edge ie;
       ie.source = source(h, tm_);
       ie.target = target(h, tm_);
+      ie.pool = candidates.pools[input_edges_.size()];
+      ie.length = candidates.lengths[input_edges_.size()];
       Edge_data d;
       d.input_edge = std::int32_t(input_edges_.size());
       put(edge_data_, e, d);
       input_edges_.push_back(ie);
-      lengths.push_back(std::sqrt(squared_distance_3d(xyz(ie.source), xyz(ie.target))));
-      l_min = (std::min)(l_min, lengths.back());
     }
-    // A triangle's smallest angle (at most pi/3) faces its shortest side; its sine is
-    // |u x v| / (|u| |v|) for the two longer sides u, v, so no trigonometry is needed per face.
-    double sin_theta_min = 1.;
-    std::int32_t face_index = 0;
-    for(const face_descriptor f : faces(tm_)) {
-      put(region_, f, face_index++);
-      const halfedge_descriptor h = halfedge(f, tm_);
-      const std::array<double, 3> p[3] = {xyz(source(h, tm_)), xyz(target(h, tm_)),
-                                          xyz(target(next(h, tm_), tm_))};
-      const double l2[3] = {squared_distance_3d(p[1], p[2]), squared_distance_3d(p[2], p[0]),
-                            squared_distance_3d(p[0], p[1])}; // side i faces p[i]
-      const int i = int(std::min_element(l2, l2 + 3) - l2);
-      const auto& o = p[i];
-      const auto& u = p[(i + 1) % 3];
-      const auto& v = p[(i + 2) % 3];
-      const double ux = u[0] - o[0], uy = u[1] - o[1], uz = u[2] - o[2];
-      const double vx = v[0] - o[0], vy = v[1] - o[1], vz = v[2] - o[2];
-      const double cx = uy * vz - uz * vy, cy = uz * vx - ux * vz, cz = ux * vy - uy * vx;
-      sin_theta_min = (std::min)(sin_theta_min, std::sqrt((cx * cx + cy * cy + cz * cz) /
-                                                          (l2[(i + 1) % 3] * l2[(i + 2) % 3])));
-    }
-    candidates_ = Candidate_samples(l_min, std::asin(sin_theta_min));
-    for(std::size_t k = 0; k < input_edges_.size(); ++k) {
-      input_edges_[k].pool = candidates_.pool(lengths[k]);
-      input_edges_[k].length = lengths[k];
-    }
+  }
 
-    // The sharp boundary corners, where rounded split points may not be able to end (see
-    // check_corners_after_split()).
+  /// The sharp boundary corners, where rounded split points may not be able to end (see
+  /// check_corners_after_split()).
+  void find_sharp_corners()
+  {
     has_corners_ = false;
-    if(stores_rounded_points())
-      for(const vertex_descriptor v : vertices(tm_)) {
-        put(corner_angle_, v, 0.);
-        if(halfedge(v, tm_) == GT::null_halfedge() || !CGAL::is_border(v, tm_))
-          continue;
-        double angle = 0.;
-        for(const halfedge_descriptor g : CGAL::halfedges_around_target(v, tm_))
-          if(!is_border(g, tm_))
-            angle += angle_at(v, source(g, tm_), target(next(g, tm_), tm_));
-        if(angle < 0.5 * 3.14159265358979323846) {
-          put(corner_angle_, v, angle);
-          has_corners_ = true;
-        }
+    if(!stores_rounded_points())
+      return;
+    for(const vertex_descriptor v : vertices(tm_)) {
+      put(corner_angle_, v, 0.);
+      if(halfedge(v, tm_) == GT::null_halfedge() || !CGAL::is_border(v, tm_))
+        continue;
+      double angle = 0.;
+      for(const halfedge_descriptor g : CGAL::halfedges_around_target(v, tm_))
+        if(!is_border(g, tm_))
+          angle += angle_at(v, source(g, tm_), target(next(g, tm_), tm_));
+      if(angle < 0.5 * 3.14159265358979323846) {
+        put(corner_angle_, v, angle);
+        has_corners_ = true;
       }
+    }
+  }
 
-    // Planar regions (face ids are in region_ right now).
+  /// The planar regions of the input (planar_regions.h), grown into near-planar ones with
+  /// `cosine_of_maximum_angle`, and the reference triangle of each: one of its input faces, which
+  /// gives its plane and orientation (input points are exact).
+  void compute_regions()
+  {
+    std::int32_t face_index = 0;
+    for(const face_descriptor f : faces(tm_))
+      put(region_, f, face_index++);
     std::size_t n_regions = compute_planar_regions(tm_, vpm_, traits_, region_, region_);
     if(near_planar())
       n_regions = grow_regions(n_regions);
     region_moved_.assign(n_regions, false);
-    // Each region's plane and orientation, from one of its input faces (input points are exact).
     region_reference_.assign(n_regions, std::array<vertex_descriptor, 3>());
     std::vector<bool> seen(n_regions, false);
     for(const face_descriptor f : faces(tm_)) {
@@ -398,7 +432,6 @@ private:
       const halfedge_descriptor h = halfedge(f, tm_);
       region_reference_[r] = {{source(h, tm_), target(h, tm_), target(next(h, tm_), tm_)}};
     }
-
   }
 
   // --- classification and work lists -----------------------------------------------------------
@@ -618,7 +651,7 @@ private:
   }
 
   /// Lawson's flips inside the planar regions, from the edges in `flips_`.
-  void flip_until_locally_delaunay()
+  void flip_region()
   {
     std::size_t flips_here = 0;
     while(!flips_.empty()) {
@@ -820,39 +853,12 @@ private:
     return options_.rule != Split_rule::GEOMETRY_AWARE && options_.rule != Split_rule::DYER;
   }
 
+  /// Lines 5-6 for the NLD edge of `h`: the input edge e it lies on, the split parameter (the
+  /// rule, the termination guard, with exact constructions the exact foot of an apex), the split.
   void split(halfedge_descriptor h)
   {
-    const std::int32_t e_in = get(edge_data_, edge(h, tm_)).input_edge;
-    if(e_in < 0) {
-      if(near_planar() && region_merged_[std::size_t(get(region_, face(h, tm_)))])
-        throw Near_planar_region_stuck{get(region_, face(h, tm_))};
-      throw_unsplittable_edge_in_planar_region(h);
-    }
-
-    Split_decision decision = choose_split(h, e_in);
-    Input_edge& ie = input_edges_[e_in];
-    if(is_bounded_rule() && !decision.on_pool) {
-      if(ie.off_pool_splits >= maximum_off_pool_splits) {
-        const double t_a = parameter_on(source(h, tm_), e_in), t_b = parameter_on(target(h, tm_), e_in);
-        bool inside = false;
-        double t = decision.t;
-        if(ie.pool.nearest((std::min)(t_a, t_b), (std::max)(t_a, t_b), (std::min)(t_a, t_b), (std::max)(t_a, t_b),
-                           decision.t, t, inside)) {
-          decision.t = t;
-          decision.on_pool = true;
-        } else {
-          // No candidate left: the sub-edge lies within rho_v of an end of e or between two
-          // neighbouring candidates. Dyer's rule: a power-of-two distance from an input vertex.
-          ++pool_exhausted_splits_;
-          const Butterfly w = unfold(h);
-          const Split_profile profile{w, t_a, t_b, is_input_vertex(source(h, tm_)), is_input_vertex(target(h, tm_)),
-                                      ie.length, ie.pool, ie.off_pool_splits};
-          decision = Dyer_split_rule()(profile);
-        }
-      }
-      if(!decision.on_pool)
-        ++ie.off_pool_splits;
-    }
+    const std::int32_t e_in = input_edge_of(h);
+    const Split_decision decision = split_parameter(h, e_in);
     if(!decision.in_interval)
       ++stats_.candidate_misses;
     if constexpr(exact_constructions) {
@@ -864,6 +870,50 @@ private:
       }
     }
     insert_vertex(h, e_in, decision.t);
+  }
+
+  /// The input edge that the NLD edge of `h` lies on; throws if there is none (an NLD edge made by
+  /// a flip or a spoke, inside a planar region, that cannot be flipped).
+  std::int32_t input_edge_of(halfedge_descriptor h) const
+  {
+    const std::int32_t e_in = get(edge_data_, edge(h, tm_)).input_edge;
+    if(e_in < 0) {
+      if(near_planar() && region_merged_[std::size_t(get(region_, face(h, tm_)))])
+        throw Near_planar_region_stuck{get(region_, face(h, tm_))};
+      throw_unsplittable_edge_in_planar_region(h);
+    }
+    return e_in;
+  }
+
+  /// The split parameter of the rule (choose_split()), replaced, for the bounded rules past the
+  /// guard, by the nearest candidate of C_e inside the sub-edge, or by Dyer's rule when none is left.
+  Split_decision split_parameter(halfedge_descriptor h, std::int32_t e_in)
+  {
+    Split_decision decision = choose_split(h, e_in);
+    Input_edge& ie = input_edges_[e_in];
+    if(!is_bounded_rule() || decision.on_pool)
+      return decision;
+    if(ie.off_pool_splits >= maximum_off_pool_splits) {
+      const double t_a = parameter_on(source(h, tm_), e_in), t_b = parameter_on(target(h, tm_), e_in);
+      bool inside = false;
+      double t = decision.t;
+      if(ie.pool.nearest((std::min)(t_a, t_b), (std::max)(t_a, t_b), (std::min)(t_a, t_b), (std::max)(t_a, t_b),
+                         decision.t, t, inside)) {
+        decision.t = t;
+        decision.on_pool = true;
+      } else {
+        // No candidate left: the sub-edge lies within rho_v of an end of e or between two
+        // neighbouring candidates. Dyer's rule: a power-of-two distance from an input vertex.
+        ++pool_exhausted_splits_;
+        const Butterfly w = unfold(h);
+        const Split_profile profile{w, t_a, t_b, is_input_vertex(source(h, tm_)), is_input_vertex(target(h, tm_)),
+                                    ie.length, ie.pool, ie.off_pool_splits};
+        decision = Dyer_split_rule()(profile);
+      }
+    }
+    if(!decision.on_pool)
+      ++ie.off_pool_splits;
+    return decision;
   }
 
   /// How many of the two halves and the four wings of a split of the edge of `h` at the point `p`
@@ -1072,22 +1122,39 @@ private:
     throw Precision_limit_reached(os.str());
   }
 
-  /// Splits the edge of `h` (with a face) at parameter `t` of its input edge, then restores the
-  /// local Delaunay property by flips inside the planar regions and queues what flips cannot fix.
+  /// Line 6: splits the edge of `h` (with a face) at parameter `t` of its input edge `e_in` (at
+  /// `*exact_point` if given), then restores the local Delaunay property by flips inside the
+  /// planar regions and queues what flips cannot fix.
   void insert_vertex(halfedge_descriptor h, std::int32_t e_in, double t, const Point_3* exact_point = nullptr)
+  {
+    check_split_limits(h, e_in, t);
+    const Input_edge& ie = input_edges_[e_in];
+    const Point_3 p = exact_point ? *exact_point : split_point(ie, t);
+    check_split_point(h, p);
+    const vertex_descriptor s = split_edge(h, e_in, t, p);
+    push_new_nld_edges(s);
+    flip_region();
+    if(has_corners_)
+      check_corners_after_split(s, ie, t);
+  }
+
+  /// Throws when the split cap or the cascade bound is reached, or when `t` is not strictly inside
+  /// the sub-edge of `h` on input edge `e_in` (no double parameter left there).
+  void check_split_limits(halfedge_descriptor h, std::int32_t e_in, double t) const
   {
     if(stats_.splits >= options_.maximum_number_of_splits)
       throw Split_limit_exceeded(options_.maximum_number_of_splits);
     if(stats_.splits >= cascade_limit_)
       throw Cascade_detected();
-    const Input_edge& ie = input_edges_[e_in];
     const double t_a = parameter_on(source(h, tm_), e_in), t_b = parameter_on(target(h, tm_), e_in);
     if(!(t > (std::min)(t_a, t_b) && t < (std::max)(t_a, t_b)))
       throw_no_parameter_left(source(h, tm_), target(h, tm_), e_in);
-    const bool on_boundary = is_border_edge(h, tm_);
-    const Point_3 p = exact_point ? *exact_point : split_point(ie, t);
-    // With an inexact kernel a sub-edge can become too short for its rounded split point to give
-    // two proper triangles; stop with a clear error rather than create a zero-area face.
+  }
+
+  /// With an inexact kernel a sub-edge can become too short for its rounded split point `p` to give
+  /// two proper triangles; stops with a clear error rather than create a zero-area face.
+  void check_split_point(halfedge_descriptor h, const Point_3& p) const
+  {
     const auto collinear = traits_.collinear_3_object();
     const Point_3& pa = get(vpm_, source(h, tm_));
     const Point_3& pb = get(vpm_, target(h, tm_));
@@ -1112,6 +1179,14 @@ private:
             "one split then)");
       }
     }
+  }
+
+  /// The split itself, at `p` (parameter `t` of input edge `e_in`), in the undo journal, with the
+  /// bookkeeping of the new faces, edges and vertex; tells the visitor. Returns the new vertex.
+  vertex_descriptor split_edge(halfedge_descriptor h, std::int32_t e_in, double t, const Point_3& p)
+  {
+    const Input_edge& ie = input_edges_[e_in];
+    const bool on_boundary = is_border_edge(h, tm_);
     const vertex_descriptor s = journal_.split_edge(
         h, p, tm_, vpm_,
         [this](face_descriptor f_new, face_descriptor f_old) { put(region_, f_new, get(region_, f_old)); },
@@ -1126,16 +1201,18 @@ private:
     if(on_boundary)
       ++stats_.boundary_splits;
     visitor_.on_split(s, origin);
+    return s;
+  }
 
-    // Every edge of the triangles around s has new opposite angles.
+  /// Every edge of the triangles around the new vertex `s` has new opposite angles: each NLD one
+  /// goes to the flip list or to S (examine()).
+  void push_new_nld_edges(vertex_descriptor s)
+  {
     for(const halfedge_descriptor g : CGAL::halfedges_around_target(s, tm_)) {
       examine(edge(g, tm_));
       if(!is_border(g, tm_))
         examine(edge(prev(g, tm_), tm_));
     }
-    flip_until_locally_delaunay();
-    if(has_corners_)
-      check_corners_after_split(s, ie, t);
   }
 
   /// Rounded split points only. Let v be a boundary vertex whose angle theta (the sum of its input
@@ -1230,7 +1307,6 @@ private:
   std::set<std::array<double, 9> > excluded_region_keys_;
   int near_planar_retries_ = 0;
   std::size_t examined_ = 0, work_limit_ = 0; // edges examined, and the safety net
-  Candidate_samples candidates_;
   std::deque<edge_descriptor> work_; // S
   std::vector<std::pair<double, edge_descriptor> > priority_work_; // S as a heap, for Processing_order::PRIORITY
   std::vector<edge_descriptor> flips_;
