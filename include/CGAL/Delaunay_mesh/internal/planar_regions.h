@@ -19,54 +19,44 @@
 
 #include <CGAL/Delaunay_mesh/internal/local_delaunay.h>
 
+#include <CGAL/Polygon_mesh_processing/connected_components.h>
 #include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/properties.h>
 
 #include <boost/graph/graph_traits.hpp>
 #include <boost/property_map/property_map.hpp>
 
 #include <algorithm>
 #include <cstdint>
-#include <numeric>
 #include <vector>
 
 namespace CGAL {
 namespace Delaunay_mesh {
 namespace internal {
 
-/// Writes in `region` (a face property map of `std::int32_t`) the id of each face's planar region;
-/// `face_id` must already hold 0, 1, ... in the order of `faces(tm)`. Returns the number of regions.
-template <class TriangleMesh, class VertexPointMap, class Traits, class FaceIdMap, class RegionMap>
+/// Writes in `region` (a face property map of `std::int32_t`) the id of each face's planar region,
+/// and returns the number of regions: the connected components of the faces across the flat edges
+/// (`PMP::connected_components()` with every other edge as a constraint). The ids are 0, 1, ... in
+/// the order of the first face of each region in `faces(tm)`.
+template <class TriangleMesh, class VertexPointMap, class Traits, class RegionMap>
 std::size_t compute_planar_regions(const TriangleMesh& tm, const VertexPointMap& vpm, const Traits& traits,
-                                   const FaceIdMap& face_id, RegionMap& region)
+                                   RegionMap& region)
 {
-  std::vector<std::int32_t> parent(faces(tm).size());
-  std::iota(parent.begin(), parent.end(), 0);
-  auto find = [&parent](std::int32_t i) {
-    while(parent[i] != i) {
-      parent[i] = parent[parent[i]];
-      i = parent[i];
-    }
-    return i;
-  };
-
-  for(const auto e : edges(tm)) {
+  typedef typename boost::graph_traits<TriangleMesh>::edge_descriptor edge_descriptor;
+  // Each edge decided once (the components would ask twice, once from each face).
+  auto non_flat = get(CGAL::dynamic_edge_property_t<bool>(), tm);
+  for(const edge_descriptor e : edges(tm)) {
     const auto h = halfedge(e, tm);
-    if(is_border_edge(h, tm) || !is_flat_edge(h, tm, vpm, traits))
-      continue;
-    const std::int32_t i = find(get(face_id, face(h, tm))), j = find(get(face_id, face(opposite(h, tm), tm)));
-    if(i != j)
-      parent[(std::max)(i, j)] = (std::min)(i, j);
+    put(non_flat, e, is_border_edge(h, tm) || !is_flat_edge(h, tm, vpm, traits));
   }
-
-  std::vector<std::int32_t> compact(parent.size(), -1);
-  std::int32_t n = 0;
-  for(const auto f : faces(tm)) {
-    const std::int32_t root = find(get(face_id, f));
-    if(compact[root] < 0)
-      compact[root] = n++;
-    put(region, f, compact[root]);
-  }
-  return std::size_t(n);
+  // Indices of our own: the mesh's (a Surface_mesh with removed faces, a Polyhedron_3 without
+  // ids) need not be 0 .. n-1.
+  auto face_index = get(CGAL::dynamic_face_property_t<std::size_t>(), tm);
+  std::size_t i = 0;
+  for(const auto f : faces(tm))
+    put(face_index, f, i++);
+  return std::size_t(CGAL::Polygon_mesh_processing::connected_components(
+      tm, region, CGAL::parameters::edge_is_constrained_map(non_flat).face_index_map(face_index)));
 }
 
 /// Grows the exact planar regions of `region` (ids 0 .. n_exact - 1, as computed above, faces in

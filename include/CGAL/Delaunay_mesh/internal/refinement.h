@@ -415,10 +415,7 @@ private:
   /// gives its plane and orientation (input points are exact).
   void compute_regions()
   {
-    std::int32_t face_index = 0;
-    for(const face_descriptor f : faces(tm_))
-      put(region_, f, face_index++);
-    std::size_t n_regions = compute_planar_regions(tm_, vpm_, traits_, region_, region_);
+    std::size_t n_regions = compute_planar_regions(tm_, vpm_, traits_, region_);
     if(near_planar())
       n_regions = grow_regions(n_regions);
     region_moved_.assign(n_regions, false);

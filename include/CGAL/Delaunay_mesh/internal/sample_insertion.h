@@ -131,10 +131,7 @@ private:
       put(vertex_data_, v, Vertex_data());
     for(const edge_descriptor e : edges(tm_))
       put(edge_input_, e, std::int32_t(sampling.index(halfedge(e, tm_))));
-    std::int32_t i = 0;
-    for(const face_descriptor f : faces(tm_))
-      put(region_, f, i++);
-    const std::size_t n_regions = compute_planar_regions(tm_, vpm_, traits_, region_, region_);
+    const std::size_t n_regions = compute_planar_regions(tm_, vpm_, traits_, region_);
     region_reference_.assign(n_regions, std::array<vertex_descriptor, 3>());
     std::vector<bool> seen(n_regions, false);
     for(const face_descriptor f : faces(tm_)) {
