@@ -347,77 +347,40 @@ void write_report(std::ostream& out, const Result (&results)[NUM_SHAPES][NUM_TAU
   }
 }
 
-void usage(const char* argv0)
-{
-  std::cerr << "usage: " << argv0
-            << " [--out FILE.md] [--png FILE.png] [--plot-data FILE.dat] [--vertices N] [--timeout SEC]"
-               " [--max-splits-per-vertex K] [--no-fork] [--write-meshes DIR]\n"
-               "  --out FILE.md     also write the markdown fragment to FILE.md\n"
-               "  --png FILE.png    draw DM size and splits against the anisotropy with gnuplot\n"
-               "  --plot-data FILE  the curve data and the gnuplot script (default "
-               DELAUNAY_MESH_BENCHMARK_BINARY_DIR "/anisotropy.dat)\n"
-               "  --vertices N      vertices of every tessellation (default 25000)\n"
-               "  --timeout SEC     give up on one tessellation after SEC seconds (default 300, 0: never)\n"
-               "  --max-splits-per-vertex K  split limit K x V + 1000 (default 500)\n"
-               "  --no-fork         refine in this process (a crash ends the benchmark)\n"
-               "  --kernel K        epick (default) or epeck (the same meshes, exact constructions)\n"
-               "  --rule NAME       adaptive (default), geometry, dyer or midpoint\n"
-               "  --write-meshes DIR  also write every input and its Delaunay mesh as OFF files into DIR\n";
-}
-
 } // namespace
 
 int main(int argc, char** argv)
 {
-  std::string out_path, png_path, write_dir;
+  namespace po = boost::program_options;
+  Command_line::Wording wording;
+  wording.has_data = false; // every input is generated
+  wording.out = "also write the markdown fragment to FILE.md";
+  wording.measurement = "one tessellation";
+  wording.no_fork = "refine in this process (a crash ends the benchmark)";
+  Command_line command("anisotropy_benchmark", "", 300, wording);
+  std::string png_path, write_dir, kernel_name, rule_name;
   std::string plot_data_path = std::string(DELAUNAY_MESH_BENCHMARK_BINARY_DIR) + "/anisotropy.dat";
   std::size_t target = 25000, k = 500;
-  int timeout = 300;
-  bool use_fork = true;
-  std::string command_line = "anisotropy_benchmark";
-  for(int i = 1; i < argc; ++i)
-    command_line += std::string(" ") + argv[i];
-  for(int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&]() -> std::string {
-      if(i + 1 >= argc) {
-        usage(argv[0]);
-        std::exit(1);
-      }
-      return argv[++i];
-    };
-    if(a == "--out")
-      out_path = value();
-    else if(a == "--png")
-      png_path = value();
-    else if(a == "--plot-data")
-      plot_data_path = value();
-    else if(a == "--vertices")
-      target = std::size_t(std::atol(value().c_str()));
-    else if(a == "--timeout")
-      timeout = std::atoi(value().c_str());
-    else if(a == "--max-splits-per-vertex")
-      k = std::size_t(std::atol(value().c_str()));
-    else if(a == "--kernel")
-      bench_epeck = value() == "epeck";
-    else if(a == "--rule") {
-      const std::string v = value();
-      bench_rule = v == "geometry" ? DM::Split_rule::GEOMETRY_AWARE
-                   : v == "dyer"   ? DM::Split_rule::DYER
-                   : v == "midpoint" ? DM::Split_rule::MIDPOINT
-                                     : DM::Split_rule::ADAPTIVE;
-    } else if(a == "--no-fork")
-      use_fork = false;
-    else if(a == "--write-meshes")
-      write_dir = value();
-    else if(a == "-h" || a == "--help") {
-      usage(argv[0]);
-      return 0;
-    } else {
-      usage(argv[0]);
-      return 1;
-    }
-  }
+  command.own()("png", po::value<std::string>(&png_path)->value_name("FILE.png"),
+                "draw DM size and splits against the anisotropy with gnuplot")(
+      "plot-data", po::value<std::string>(&plot_data_path)->value_name("FILE"),
+      "the curve data and the gnuplot script (default " DELAUNAY_MESH_BENCHMARK_BINARY_DIR "/anisotropy.dat)")(
+      "vertices", po::value<std::size_t>(&target)->value_name("N"), "vertices of every tessellation (default 25000)")(
+      "max-splits-per-vertex", po::value<std::size_t>(&k)->value_name("K"), "split limit K x V + 1000 (default 500)")(
+      "kernel", po::value<std::string>(&kernel_name)->value_name("K"),
+      "epick (default) or epeck (the same meshes, exact constructions)")(
+      "rule", po::value<std::string>(&rule_name)->value_name("NAME"), "adaptive (default), geometry, dyer or midpoint")(
+      "write-meshes", po::value<std::string>(&write_dir)->value_name("DIR"),
+      "also write every input and its Delaunay mesh as OFF files into DIR");
+  command.parse(argc, argv);
+  const std::string &out_path = command.out_path, &command_line = command.text;
+  const int timeout = command.timeout;
+  const bool use_fork = command.use_fork;
+  bench_epeck = kernel_name == "epeck";
+  bench_rule = rule_name == "geometry"   ? DM::Split_rule::GEOMETRY_AWARE
+               : rule_name == "dyer"     ? DM::Split_rule::DYER
+               : rule_name == "midpoint" ? DM::Split_rule::MIDPOINT
+                                         : DM::Split_rule::ADAPTIVE;
   if(target < 100) {
     std::cerr << "--vertices must be at least 100\n";
     return 1;

@@ -210,14 +210,32 @@ std::string deviation(double d) { return d == 0. ? "0" : dm_bench::fmt("%.1e", d
 
 int main(int argc, char** argv)
 {
-  std::string out_path, only;
-  int timeout = 60;
+  namespace po = boost::program_options;
+  dm_bench::Command_line::Wording wording;
+  wording.has_data = false; // generated inputs, and blade and cheese from DELAUNAY_MESH_DATA_DIR
+  wording.measurement = "one refinement and its distance measure";
+  wording.no_fork = "refine in this process (a crash ends the benchmark)";
+  dm_bench::Command_line command("near_planar_benchmark", "", 60, wording);
+  std::string only, tolerance_runs = "both", rules_list = "adaptive,geometry", kernels_list = "epick,epeck";
   double angle_degrees = 0.01;
   unsigned seed = 1;
-  bool use_fork = true;
-  std::string tolerance_runs = "both";
   std::size_t max_splits = std::size_t(-1);
-  std::vector<std::string> rules = {"adaptive", "geometry"}, kernels = {"epick", "epeck"};
+  command.own()("angle", po::value<double>(&angle_degrees)->value_name("DEG"),
+                "the option's angle, cosine_of_maximum_angle = cos(DEG) (default 0.01)")(
+      "seed", po::value<unsigned>(&seed)->value_name("N"), "the seed of the random rotations (default 1)")(
+      "only", po::value<std::string>(&only)->value_name("NAME"), "only the inputs whose name contains NAME")(
+      "rules", po::value<std::string>(&rules_list)->value_name("R1,R2"),
+      "the split rules, comma-separated: adaptive or geometry (default adaptive,geometry)")(
+      "kernels", po::value<std::string>(&kernels_list)->value_name("K1,K2"),
+      "the kernels, comma-separated: epick, epeck (default epick,epeck)")(
+      "tolerance", po::value<std::string>(&tolerance_runs)->value_name("off|on|both"),
+      "run without the option, with it, or both (default both)")(
+      "max-splits", po::value<std::size_t>(&max_splits)->value_name("N"),
+      "maximum_number_of_splits (default: the library's work bound)");
+  command.parse(argc, argv);
+  const std::string &out_path = command.out_path, &command_line = command.text;
+  const int timeout = command.timeout;
+  const bool use_fork = command.use_fork;
   auto split = [](const std::string& s) {
     std::vector<std::string> v;
     std::stringstream ss(s);
@@ -226,33 +244,7 @@ int main(int argc, char** argv)
       v.push_back(w);
     return v;
   };
-  std::string command_line = "near_planar_benchmark";
-  for(int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    command_line += " " + a;
-    auto value = [&]() -> std::string {
-      if(i + 1 >= argc) {
-        std::cerr << a << " needs a value\n";
-        std::exit(2);
-      }
-      command_line += std::string(" ") + argv[i + 1];
-      return argv[++i];
-    };
-    if(a == "--out") out_path = value();
-    else if(a == "--timeout") timeout = std::stoi(value());
-    else if(a == "--angle") angle_degrees = std::stod(value());
-    else if(a == "--seed") seed = unsigned(std::stoul(value()));
-    else if(a == "--only") only = value();
-    else if(a == "--rules") rules = split(value());
-    else if(a == "--kernels") kernels = split(value());
-    else if(a == "--tolerance") tolerance_runs = value();
-    else if(a == "--max-splits") max_splits = std::size_t(std::stoull(value()));
-    else if(a == "--no-fork") use_fork = false;
-    else {
-      std::cerr << "unknown argument " << a << "\n";
-      return 2;
-    }
-  }
+  const std::vector<std::string> rules = split(rules_list), kernels = split(kernels_list);
   const double cosine = std::cos(angle_degrees * near_planar::pi / 180.);
 
   std::vector<Input> inputs;

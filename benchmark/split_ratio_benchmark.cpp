@@ -449,96 +449,59 @@ void write_comparison(std::ostream& out, const std::vector<Entry>& entries)
   t.print(out);
 }
 
-void usage(const char* argv0)
-{
-  std::cerr << "usage: " << argv0
-            << " [--data DIR] [--out FILE.md] [--png FILE.png] [--plot-data FILE.dat] [--timeout SEC]"
-               " [--max-splits-per-vertex K] [--no-fork]\n"
-               "  --data DIR        directory of the meshes (default " DELAUNAY_MESH_DATA_DIR ")\n"
-               "  --out FILE.md     also write the markdown fragment to FILE.md\n"
-               "  --png FILE.png    draw the scatter plot and the fitted line with gnuplot\n"
-               "  --plot-data FILE  the points and the gnuplot script (default "
-               DELAUNAY_MESH_BENCHMARK_BINARY_DIR "/split_ratio.dat)\n"
-               "  --timeout SEC     give up on one mesh after SEC seconds (default 300, 0: never)\n"
-               "  --max-splits-per-vertex K  split limit K x V + 1000 per mesh (default 500)\n"
-               "  --no-fork         refine in this process (a crash ends the benchmark)\n"
-               "  --rule NAME       adaptive (default), geometry, dyer or midpoint\n"
-               "  --order ORDER     stack, queue or priority (default: each rule's default, priority for adaptive, stack for the others)\n"
-               "  --compare         also run every rule on every mesh and compare their splits\n"
-               "  --only NAMES      only the meshes whose file name contains one of the comma-separated NAMES\n";
-}
-
 } // namespace
 
 int main(int argc, char** argv)
 {
-  std::string data_dir = DELAUNAY_MESH_DATA_DIR;
-  std::string out_path, png_path;
+  namespace po = boost::program_options;
+  Command_line::Wording wording;
+  wording.data = "directory of the meshes";
+  wording.out = "also write the markdown fragment to FILE.md";
+  wording.measurement = "one mesh";
+  wording.no_fork = "refine in this process (a crash ends the benchmark)";
+  Command_line command("split_ratio_benchmark", DELAUNAY_MESH_DATA_DIR, 300, wording);
+  std::string png_path, rule_name, order_name;
   std::string plot_data_path = std::string(DELAUNAY_MESH_BENCHMARK_BINARY_DIR) + "/split_ratio.dat";
-  int timeout = 300;
   std::size_t k = 500;
-  bool use_fork = true;
-  bool compare = false;
+  std::vector<std::string> only_lists;
+  command.own()("png", po::value<std::string>(&png_path)->value_name("FILE.png"),
+                "draw the scatter plot and the fitted line with gnuplot")(
+      "plot-data", po::value<std::string>(&plot_data_path)->value_name("FILE"),
+      "the points and the gnuplot script (default " DELAUNAY_MESH_BENCHMARK_BINARY_DIR "/split_ratio.dat)")(
+      "max-splits-per-vertex", po::value<std::size_t>(&k)->value_name("K"),
+      "split limit K x V + 1000 per mesh (default 500)")(
+      "rule", po::value<std::string>(&rule_name)->value_name("NAME"),
+      "adaptive (default), geometry, dyer or midpoint")(
+      "order", po::value<std::string>(&order_name)->value_name("ORDER"),
+      "stack, queue or priority (default: each rule's default, priority for adaptive, stack for the others)")(
+      "compare", "also run every rule on every mesh and compare their splits")(
+      "only", po::value<std::vector<std::string> >(&only_lists)->composing()->value_name("NAMES"),
+      "only the meshes whose file name contains one of the comma-separated NAMES");
+  command.parse(argc, argv);
+  const std::string &data_dir = command.data_dir, &out_path = command.out_path, &command_line = command.text;
+  const int timeout = command.timeout;
+  const bool use_fork = command.use_fork, compare = command.has("compare");
   DM::Split_rule rule = DM::Split_rule::ADAPTIVE;
+  if(!rule_name.empty() && !parse_rule(rule_name, rule)) {
+    std::cerr << "--rule: unknown rule " << rule_name << " (adaptive, geometry, dyer or midpoint)\n";
+    return 1;
+  }
+  if(!order_name.empty()) {
+    order_given = true;
+    if(order_name == "queue") order = DM::Processing_order::QUEUE;
+    else if(order_name == "stack") order = DM::Processing_order::STACK;
+    else if(order_name == "priority") order = DM::Processing_order::PRIORITY;
+    else {
+      std::cerr << "--order: unknown order " << order_name << " (stack, queue or priority)\n";
+      return 2;
+    }
+  }
   std::vector<std::string> only;
-  std::string command_line = "split_ratio_benchmark";
-  for(int i = 1; i < argc; ++i)
-    command_line += std::string(" ") + argv[i];
-  for(int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&]() -> std::string {
-      if(i + 1 >= argc) {
-        usage(argv[0]);
-        std::exit(1);
-      }
-      return argv[++i];
-    };
-    if(a == "--data")
-      data_dir = value();
-    else if(a == "--out")
-      out_path = value();
-    else if(a == "--png")
-      png_path = value();
-    else if(a == "--plot-data")
-      plot_data_path = value();
-    else if(a == "--timeout")
-      timeout = std::atoi(value().c_str());
-    else if(a == "--max-splits-per-vertex")
-      k = std::size_t(std::atol(value().c_str()));
-    else if(a == "--no-fork")
-      use_fork = false;
-    else if(a == "--order")
-    {
-      const std::string o = value();
-      order_given = true;
-      if(o == "queue") order = DM::Processing_order::QUEUE;
-      else if(o == "stack") order = DM::Processing_order::STACK;
-      else if(o == "priority") order = DM::Processing_order::PRIORITY;
-      else {
-        usage(argv[0]);
-        return 2;
-      }
-    }
-    else if(a == "--compare")
-      compare = true;
-    else if(a == "--rule") {
-      if(!parse_rule(value(), rule)) {
-        usage(argv[0]);
-        return 1;
-      }
-    } else if(a == "--only") {
-      std::stringstream ss(value());
-      std::string item;
-      while(std::getline(ss, item, ','))
-        only.push_back(item);
-    }
-    else if(a == "-h" || a == "--help") {
-      usage(argv[0]);
-      return 0;
-    } else {
-      usage(argv[0]);
-      return 1;
-    }
+  for(const std::string& list : only_lists) {
+    std::stringstream ss(list);
+    std::string item;
+    while(std::getline(ss, item, ','))
+      only.push_back(item);
   }
 
   // The files: .off, plus .ply/.stl whose stem has no .off.
