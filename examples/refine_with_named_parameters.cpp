@@ -145,7 +145,9 @@ int main(int argc, char** argv)
   // 5. A visitor that accepts restarts. When the splits of the adaptive rule cascade (CAD meshes
   //    with long thin fans), its last resort undoes the run and tries other rules, keeping the
   //    smallest result. A visitor that declares on_restart() is told each time and sees every run;
-  //    any other visitor (Counting_visitor above) sees one run, without that last resort.
+  //    any other visitor (Counting_visitor above) sees one run, without that last resort. The
+  //    default order of the adaptive rule, BEST_OF_PRIORITY_AND_STACK, also needs such a visitor:
+  //    the priority run is undone and the stack run made, the smaller result kept.
   struct Restartable_visitor : Counting_visitor
   {
     std::shared_ptr<std::size_t> runs = std::make_shared<std::size_t>(1);
@@ -158,13 +160,19 @@ int main(int argc, char** argv)
   const std::string cad_path = argc > 2 ? argv[2] : DELAUNAY_MESH_DATA_DIR "/pinion.off";
   Mesh cad;
   if(CGAL::IO::read_polygon_mesh(cad_path, cad) && CGAL::is_triangle_mesh(cad)) {
-    Mesh one_run = cad;
+    Mesh one_run = cad, priority_only = cad;
     Counting_visitor plain;
     const DM::Refinement_statistics s1 = DM::refine_to_delaunay_mesh(one_run, DMP::visitor(plain));
     Restartable_visitor restartable;
     const DM::Refinement_statistics s2 = DM::refine_to_delaunay_mesh(cad, DMP::visitor(restartable));
+    Restartable_visitor priority_visitor;
+    const DM::Refinement_statistics s3 = DM::refine_to_delaunay_mesh(
+        priority_only, DMP::processing_order(DM::Processing_order::PRIORITY).visitor(priority_visitor));
     std::cout << "\n" << cad_path << ": " << s1.splits << " splits with a visitor that sees one run, " << s2.splits
-              << " with one that accepts restarts (" << *restartable.runs << " runs)\n";
+              << " with one that accepts restarts (" << *restartable.runs << " runs), " << s3.splits
+              << " with the priority order alone (" << *priority_visitor.runs << " runs)\n";
+    if(s2.splits > s3.splits || !DM::is_delaunay_mesh(priority_only))
+      return 1;
     // What the restartable visitor saw since its last on_restart() is the result.
     if(restartable.counts->splits != s2.splits || restartable.counts->flips != s2.flips || s2.splits > s1.splits ||
        !DM::is_delaunay_mesh(cad) || !DM::is_delaunay_mesh(one_run))

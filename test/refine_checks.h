@@ -383,7 +383,10 @@ DM::Refinement_statistics refine_and_check(Mesh& tm, const std::string& what)
   return refine_and_check(tm, what, DMP::default_values());
 }
 
-/// Runs every combination of split rule and processing order on copies of `tm`.
+/// Runs every combination of split rule and processing order on copies of `tm`. The default order
+/// is BEST_OF_PRIORITY_AND_STACK for the adaptive rule and STACK for the others (same run, same
+/// splits); BEST_OF_PRIORITY_AND_STACK (the tests' visitor accepts restarts, so both runs are made)
+/// never needs more splits than PRIORITY, nor, with the rules that have no last resort, than STACK.
 template <class Mesh>
 void refine_all_variants(const Mesh& tm, const std::string& what)
 {
@@ -391,16 +394,20 @@ void refine_all_variants(const Mesh& tm, const std::string& what)
                                                            {DM::Split_rule::GEOMETRY_AWARE, " GEOMETRY_AWARE"},
                                                            {DM::Split_rule::DYER, " DYER"},
                                                            {DM::Split_rule::MIDPOINT, " MIDPOINT"}};
-  const std::pair<DM::Processing_order, const char*> orders[3] = {{DM::Processing_order::STACK, " STACK"},
-                                                                   {DM::Processing_order::QUEUE, " QUEUE"},
-                                                                   {DM::Processing_order::PRIORITY, " PRIORITY"}};
-  for(const auto& rule : rules)
-    for(const auto& order : orders) {
+  const std::pair<DM::Processing_order, const char*> orders[4] = {
+      {DM::Processing_order::STACK, " STACK"},
+      {DM::Processing_order::QUEUE, " QUEUE"},
+      {DM::Processing_order::PRIORITY, " PRIORITY"},
+      {DM::Processing_order::BEST_OF_PRIORITY_AND_STACK, " BEST_OF_PRIORITY_AND_STACK"}};
+  for(const auto& rule : rules) {
+    std::size_t splits[4] = {0, 0, 0, 0};
+    for(int k = 0; k < 4; ++k) {
+      const auto& order = orders[k];
       Mesh copy = tm;
       const std::string name = what + rule.second + order.second;
       const auto st = refine_and_check(copy, name, DMP::split_rule(rule.first, DMP::processing_order(order.first)));
-      // the default order: PRIORITY for the adaptive rule, STACK for the others (same run, same splits)
-      if(order.first == (rule.first == DM::Split_rule::ADAPTIVE ? DM::Processing_order::PRIORITY
+      splits[k] = st.splits;
+      if(order.first == (rule.first == DM::Split_rule::ADAPTIVE ? DM::Processing_order::BEST_OF_PRIORITY_AND_STACK
                                                                 : DM::Processing_order::STACK)) {
         Mesh again = tm;
         const auto by_default = refine_and_check(again, name + " (default order)", DMP::split_rule(rule.first));
@@ -408,6 +415,12 @@ void refine_all_variants(const Mesh& tm, const std::string& what)
         CHECK(by_default.flips == st.flips);
       }
     }
+    INFO(what << rule.second << ": splits with STACK " << splits[0] << ", PRIORITY " << splits[2]
+              << ", BEST_OF_PRIORITY_AND_STACK " << splits[3]);
+    CHECK(splits[3] <= splits[2]);
+    if(rule.first != DM::Split_rule::ADAPTIVE)
+      CHECK(splits[3] == (std::min)(splits[0], splits[2]));
+  }
 }
 
 /// An anisotropic torus (400 x 8 vertices, radii 3 and 1: triangles of aspect ratio about 12 on the
@@ -633,7 +646,7 @@ void check_split_limit(const Mesh& input, const std::string& what)
   REQUIRE_NOTHROW(st2 = DM::refine_to_delaunay_mesh(tm, DMP::maximum_number_of_splits(n)));
   CHECK(st2.splits == n);
   CHECK(st2.flips == st.flips);
-  CHECK(num_vertices(tm) == num_vertices(full));
+  CHECK(vertices(tm).size() == vertices(full).size()); // live vertices (a Surface_mesh keeps the removed ones of undone runs)
   CHECK(DM::is_delaunay_mesh(tm));
 }
 

@@ -72,9 +72,10 @@ const char* const help_text =
     "                         split rule: the library's default (adaptive: look-ahead,\n"
     "                         with its last resort when the splits cascade),\n"
     "                         Liu et al. 2015, Dyer et al. 2007 or the midpoint in I_s\n"
-    "  --order stack|queue|priority\n"
+    "  --order stack|queue|priority|best\n"
     "                         order of the work list of edges to split (default: the\n"
-    "                         rule's, priority for adaptive, stack for the others)\n"
+    "                         rule's, best for adaptive, stack for the others); best:\n"
+    "                         priority, then stack, the smaller result kept (two runs)\n"
     "  --construction edge-refinement|geodesic-voronoi|naive-sampling\n"
     "                         Liu et al. 2015: Algorithm 2, splits of NLD edges (default);\n"
     "                         Algorithm 1, samples until every geodesic Voronoi cell of the\n"
@@ -281,7 +282,8 @@ DM::Voronoi_refinement_statistics refine_mesh(Mesh& mesh, const Refine_options& 
                           DMP::processing_order(o.order == "queue"      ? DM::Processing_order::QUEUE
                                                 : o.order == "priority" ? DM::Processing_order::PRIORITY
                                                 : o.order == "stack"    ? DM::Processing_order::STACK
-                                                : o.rule == "adaptive"  ? DM::Processing_order::PRIORITY // the rule's
+                                                : o.order == "best"     ? DM::Processing_order::BEST_OF_PRIORITY_AND_STACK
+                                                : o.rule == "adaptive"  ? DM::Processing_order::BEST_OF_PRIORITY_AND_STACK
                                                                         : DM::Processing_order::STACK,
                                                 DMP::split_rule(o.rule == "dyer"       ? DM::Split_rule::DYER
                                                                 : o.rule == "adaptive" ? DM::Split_rule::ADAPTIVE
@@ -523,9 +525,9 @@ int run_refine(int argc, char** argv)
   if(o.rule != "geometry" && o.rule != "dyer" && o.rule != "adaptive" && o.rule != "midpoint")
     throw usage_error("--rule must be geometry, dyer, adaptive or midpoint, not '" + o.rule + "'");
   if(o.order.empty()) // the library's default order of the rule
-    o.order = o.rule == "adaptive" ? "priority" : "stack";
-  if(o.order != "stack" && o.order != "queue" && o.order != "priority")
-    throw usage_error("--order must be stack, queue or priority, not '" + o.order + "'");
+    o.order = o.rule == "adaptive" ? "best" : "stack";
+  if(o.order != "stack" && o.order != "queue" && o.order != "priority" && o.order != "best")
+    throw usage_error("--order must be stack, queue, priority or best, not '" + o.order + "'");
   o.construction = a.get("--construction", o.construction);
   if(o.construction != "edge-refinement" && o.construction != "geodesic-voronoi" && o.construction != "naive-sampling")
     throw usage_error("--construction must be edge-refinement, geodesic-voronoi or naive-sampling, not '" +

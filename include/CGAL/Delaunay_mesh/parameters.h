@@ -65,8 +65,15 @@ enum class Processing_order
   /// the NLD edge with the largest \f$ -(\cot\alpha + \cot\beta)\,|e|^4 \f$ first (\f$ -\cot\alpha \f$
   /// for a boundary edge), as measured when it enters the work list: long edges whose opposite angles
   /// exceed \f$ \pi \f$ the most are split before the short ones their neighbours' splits make (the
-  /// default of `Split_rule::ADAPTIVE`; see \ref Delaunay_mesh_split_rules)
-  PRIORITY
+  /// `Split_rule::ADAPTIVE`'s order in its runs; see \ref Delaunay_mesh_split_rules)
+  PRIORITY,
+  /// `PRIORITY`, then, if that run made splits, `STACK` capped at one split fewer; the smaller
+  /// result is kept (the first run made again when it was the smaller). Neither order needs fewer
+  /// splits on every mesh; this costs about two runs (measured: 2.0 times the time of `PRIORITY`
+  /// over the libcgal-demo meshes). The second run is made only with a visitor that declares
+  /// `on_restart()` (the default visitor does); another visitor sees the `PRIORITY` run alone.
+  /// The default of `Split_rule::ADAPTIVE`.
+  BEST_OF_PRIORITY_AND_STACK
 };
 
 /// \ingroup PkgDelaunayMeshRef

@@ -37,6 +37,67 @@ namespace Delaunay_mesh {
 
 namespace internal {
 
+/// `Processing_order::BEST_OF_PRIORITY_AND_STACK`, its second step: a run with `first`'s options
+/// made `first_splits` splits and was undone; the same run with the stack order follows, capped at one
+/// split fewer, and if it does not finish below that, the first run is made again (the undo journal
+/// cannot replay). The result left in `tm` is returned.
+template <class Refinement, class TriangleMesh, class VPM, class Traits, class Visitor, class OriginMap>
+Refinement_statistics smaller_of_two_orders(TriangleMesh& tm, VPM vpm, const Traits& traits, Visitor& visitor,
+                                            OriginMap origin_map, const Refinement_options& first,
+                                            std::size_t first_splits)
+{
+  CGAL_precondition(first_splits > 0 && !first.keep_journal);
+  Refinement_options o = first;
+  o.order = Processing_order::STACK;
+  o.maximum_number_of_splits = (std::min)(o.maximum_number_of_splits, first_splits - 1);
+  notify_restart(visitor);
+  {
+    Refinement stack_run(tm, vpm, traits, visitor, origin_map, o);
+    try {
+      return stack_run.run();
+    } catch(const Split_limit_exceeded&) { // not smaller (rolled back, as the ones below)
+    } catch(const Precision_limit_reached&) {
+    } catch(const Work_limit_reached&) {
+    } catch(const Cascade_detected&) {
+    }
+  }
+  notify_restart(visitor);
+  Refinement again(tm, vpm, traits, visitor, origin_map, first);
+  return again.run();
+}
+
+/// `Processing_order::BEST_OF_PRIORITY_AND_STACK` with a rule other than `Split_rule::ADAPTIVE`:
+/// the priority run, then, if it made splits, `smaller_of_two_orders()`.
+template <class Refinement, class TriangleMesh, class VPM, class Traits, class Visitor, class OriginMap>
+Refinement_statistics best_of_two_orders(TriangleMesh& tm, VPM vpm, const Traits& traits, Visitor visitor,
+                                         OriginMap origin_map, Refinement_options options)
+{
+  CGAL::Real_timer timer;
+  timer.start();
+  options.keep_journal = true;
+  std::size_t first_splits = 0;
+  try {
+    Refinement first(tm, vpm, traits, visitor, origin_map, options);
+    Refinement_statistics s = first.run();
+    if(s.splits == 0)
+      return s;
+    first_splits = s.splits;
+    first.undo();
+  } catch(const Split_limit_exceeded&) { // the caller's cap: the stack order alone, under the same cap
+    options.order = Processing_order::STACK;
+    options.keep_journal = false;
+    notify_restart(visitor);
+    Refinement stack_run(tm, vpm, traits, visitor, origin_map, options);
+    Refinement_statistics s = stack_run.run();
+    s.seconds = timer.time();
+    return s;
+  }
+  options.keep_journal = false;
+  Refinement_statistics s = smaller_of_two_orders<Refinement>(tm, vpm, traits, visitor, origin_map, options, first_splits);
+  s.seconds = timer.time();
+  return s;
+}
+
 /// The last resort of `Split_rule::ADAPTIVE` (see \ref Delaunay_mesh_split_rules), with the
 /// default visitor. The local rule runs first, and is stopped (the mesh given back by the undo
 /// journal) as soon as it makes more than `cascade_splits_per_nld_edge` splits per NLD edge of the
@@ -59,7 +120,8 @@ constexpr double trial_splits_per_nld_edge = 64.;
 
 template <class Refinement, class TriangleMesh, class VPM, class Traits, class Visitor, class OriginMap>
 Refinement_statistics adaptive_portfolio(TriangleMesh& tm, VPM vpm, const Traits& traits, Visitor visitor,
-                                         OriginMap origin_map, const Refinement_options& user)
+                                         OriginMap origin_map, const Refinement_options& user,
+                                         bool compare_orders)
 {
   if(!Accepts_restarts<Visitor>::value) { // one run, seen by the visitor
     Refinement only(tm, vpm, traits, visitor, origin_map, user);
@@ -73,16 +135,41 @@ Refinement_statistics adaptive_portfolio(TriangleMesh& tm, VPM vpm, const Traits
       failure = std::current_exception(); // that run was rolled back; the others may do without it
   };
   {
+    // BEST_OF_PRIORITY_AND_STACK: the first run is kept in the journal, undone if it made splits,
+    // and compared with the stack order.
     Refinement_options local = user;
     local.cascade_splits_per_nld_edge = cascade_splits_per_nld_edge;
-    Refinement first(tm, vpm, traits, visitor, origin_map, local);
+    local.keep_journal = compare_orders;
+    std::size_t first_splits = 0;
     try {
-      return first.run();
+      Refinement first(tm, vpm, traits, visitor, origin_map, local);
+      Refinement_statistics s = first.run();
+      if(!compare_orders || s.splits == 0)
+        return s;
+      first_splits = s.splits;
+      first.undo();
+    } catch(const Split_limit_exceeded&) { // the caller's cap: the stack order may stay below it
+      if(!compare_orders)
+        throw;
     } catch(const Precision_limit_reached&) {
       keep_first_failure();
     } catch(const Work_limit_reached&) {
       keep_first_failure();
     } catch(const Cascade_detected&) { // rolled back
+    }
+    if(first_splits > 0) {
+      local.keep_journal = false;
+      try {
+        Refinement_statistics s =
+            smaller_of_two_orders<Refinement>(tm, vpm, traits, visitor, origin_map, local, first_splits);
+        s.seconds = timer.time();
+        return s;
+      } catch(const Cascade_detected&) { // the first run made again (other descriptors) failed: the trials
+      } catch(const Precision_limit_reached&) {
+        keep_first_failure();
+      } catch(const Work_limit_reached&) {
+        keep_first_failure();
+      }
     }
   }
   // The trials: {rule, order, protect_angle, stopped at 8 N}; 10 degrees of protection. The first
@@ -336,9 +423,12 @@ Refinement_statistics refine_to_delaunay_mesh(TriangleMesh& tm,
 
   internal::Refinement_options options;
   options.rule = choose_parameter(get_parameter(np, internal_np::split_rule), Split_rule::ADAPTIVE);
-  options.order = choose_parameter(get_parameter(np, internal_np::processing_order),
-                                   options.rule == Split_rule::ADAPTIVE ? Processing_order::PRIORITY
-                                                                        : Processing_order::STACK);
+  const Processing_order order =
+      choose_parameter(get_parameter(np, internal_np::processing_order),
+                       options.rule == Split_rule::ADAPTIVE ? Processing_order::BEST_OF_PRIORITY_AND_STACK
+                                                            : Processing_order::STACK);
+  const bool compare_orders = order == Processing_order::BEST_OF_PRIORITY_AND_STACK;
+  options.order = compare_orders ? Processing_order::PRIORITY : order; // what each run uses
   options.maximum_number_of_splits = in.maximum_number_of_splits;
   options.round_split_points = in.round_split_points;
   options.work_bound = options.maximum_number_of_splits == (std::numeric_limits<std::size_t>::max)(); // no cap
@@ -351,11 +441,14 @@ Refinement_statistics refine_to_delaunay_mesh(TriangleMesh& tm,
                                         typename P::Visitor, typename P::Origin_map>
       Refinement;
   Refinement_statistics result;
-  if(options.rule != Split_rule::ADAPTIVE) {
+  if(options.rule == Split_rule::ADAPTIVE)
+    result = internal::adaptive_portfolio<Refinement>(tm, in.vpm, in.traits, in.visitor, in.origin_map, options,
+                                                      compare_orders);
+  else if(compare_orders && internal::Accepts_restarts<typename P::Visitor>::value)
+    result = internal::best_of_two_orders<Refinement>(tm, in.vpm, in.traits, in.visitor, in.origin_map, options);
+  else {
     Refinement refinement(tm, in.vpm, in.traits, in.visitor, in.origin_map, options);
     result = refinement.run();
-  } else {
-    result = internal::adaptive_portfolio<Refinement>(tm, in.vpm, in.traits, in.visitor, in.origin_map, options);
   }
   CGAL_expensive_postcondition(is_delaunay_mesh(tm, parameters::vertex_point_map(in.vpm).geom_traits(in.traits)));
   return result;
