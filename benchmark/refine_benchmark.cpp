@@ -9,7 +9,7 @@
 // For every mesh (read once into a Surface_mesh<Epick>), it measures
 //   - the input: V, E, the NLD edges by class, the time of copying the mesh (copy_face_graph into a
 //     fresh Surface_mesh), the floor any in-place refinement is compared with;
-//   - the split rules {adaptive (default), geometry-aware (paper), Dyer, midpoint}, each with its default order (adaptive: priority; the others: stack),
+//   - the split rules {adaptive (default), geometry-aware (paper), Dyer, midpoint}, each with its default order (adaptive: the better of priority and stack; the others: stack),
 //     on Surface_mesh<Epick>: splits, flips, splits per non-flippable NLD edge (boundary NLD edges
 //     counted with them), time;
 //   - the default configuration (adaptive, stack) on Surface_mesh<Epeck> and on
@@ -99,14 +99,14 @@ struct Config
 };
 
 const Config configs[NUM_CONFIGS] = {
-    {"adaptive (default)", DM::Split_rule::ADAPTIVE, DM::Processing_order::PRIORITY},
+    {"adaptive (default)", DM::Split_rule::ADAPTIVE, DM::Processing_order::BEST_OF_PRIORITY_AND_STACK},
     {"geometry-aware (paper)", DM::Split_rule::GEOMETRY_AWARE, DM::Processing_order::STACK},
     {"Dyer", DM::Split_rule::DYER, DM::Processing_order::STACK},
     {"midpoint", DM::Split_rule::MIDPOINT, DM::Processing_order::STACK},
-    {"Epeck, adaptive", DM::Split_rule::ADAPTIVE, DM::Processing_order::PRIORITY},
-    {"Polyhedron_3, adaptive", DM::Split_rule::ADAPTIVE, DM::Processing_order::PRIORITY}};
+    {"Epeck, adaptive", DM::Split_rule::ADAPTIVE, DM::Processing_order::BEST_OF_PRIORITY_AND_STACK},
+    {"Polyhedron_3, adaptive", DM::Split_rule::ADAPTIVE, DM::Processing_order::BEST_OF_PRIORITY_AND_STACK}};
 // The slots keep their historical names: GEOMETRY_STACK is the default rule (adaptive, with its
-// default order, PRIORITY), GEOMETRY_QUEUE the paper's rule, DYER_QUEUE the midpoint rule, these
+// default order, BEST_OF_PRIORITY_AND_STACK), GEOMETRY_QUEUE the paper's rule, DYER_QUEUE the midpoint rule, these
 // with their default order, the stack.
 
 // The forked child per measurement, its Status and status_word(): benchmark_support.h.

@@ -304,7 +304,7 @@ void write_report(std::ostream& out, const std::vector<Entry>& entries, const Li
   out << "Every file of `" << data_dir << "` (" << all << " files: .off, and .ply/.stl whose stem has no .off) "
       << "is read as a polygon soup; the " << (measured + failed)
       << " that are manifold triangle meshes (closed or with boundary, isolated vertices removed) are refined with "
-         "the default parameters (unless --rule or --order says otherwise: adaptive rule with its priority order, the other rules with the stack order, Surface_mesh<Epick>), each in a forked child "
+         "the default parameters (unless --rule or --order says otherwise: adaptive rule with its default order (the better of priority and stack), the other rules with the stack order, Surface_mesh<Epick>), each in a forked child "
          "(time-out "
       << timeout << " s, split limit " << k << " × V + 1000). " << n_skipped << " files are skipped:\n\n";
   for(const auto& s : skipped) {
@@ -432,7 +432,7 @@ void write_comparison(std::ostream& out, const std::vector<Entry>& entries)
     t.rows.push_back(row);
   }
   out << "### The split rules side by side\n\n";
-  out << "Total splits over the " << n_all << " meshes on which every rule ran (Surface_mesh<Epick>, each rule with its default order: adaptive priority, the others stack):\n\n";
+  out << "Total splits over the " << n_all << " meshes on which every rule ran (Surface_mesh<Epick>, each rule with its default order: adaptive the better of priority and stack, the others stack):\n\n";
   for(std::size_t i = 0; i < n_compared; ++i)
     out << "- " << compared_rules[i].second << ": **" << count(total[i]) << "**"
         << (i > 0 ? " (default / this: " + fmt("%.3f", safe_ratio(double(total[0]), double(total[i]))) + ")" : "")
@@ -473,7 +473,7 @@ int main(int argc, char** argv)
       "rule", po::value<std::string>(&rule_name)->value_name("NAME"),
       "adaptive (default), geometry, dyer or midpoint")(
       "order", po::value<std::string>(&order_name)->value_name("ORDER"),
-      "stack, queue or priority (default: each rule's default, priority for adaptive, stack for the others)")(
+      "stack, queue, priority or best (default: each rule's default, best (of priority and stack) for adaptive, stack for the others)")(
       "compare", "also run every rule on every mesh and compare their splits")(
       "only", po::value<std::vector<std::string> >(&only_lists)->composing()->value_name("NAMES"),
       "only the meshes whose file name contains one of the comma-separated NAMES");
@@ -491,8 +491,9 @@ int main(int argc, char** argv)
     if(order_name == "queue") order = DM::Processing_order::QUEUE;
     else if(order_name == "stack") order = DM::Processing_order::STACK;
     else if(order_name == "priority") order = DM::Processing_order::PRIORITY;
+    else if(order_name == "best") order = DM::Processing_order::BEST_OF_PRIORITY_AND_STACK;
     else {
-      std::cerr << "--order: unknown order " << order_name << " (stack, queue or priority)\n";
+      std::cerr << "--order: unknown order " << order_name << " (stack, queue, priority or best)\n";
       return 2;
     }
   }
