@@ -25,7 +25,9 @@
 #define CGAL_DELAUNAY_MESH_INTERNAL_SIMPLIFICATION_H
 
 #include <CGAL/Delaunay_mesh/exceptions.h>
+#include <CGAL/Delaunay_mesh/internal/double_coordinates.h>
 #include <CGAL/Delaunay_mesh/internal/local_delaunay.h>
+#include <CGAL/Delaunay_mesh/internal/mesh_operations.h>
 #include <CGAL/Delaunay_mesh/internal/quadrics.h>
 #include <CGAL/Delaunay_mesh/internal/removability.h>
 #include <CGAL/Delaunay_mesh/internal/validation.h>
@@ -104,23 +106,43 @@ public:
       id_(get(CGAL::dynamic_vertex_property_t<std::size_t>(), tm)), placement_(placement)
   {}
 
-  /// `levels`: vertex counts, in decreasing order, at which `visitor.on_level()` is called.
+  /// Algorithm 3 (the steps at the top of this file). `levels`: vertex counts, in decreasing
+  /// order, at which `visitor.on_level()` is called.
   Simplification_statistics run(std::size_t target_vertices, double maximum_error, std::vector<std::size_t> levels)
   {
     CGAL::Real_timer timer;
     timer.start();
-    Simplification_statistics stats;
+    initialize(); // line 1: Q_v (and lambda_v) of every vertex
+    collect();    // lines 1-2: a lower bound of eps_v of every vertex, in the queue
+    levels_ = std::move(levels);
+    report_levels();
+    loop(target_vertices, maximum_error); // line 3
+    stats_.output_vertices = live_;
+    stats_.seconds = timer.time();
+    return stats_;
+  }
 
+private:
+  Vertex_record& record(vertex_descriptor v) { return records_[get(id_, v)]; }
+  const Vertex_record& record(vertex_descriptor v) const { return records_[get(id_, v)]; }
+
+  std::array<double, 3> xyz(vertex_descriptor v) const { return double_coordinates(get(vpm_, v)); }
+
+  /// The records of the vertices: constraints, names, Garland-Heckbert quadrics Q_v and lambda_v.
+  void initialize()
+  {
+    stats_ = Simplification_statistics();
+    stats_.input_vertices = number_of_vertices_with_faces(tm_);
+    live_ = stats_.input_vertices;
     std::size_t n = 0;
-    for(const vertex_descriptor v : vertices(tm_)) {
+    for(const vertex_descriptor v : vertices(tm_))
       put(id_, v, n++);
-      if(halfedge(v, tm_) != GT::null_halfedge())
-        ++stats.input_vertices;
-    }
     records_.assign(n, Vertex_record());
+    by_id_.assign(n, vertex_descriptor());
     for(const vertex_descriptor v : vertices(tm_)) {
       record(v).fixed = get(vcm_, v);
       record(v).input_index = get(id_, v);
+      by_id_[get(id_, v)] = v;
     }
     for(const face_descriptor f : faces(tm_)) {
       const halfedge_descriptor h = halfedge(f, tm_);
@@ -131,19 +153,18 @@ public:
         record(v).lambda += 1.;
       }
     }
+  }
 
-    // Lazy evaluation: a vertex enters the queue with a lower bound of its error (the least
-    // quadric error of its candidates, without the removability test). At the top, its candidates
-    // are tested in the order of their error only as long as that error is at most the next key
-    // of the queue; then it is queued again with the error of its first untested candidate, a
-    // tighter lower bound (evaluate()). An exact entry at the top is a true minimum, so the
-    // removals come in the same order as with eager evaluation (up to ties), but a candidate is
-    // tested only when no other vertex can come before it.
-    Vertex_queue queue(n);
-    std::vector<vertex_descriptor> by_id(n);
-    for(const vertex_descriptor v : vertices(tm_))
-      by_id[get(id_, v)] = v;
-    const auto push = [&](vertex_descriptor v) { queue.push(get(id_, v), record(v).eps); };
+  /// Lazy evaluation: a vertex enters the queue with a lower bound of its error (the least
+  /// quadric error of its candidates, without the removability test). At the top, its candidates
+  /// are tested in the order of their error only as long as that error is at most the next key
+  /// of the queue; then it is queued again with the error of its first untested candidate, a
+  /// tighter lower bound (evaluate()). An exact entry at the top is a true minimum, so the
+  /// removals come in the same order as with eager evaluation (up to ties), but a candidate is
+  /// tested only when no other vertex can come before it.
+  void collect()
+  {
+    queue_ = Vertex_queue(records_.size());
     for(const vertex_descriptor v : vertices(tm_)) {
       if(halfedge(v, tm_) == GT::null_halfedge())
         continue;
@@ -151,132 +172,150 @@ public:
       if(record(v).eps < std::numeric_limits<double>::infinity())
         push(v);
     }
+  }
 
-    std::size_t live = stats.input_vertices;
-    std::size_t next_level = 0;
-    const auto report_levels = [&]() {
-      while(next_level < levels.size() && levels[next_level] >= live) {
-        if(levels[next_level] == live)
-          visitor_.on_level(live, static_cast<const TriangleMesh&>(tm_));
-        ++next_level;
-      }
-    };
-    report_levels();
-    stats.stop = Simplification_stop::TARGET_REACHED;
-    while(live > target_vertices) {
-      if(queue.empty()) {
-        stats.stop = Simplification_stop::NO_REMOVABLE_VERTEX;
+  /// Line 3: while more than `target_vertices` are left, the vertex of least error eps_v is
+  /// removed if its collapse e_v, checked again exactly, still keeps the mesh Delaunay; a vertex
+  /// whose entry is only a lower bound is evaluated further and queued again.
+  void loop(std::size_t target_vertices, double maximum_error)
+  {
+    stats_.stop = Simplification_stop::TARGET_REACHED;
+    while(live_ > target_vertices) {
+      if(queue_.empty()) {
+        stats_.stop = Simplification_stop::NO_REMOVABLE_VERTEX;
         break;
       }
-      const vertex_descriptor v = by_id[queue.top()];
-      Vertex_record& r = record(v);
-      if(r.eps > maximum_error) {
-        stats.stop = Simplification_stop::ERROR_BOUND;
+      const vertex_descriptor v = by_id_[queue_.top()];
+      if(record(v).eps > maximum_error) {
+        stats_.stop = Simplification_stop::ERROR_BOUND;
         break;
       }
-      queue.pop();
-      const double limit = queue.empty() ? std::numeric_limits<double>::infinity() : queue.top_key();
-      if(!r.exact) {
+      queue_.pop();
+      const double limit = queue_.empty() ? std::numeric_limits<double>::infinity() : queue_.top_key();
+      if(!record(v).exact) {
         evaluate(v, limit);
-        if(record(v).eps < std::numeric_limits<double>::infinity())
-          push(v);
+        requeue(v);
         continue;
       }
-      // e_v was valid when it was computed; neighbours may have changed since: check it again.
-      const halfedge_descriptor g = r.e;
-      double d2 = 0.;
-      const Point new_point = r.moved ? Point(r.pos[0], r.pos[1], r.pos[2]) : Point();
-      const bool still_valid =
-          (r.type == Removal_type::TYPE_I)
-              ? is_type_I_collapse(g, tm_, vpm_, traits_, is_fixed(), is_feature(), r.moved ? &new_point : nullptr)
-              : is_type_II_collapse(g, tm_, vpm_, traits_, is_fixed(), is_feature(), r.flips, d2);
-      if(!still_valid) {
+      if(!is_still_valid(v)) {
         bound(v); // its candidates again, from the start
         evaluate(v, limit);
-        if(record(v).eps < std::numeric_limits<double>::infinity())
-          push(v);
+        requeue(v);
         continue;
       }
-      const vertex_descriptor w = target(g, tm_);
-      const Point pw = r.moved ? new_point : Point(get(vpm_, w));
-      const Quadric Q = r.Q + record(w).Q;
-      const bool w_fixed = record(w).fixed;
-      const double lambda = r.lambda + record(w).lambda;
-      Removal removal;
-      removal.removed = r.input_index;
-      removal.kept = record(w).input_index;
-      removal.type = r.type;
-      removal.error = r.eps;
-      removal.moved = r.moved;
-      if(r.moved)
-        removal.point = r.pos;
-      const std::vector<std::array<vertex_descriptor, 2> > flips =
-          (r.type == Removal_type::TYPE_II) ? r.flips : std::vector<std::array<vertex_descriptor, 2> >();
+      const vertex_descriptor w = target(record(v).e, tm_);
       std::vector<vertex_descriptor> old_ring;
       for(const vertex_descriptor u : CGAL::vertices_around_target(v, tm_))
         old_ring.push_back(u);
-      stats.final_error = r.eps;
-      queue.erase(get(id_, w));
-      // Euler::collapse_edge keeps the target of halfedge(e), which may be v: then v takes w's
-      // point and w's record, so the survivor is w in all but its descriptor.
-      // The constrained overload keeps, of each pair of edges the collapse merges, the feature
-      // one (the plain one may keep the other and lose the mark of a feature edge).
-      const edge_descriptor collapsed = edge(g, tm_);
-      const vertex_descriptor kept = CGAL::Euler::collapse_edge(
-          collapsed, tm_, boost::make_function_property_map<edge_descriptor, bool>([&](edge_descriptor e) {
-            return e != collapsed && bool(get(ecm_, e));
-          }));
-      put(vpm_, kept, pw);
-      record(kept).Q = Q;
-      record(kept).fixed = w_fixed;
-      record(kept).input_index = removal.kept;
-      record(kept).lambda = lambda;
-      for(const auto& f : flips) { // type II: re-triangulate the hole (w may now be named `kept`)
-        const vertex_descriptor a = (f[0] == w) ? kept : f[0], b = (f[1] == w) ? kept : f[1];
-        const auto hb = halfedge(a, b, tm_);
-        CGAL_assertion(hb.second);
-        CGAL::Euler::flip_edge(hb.first, tm_);
-        removal.flips.push_back({{record(a).input_index, record(b).input_index}});
-      }
-      --live;
-      if(removal.moved)
-        ++stats.relocations;
-      if(removal.type == Removal_type::TYPE_I)
-        ++stats.type_I_removals;
-      else
-        ++stats.type_II_removals;
-      visitor_.on_removal(removal);
-      report_levels();
-
-      // Update v' and its 1-ring.
-      std::vector<vertex_descriptor> ring{kept};
-      for(const vertex_descriptor u : CGAL::vertices_around_target(kept, tm_))
-        ring.push_back(u);
-      for(const vertex_descriptor u : old_ring)
-        if(u != w && u != kept && std::find(ring.begin(), ring.end(), u) == ring.end())
-          ring.push_back(u);
-      for(const vertex_descriptor u : ring) {
-        bound(u);
-        const bool finite = record(u).eps < std::numeric_limits<double>::infinity();
-        if(finite)
-          push(u); // inserts, or changes the key
-        else
-          queue.erase(get(id_, u));
-      }
+      const vertex_descriptor kept = collapse(v, w);
+      update_ring(kept, w, old_ring);
     }
-    stats.output_vertices = live;
-    stats.seconds = timer.time();
-    return stats;
   }
 
-private:
-  Vertex_record& record(vertex_descriptor v) { return records_[get(id_, v)]; }
-  const Vertex_record& record(vertex_descriptor v) const { return records_[get(id_, v)]; }
+  void push(vertex_descriptor v) { queue_.push(get(id_, v), record(v).eps); }
 
-  std::array<double, 3> xyz(vertex_descriptor v) const
+  /// Back in the queue if it has a removal left.
+  void requeue(vertex_descriptor v)
   {
-    const auto& p = get(vpm_, v);
-    return {{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}};
+    if(record(v).eps < std::numeric_limits<double>::infinity())
+      push(v);
+  }
+
+  /// e_v was valid when it was computed; neighbours may have changed since: checks it again (for a
+  /// type-II removal, with its flips computed again in the record).
+  bool is_still_valid(vertex_descriptor v)
+  {
+    Vertex_record& r = record(v);
+    double d2 = 0.;
+    const Point new_point = r.moved ? Point(r.pos[0], r.pos[1], r.pos[2]) : Point();
+    return (r.type == Removal_type::TYPE_I)
+               ? is_type_I_collapse(r.e, tm_, vpm_, traits_, is_fixed(), is_feature(), r.moved ? &new_point : nullptr)
+               : is_type_II_collapse(r.e, tm_, vpm_, traits_, is_fixed(), is_feature(), r.flips, d2);
+  }
+
+  /// Contracts e_v = (v, w): w (or the vertex standing for it) takes Q_v + Q_w, lambda_v + lambda_w
+  /// and its new point; a type-II removal then flips its diagonals in the hole. Tells the visitor,
+  /// and returns the kept vertex.
+  vertex_descriptor collapse(vertex_descriptor v, vertex_descriptor w)
+  {
+    Vertex_record& r = record(v);
+    const halfedge_descriptor g = r.e;
+    const Point pw = r.moved ? Point(r.pos[0], r.pos[1], r.pos[2]) : Point(get(vpm_, w));
+    const Quadric Q = r.Q + record(w).Q;
+    const bool w_fixed = record(w).fixed;
+    const double lambda = r.lambda + record(w).lambda;
+    Removal removal;
+    removal.removed = r.input_index;
+    removal.kept = record(w).input_index;
+    removal.type = r.type;
+    removal.error = r.eps;
+    removal.moved = r.moved;
+    if(r.moved)
+      removal.point = r.pos;
+    const std::vector<std::array<vertex_descriptor, 2> > flips =
+        (r.type == Removal_type::TYPE_II) ? r.flips : std::vector<std::array<vertex_descriptor, 2> >();
+    stats_.final_error = r.eps;
+    queue_.erase(get(id_, w));
+    // Euler::collapse_edge keeps the target of halfedge(e), which may be v: then v takes w's
+    // point and w's record, so the survivor is w in all but its descriptor.
+    // The constrained overload keeps, of each pair of edges the collapse merges, the feature
+    // one (the plain one may keep the other and lose the mark of a feature edge).
+    const edge_descriptor collapsed = edge(g, tm_);
+    const vertex_descriptor kept = CGAL::Euler::collapse_edge(
+        collapsed, tm_, boost::make_function_property_map<edge_descriptor, bool>([&](edge_descriptor e) {
+          return e != collapsed && bool(get(ecm_, e));
+        }));
+    put(vpm_, kept, pw);
+    record(kept).Q = Q;
+    record(kept).fixed = w_fixed;
+    record(kept).input_index = removal.kept;
+    record(kept).lambda = lambda;
+    for(const auto& f : flips) { // type II: re-triangulate the hole (w may now be named `kept`)
+      const vertex_descriptor a = (f[0] == w) ? kept : f[0], b = (f[1] == w) ? kept : f[1];
+      const auto hb = halfedge(a, b, tm_);
+      CGAL_assertion(hb.second);
+      CGAL::Euler::flip_edge(hb.first, tm_);
+      removal.flips.push_back({{record(a).input_index, record(b).input_index}});
+    }
+    --live_;
+    if(removal.moved)
+      ++stats_.relocations;
+    if(removal.type == Removal_type::TYPE_I)
+      ++stats_.type_I_removals;
+    else
+      ++stats_.type_II_removals;
+    visitor_.on_removal(removal);
+    report_levels();
+    return kept;
+  }
+
+  /// The kept vertex and its 1-ring, and the old ring of the removed vertex, get new bounds of
+  /// their errors (their stars changed).
+  void update_ring(vertex_descriptor kept, vertex_descriptor w, const std::vector<vertex_descriptor>& old_ring)
+  {
+    std::vector<vertex_descriptor> ring{kept};
+    for(const vertex_descriptor u : CGAL::vertices_around_target(kept, tm_))
+      ring.push_back(u);
+    for(const vertex_descriptor u : old_ring)
+      if(u != w && u != kept && std::find(ring.begin(), ring.end(), u) == ring.end())
+        ring.push_back(u);
+    for(const vertex_descriptor u : ring) {
+      bound(u);
+      if(record(u).eps < std::numeric_limits<double>::infinity())
+        push(u); // inserts, or changes the key
+      else
+        queue_.erase(get(id_, u));
+    }
+  }
+
+  /// Calls `visitor.on_level()` at each level reached.
+  void report_levels()
+  {
+    while(next_level_ < levels_.size() && levels_[next_level_] >= live_) {
+      if(levels_[next_level_] == live_)
+        visitor_.on_level(live_, static_cast<const TriangleMesh&>(tm_));
+      ++next_level_;
+    }
   }
 
   auto is_fixed() const
@@ -439,6 +478,12 @@ private:
   Id_map id_;
   Placement placement_;
   std::vector<Vertex_record> records_;
+  std::vector<vertex_descriptor> by_id_; // the vertex of each id
+  Vertex_queue queue_{std::size_t(0)};   // the vertices by eps_v (or a lower bound of it)
+  std::size_t live_ = 0;                 // |V|
+  std::vector<std::size_t> levels_;      // for visitor.on_level(), in decreasing order
+  std::size_t next_level_ = 0;           // the first level not reached yet
+  Simplification_statistics stats_;
   // Placement::OPTIMAL: moved targets tested per evaluation, the least errors first (the others
   // rarely pass where these fail, and each test is twice the work of a half-edge one)
   static constexpr std::size_t max_moved_tests() { return 4; }
