@@ -13,10 +13,12 @@
 #include <CGAL/Delaunay_mesh/internal/named_parameters.h>
 #include <CGAL/Delaunay_mesh/internal/simplification.h>
 #include <CGAL/Delaunay_mesh/internal/validation.h>
+#include <CGAL/Delaunay_mesh/is_delaunay_mesh.h>
 #include <CGAL/Delaunay_mesh/parameters.h>
 #include <CGAL/Delaunay_mesh/simplification_visitor.h>
 
 #include <CGAL/Named_function_parameters.h>
+#include <CGAL/assertions.h>
 #include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/property_map.h>
 
@@ -207,7 +209,9 @@ Simplification_statistics simplify_delaunay_mesh(TriangleMesh& tm,
   internal::Delaunay_simplification<TriangleMesh, std::remove_const_t<decltype(vpm)>, std::remove_const_t<decltype(traits)>,
                                     std::remove_const_t<decltype(vcm)>, std::remove_const_t<decltype(ecm)>, decltype(visitor)>
       simplification(tm, vpm, traits, vcm, ecm, visitor, placement);
-  return simplification.run(target, max_error, levels);
+  const Simplification_statistics stats = simplification.run(target, max_error, levels);
+  CGAL_expensive_postcondition(is_delaunay_mesh(tm, parameters::vertex_point_map(vpm).geom_traits(traits)));
+  return stats;
 }
 
 /// \ingroup PkgDelaunayMeshRef

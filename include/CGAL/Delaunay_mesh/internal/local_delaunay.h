@@ -86,6 +86,21 @@ bool is_flip_valid_in_plane(typename boost::graph_traits<TriangleMesh>::halfedge
                                 get(vpm, target(next(h, tm), tm)));
 }
 
+/// The flip test for triangles that need not be coplanar (the hole of a type-II removal,
+/// removability.h): whether flipping the diagonal pq of the triangles (p, q, r) and (q, p, s) to rs
+/// gives two proper triangles (p, s, r) and (s, q, r) that turn the same way as each other and as
+/// the triangles they replace ((p, s, r) along (p, q, r), (s, q, r) along (q, p, s)), by the exact
+/// `Collinear_3` and `Orientation_along_normal_3`. That rs is not an edge already is the caller's
+/// test (on its own triangulation).
+template <class Traits, class Point>
+bool is_flip_valid(const Point& p, const Point& q, const Point& r, const Point& s, const Traits& traits)
+{
+  const auto collinear = traits.collinear_3_object();
+  const auto along = traits.orientation_along_normal_3_object();
+  return !collinear(p, s, r) && !collinear(s, q, r) && along(p, s, r, s, q, r) == CGAL::POSITIVE &&
+         along(p, s, r, p, q, r) == CGAL::POSITIVE && along(s, q, r, q, p, s) == CGAL::POSITIVE;
+}
+
 /// Whether the two triangles of the interior edge of `h` are coplanar with zero dihedral angle
 /// (on the stored coordinates, exactly).
 template <class TriangleMesh, class VertexPointMap, class Traits>

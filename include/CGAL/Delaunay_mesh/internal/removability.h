@@ -45,6 +45,8 @@
 #ifndef CGAL_DELAUNAY_MESH_INTERNAL_REMOVABILITY_H
 #define CGAL_DELAUNAY_MESH_INTERNAL_REMOVABILITY_H
 
+#include <CGAL/Delaunay_mesh/internal/local_delaunay.h>
+
 #include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
@@ -362,7 +364,6 @@ bool is_type_II_collapse(
   const auto P = [&](int i) -> decltype(get(vpm, v)) { return get(vpm, ring[i]); };
   const auto collinear = traits.collinear_3_object();
   const auto agree = traits.normal_agreement_3_object();
-  const auto along = traits.orientation_along_normal_3_object();
   const auto cot_sum = traits.cotangent_sum_sign_3_object();
 
   // The fan from w after the collapse must itself be proper and unfolded.
@@ -402,10 +403,7 @@ bool is_type_II_collapse(
         int dummy;
         if(find(r, s_, dummy) >= 0 || find(s_, r, dummy) >= 0 || halfedge(ring[r], ring[s_], tm).second)
           continue;
-        if(collinear(P(i), P(s_), P(r)) || collinear(P(s_), P(j), P(r)) ||
-           along(P(i), P(s_), P(r), P(s_), P(j), P(r)) != CGAL::POSITIVE ||
-           along(P(i), P(s_), P(r), P(i), P(j), P(r)) != CGAL::POSITIVE ||
-           along(P(s_), P(j), P(r), P(j), P(i), P(s_)) != CGAL::POSITIVE)
+        if(!is_flip_valid(P(i), P(j), P(r), P(s_), traits))
           continue;
         if(n_flips >= max_flips)
           return false;

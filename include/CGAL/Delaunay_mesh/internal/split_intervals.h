@@ -36,7 +36,6 @@ struct Split_interval
   double lo = 0., hi = 0.;  // the chosen interval I_s, in distance from a
   double lo0 = 0., hi0 = 0.; // I_0
   int wings_kept = 0;       // how many counted wings stay locally Delaunay inside it
-  int wings_counted = 0;    // how many wings were counted
   bool feasible = true;     // false if I_0 came out empty in floating point
 };
 
@@ -96,8 +95,6 @@ inline Split_interval best_split_interval(const Butterfly& w)
       default: continue;
     }
     counted[i] = !std::isnan(bound[i]);
-    if(counted[i])
-      ++best.wings_counted;
   }
 
   best.lo = lo0;
