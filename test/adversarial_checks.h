@@ -63,6 +63,8 @@ inline Soup cap_bipyramid(double eps)
 /// A k x k grid (spacing 1/8) in z = 0 whose interior vertices are jittered in the plane and lifted
 /// by +-(1 to 2) 2^-40 (so neighbouring triangles are nearly, not exactly, coplanar), with
 /// pseudo-random diagonals.
+/// Not CGAL::make_grid(): it cuts every square along the same diagonal, and the random diagonals
+/// give the NLD edges between nearly coplanar triangles the test is about.
 inline Soup nearly_coplanar_grid(int k, unsigned seed)
 {
   Soup s;
@@ -121,6 +123,8 @@ inline Soup planar_fan(int n)
 /// A planar grid in the plane z = x + y (dyadic coordinates: exactly planar) with its interior
 /// vertices jittered by multiples of 1/16 and pseudo-random diagonals: its NLD edges are all
 /// flippable, its boundary edges face angles of at most 90 degrees: flips only, no split.
+/// Not CGAL::make_grid(): the random interior diagonals are the flippable NLD edges, and the
+/// boundary squares need the diagonal that keeps the boundary angles at most 90 degrees.
 inline Soup planar_jittered_grid(int k, unsigned seed)
 {
   Soup s;

@@ -125,6 +125,8 @@ inline Soup obtuse_strip(int n, double w, double fold)
 /// A grid in the tilted plane x + y + z = 0 (integer coordinates, exactly planar) whose squares get
 /// random diagonals (flippable NLD edges), with a ridge of obtuse triangles out of the plane along
 /// one side (boundary NLD edges).
+/// Not CGAL::make_grid(): its triangulated grid cuts every square along the same diagonal, and the
+/// random diagonals are what makes the NLD edges the tests count.
 inline Soup tilted_grid_with_ridge(int n, unsigned seed)
 {
   Soup s;
@@ -156,6 +158,7 @@ inline Soup tilted_grid_with_ridge(int n, unsigned seed)
 
 /// A torus (genus 1) from an n x m grid of quads, each cut by a diagonal. Radii R, r. Coordinates
 /// rounded to multiples of 2^-20 (exact doubles, reproducible).
+/// Not CGAL::make_grid(): the grid closes up in both directions (make_grid() makes a disk).
 inline Soup torus(int n, int m, double R, double r)
 {
   Soup s;

@@ -21,6 +21,8 @@ namespace dmt {
 
 /// An n x n grid of edge h with bumps of height ~h, translated by `offset` (exact doubles after
 /// the translation: the coordinates are rounded once, here, and the mesh is what they are).
+/// Not CGAL::make_grid(): its squares all get the same diagonal, these alternate ((i + j) % 2);
+/// make_grid() would be another input than the one the issue-15 checks were written and run on.
 inline Soup translated_bumpy_grid(int n, double h, const std::array<double, 3>& offset, unsigned seed)
 {
   CGAL::Random random(seed);

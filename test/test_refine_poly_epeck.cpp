@@ -16,15 +16,12 @@ typedef dmt::Epeck K;
 typedef CGAL::Polyhedron_3<K> Poly;
 static const std::string TAG = "Polyhedron/Epeck";
 
-TEST_CASE("Polyhedron/Epeck elephant", "[refine][real][poly][epeck]") { dmt::real_mesh<Poly>("elephant.off", TAG); }
-TEST_CASE("Polyhedron/Epeck camel", "[refine][real][poly][epeck]") { dmt::real_mesh<Poly>("camel.off", TAG); }
-TEST_CASE("Polyhedron/Epeck elephant-with-holes", "[refine][real][boundary][poly][epeck]")
+TEST_CASE("Polyhedron/Epeck real meshes", "[refine][real][boundary][poly][epeck]")
 {
-  dmt::real_mesh<Poly>("elephant-with-holes.off", TAG);
-}
-TEST_CASE("Polyhedron/Epeck mech-holes-shark", "[refine][real][boundary][poly][epeck]")
-{
-  dmt::real_mesh<Poly>("mech-holes-shark.off", TAG);
+  // one run of the same checks per mesh (the meshes had a TEST_CASE each)
+  const std::string file = GENERATE(as<std::string>{},
+                                    "elephant.off", "camel.off", "elephant-with-holes.off", "mech-holes-shark.off");
+  DYNAMIC_SECTION(file) { dmt::real_mesh<Poly>(file, TAG); }
 }
 TEST_CASE("Polyhedron/Epeck hand-built cases", "[refine][hand-built][poly][epeck]") { dmt::hand_built_all<Poly>(TAG); }
 TEST_CASE("Polyhedron/Epeck anisotropic torus, default rule", "[refine][anisotropic][poly][epeck]") { dmt::anisotropic_torus<Poly>(TAG); }

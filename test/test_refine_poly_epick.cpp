@@ -21,15 +21,12 @@ typedef CGAL::Polyhedron_3<K, CGAL::Polyhedron_items_with_id_3> Poly_id;
 static const std::string TAG = "Polyhedron/Epick";
 static const std::string TAG_ID = "Polyhedron_with_id/Epick";
 
-TEST_CASE("Polyhedron/Epick elephant", "[refine][real][poly][epick]") { dmt::real_mesh<Poly>("elephant.off", TAG); }
-TEST_CASE("Polyhedron/Epick camel", "[refine][real][poly][epick]") { dmt::real_mesh<Poly>("camel.off", TAG); }
-TEST_CASE("Polyhedron/Epick armadillo", "[refine][real][large][poly][epick]")
+TEST_CASE("Polyhedron/Epick real meshes", "[refine][real][large][boundary][poly][epick]")
 {
-  dmt::real_mesh<Poly>("armadillo.off", TAG);
-}
-TEST_CASE("Polyhedron/Epick elephant-with-holes", "[refine][real][boundary][poly][epick]")
-{
-  dmt::real_mesh<Poly>("elephant-with-holes.off", TAG);
+  // one run of the same checks per mesh (the meshes had a TEST_CASE each)
+  const std::string file = GENERATE(as<std::string>{},
+                                    "elephant.off", "camel.off", "armadillo.off", "elephant-with-holes.off");
+  DYNAMIC_SECTION(file) { dmt::real_mesh<Poly>(file, TAG); }
 }
 TEST_CASE("Polyhedron/Epick hand-built cases", "[refine][hand-built][poly][epick]") { dmt::hand_built_all<Poly>(TAG); }
 TEST_CASE("Polyhedron/Epick anisotropic torus, default rule", "[refine][anisotropic][poly][epick]") { dmt::anisotropic_torus<Poly>(TAG); }
@@ -39,17 +36,12 @@ TEST_CASE("Polyhedron/Epick variants on the toy model", "[refine][variants][poly
   dmt::refine_all_variants(dmt::build_mesh<Poly>(dmt::toy_model()), TAG + " toy");
 }
 
-TEST_CASE("Polyhedron_with_id/Epick fandisk", "[refine][real][poly-id][epick]")
+TEST_CASE("Polyhedron_with_id/Epick real meshes", "[refine][real][large][boundary][poly-id][epick]")
 {
-  dmt::real_mesh<Poly_id>("fandisk.off", TAG_ID);
-}
-TEST_CASE("Polyhedron_with_id/Epick mech-holes-shark", "[refine][real][boundary][poly-id][epick]")
-{
-  dmt::real_mesh<Poly_id>("mech-holes-shark.off", TAG_ID);
-}
-TEST_CASE("Polyhedron_with_id/Epick ChineseDragon-10kv", "[refine][real][large][poly-id][epick]")
-{
-  dmt::real_mesh<Poly_id>("ChineseDragon-10kv.off", TAG_ID);
+  // one run of the same checks per mesh (the meshes had a TEST_CASE each)
+  const std::string file = GENERATE(as<std::string>{},
+                                    "fandisk.off", "mech-holes-shark.off", "ChineseDragon-10kv.off");
+  DYNAMIC_SECTION(file) { dmt::real_mesh<Poly_id>(file, TAG_ID); }
 }
 TEST_CASE("Polyhedron_with_id/Epick hand-built cases", "[refine][hand-built][poly-id][epick]")
 {

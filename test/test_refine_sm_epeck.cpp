@@ -14,19 +14,13 @@ typedef dmt::Epeck K;
 typedef CGAL::Surface_mesh<K::Point_3> Mesh;
 static const std::string TAG = "SM/Epeck";
 
-TEST_CASE("SM/Epeck elephant", "[refine][real][sm][epeck]") { dmt::real_mesh<Mesh>("elephant.off", TAG); }
-TEST_CASE("SM/Epeck fandisk", "[refine][real][sm][epeck]") { dmt::real_mesh<Mesh>("fandisk.off", TAG); }
-TEST_CASE("SM/Epeck ChineseDragon-10kv", "[refine][real][large][sm][epeck]")
+TEST_CASE("SM/Epeck real meshes", "[refine][real][large][boundary][sm][epeck]")
 {
-  dmt::real_mesh<Mesh>("ChineseDragon-10kv.off", TAG);
-}
-TEST_CASE("SM/Epeck elephant-with-holes", "[refine][real][boundary][sm][epeck]")
-{
-  dmt::real_mesh<Mesh>("elephant-with-holes.off", TAG);
-}
-TEST_CASE("SM/Epeck mech-holes-shark", "[refine][real][boundary][sm][epeck]")
-{
-  dmt::real_mesh<Mesh>("mech-holes-shark.off", TAG);
+  // one run of the same checks per mesh (the meshes had a TEST_CASE each)
+  const std::string file = GENERATE(as<std::string>{},
+                                    "elephant.off", "fandisk.off", "ChineseDragon-10kv.off",
+                                    "elephant-with-holes.off", "mech-holes-shark.off");
+  DYNAMIC_SECTION(file) { dmt::real_mesh<Mesh>(file, TAG); }
 }
 TEST_CASE("SM/Epeck DYER and QUEUE", "[refine][variants][sm][epeck]")
 {

@@ -18,21 +18,13 @@ typedef CGAL::Surface_mesh<Point> Mesh;
 typedef Mesh::Vertex_index V;
 static const std::string TAG = "SM/Epick";
 
-TEST_CASE("SM/Epick elephant", "[refine][real][sm][epick]") { dmt::real_mesh<Mesh>("elephant.off", TAG); }
-TEST_CASE("SM/Epick fandisk", "[refine][real][sm][epick]") { dmt::real_mesh<Mesh>("fandisk.off", TAG); }
-TEST_CASE("SM/Epick camel", "[refine][real][sm][epick]") { dmt::real_mesh<Mesh>("camel.off", TAG); }
-TEST_CASE("SM/Epick armadillo", "[refine][real][large][sm][epick]") { dmt::real_mesh<Mesh>("armadillo.off", TAG); }
-TEST_CASE("SM/Epick ChineseDragon-10kv", "[refine][real][large][sm][epick]")
+TEST_CASE("SM/Epick real meshes", "[refine][real][large][boundary][sm][epick]")
 {
-  dmt::real_mesh<Mesh>("ChineseDragon-10kv.off", TAG);
-}
-TEST_CASE("SM/Epick elephant-with-holes", "[refine][real][boundary][sm][epick]")
-{
-  dmt::real_mesh<Mesh>("elephant-with-holes.off", TAG);
-}
-TEST_CASE("SM/Epick mech-holes-shark", "[refine][real][boundary][sm][epick]")
-{
-  dmt::real_mesh<Mesh>("mech-holes-shark.off", TAG);
+  // one run of the same checks per mesh (the meshes had a TEST_CASE each)
+  const std::string file = GENERATE(as<std::string>{},
+                                    "elephant.off", "fandisk.off", "camel.off", "armadillo.off",
+                                    "ChineseDragon-10kv.off", "elephant-with-holes.off", "mech-holes-shark.off");
+  DYNAMIC_SECTION(file) { dmt::real_mesh<Mesh>(file, TAG); }
 }
 
 TEST_CASE("SM/Epick both split rules and both processing orders", "[refine][variants][sm][epick]")
