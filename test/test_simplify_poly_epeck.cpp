@@ -12,14 +12,11 @@
 typedef dmt::Epeck K;
 typedef CGAL::Polyhedron_3<K> Mesh;
 
-TEST_CASE("simplify Polyhedron/Epeck: elephant at 50 % and 10 %", "[simplify][real][poly][epeck]")
+TEST_CASE("simplify Polyhedron/Epeck: real meshes at 50 % and 10 %", "[simplify][real][poly][epeck]")
 {
-  dmt::refine_and_simplify_fractions<Mesh>("elephant.off", {0.5, 0.1}, "Polyhedron/Epeck");
-}
-
-TEST_CASE("simplify Polyhedron/Epeck: elephant-with-holes at 50 % and 10 %", "[simplify][real][poly][epeck]")
-{
-  dmt::refine_and_simplify_fractions<Mesh>("elephant-with-holes.off", {0.5, 0.1}, "Polyhedron/Epeck");
+  // one run of the same checks per mesh (the meshes had a TEST_CASE each)
+  const std::string file = GENERATE(as<std::string>{}, "elephant.off", "elephant-with-holes.off");
+  DYNAMIC_SECTION(file) { dmt::refine_and_simplify_fractions<Mesh>(file, {0.5, 0.1}, "Polyhedron/Epeck"); }
 }
 
 TEST_CASE("simplify Polyhedron/Epeck: optimal placement, with levels, replay, constraints and maximum_error",

@@ -84,14 +84,11 @@ struct Feature_watch : public DM::Default_simplification_visitor
 
 } // namespace
 
-TEST_CASE("simplify Poly/Epick: camel at 50 % and 10 %", "[simplify][real][poly][epick]")
+TEST_CASE("simplify Poly/Epick: real meshes at 50 % and 10 %", "[simplify][real][poly][epick]")
 {
-  dmt::refine_and_simplify_fractions<Poly>("camel.off", {0.5, 0.1}, "Poly/Epick");
-}
-
-TEST_CASE("simplify Poly/Epick: mech-holes-shark at 50 % and 10 %", "[simplify][real][poly][epick]")
-{
-  dmt::refine_and_simplify_fractions<Poly>("mech-holes-shark.off", {0.5, 0.1}, "Poly/Epick");
+  // one run of the same checks per mesh (the meshes had a TEST_CASE each)
+  const std::string file = GENERATE(as<std::string>{}, "camel.off", "mech-holes-shark.off");
+  DYNAMIC_SECTION(file) { dmt::refine_and_simplify_fractions<Poly>(file, {0.5, 0.1}, "Poly/Epick"); }
 }
 
 TEST_CASE("simplify Poly_with_id/Epick: constrained vertices are kept", "[simplify][constraints][poly][epick]")

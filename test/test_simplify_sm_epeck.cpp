@@ -14,19 +14,11 @@
 typedef dmt::Epeck K;
 typedef CGAL::Surface_mesh<K::Point_3> Mesh;
 
-TEST_CASE("simplify SM/Epeck: elephant at 50 % and 10 %", "[simplify][real][sm][epeck]")
+TEST_CASE("simplify SM/Epeck: real meshes at 50 % and 10 %", "[simplify][real][sm][epeck]")
 {
-  dmt::refine_and_simplify_fractions<Mesh>("elephant.off", {0.5, 0.1}, "SM/Epeck");
-}
-
-TEST_CASE("simplify SM/Epeck: elephant-with-holes at 50 % and 10 %", "[simplify][real][sm][epeck]")
-{
-  dmt::refine_and_simplify_fractions<Mesh>("elephant-with-holes.off", {0.5, 0.1}, "SM/Epeck");
-}
-
-TEST_CASE("simplify SM/Epeck: fandisk at 50 % and 10 %", "[simplify][real][sm][epeck]")
-{
-  dmt::refine_and_simplify_fractions<Mesh>("fandisk.off", {0.5, 0.1}, "SM/Epeck");
+  // one run of the same checks per mesh (the meshes had a TEST_CASE each)
+  const std::string file = GENERATE(as<std::string>{}, "elephant.off", "elephant-with-holes.off", "fandisk.off");
+  DYNAMIC_SECTION(file) { dmt::refine_and_simplify_fractions<Mesh>(file, {0.5, 0.1}, "SM/Epeck"); }
 }
 
 TEST_CASE("simplify SM/Epeck: a torus keeps its genus down to the smallest Delaunay mesh it allows",
