@@ -30,6 +30,7 @@
 #include <CGAL/Delaunay_mesh/internal/butterfly.h>
 #include <CGAL/Delaunay_mesh/internal/candidate_samples.h>
 #include <CGAL/Delaunay_mesh/internal/double_coordinates.h>
+#include <CGAL/Delaunay_mesh/internal/lawson_flips.h>
 #include <CGAL/Delaunay_mesh/internal/local_delaunay.h>
 #include <CGAL/Delaunay_mesh/internal/mesh_operations.h>
 #include <CGAL/Delaunay_mesh/internal/planar_regions.h>
@@ -647,56 +648,53 @@ private:
     return -cot_sum * l2 * l2;
   }
 
-  /// Lawson's flips inside the planar regions, from the edges in `flips_`.
+  /// Lawson's flips inside the planar regions, from the edges in `flips_` (lawson_flips.h); an
+  /// NLD edge that cannot be flipped goes to S (examine()).
   void flip_region()
   {
     std::size_t flips_here = 0;
-    while(!flips_.empty()) {
-      const edge_descriptor e = flips_.back();
-      flips_.pop_back();
-      const halfedge_descriptor h = halfedge(e, tm_);
-      if(is_border_edge(h, tm_) || delaunay_sign(h, tm_, vpm_, traits_) != CGAL::NEGATIVE)
-        continue;
-      if(!is_flippable(h)) {
-        examine(e);
-        continue;
+    flip_until_locally_delaunay(
+        flips_, tm_, vpm_, traits_, [this](halfedge_descriptor h) { return is_flippable(h); },
+        [this](edge_descriptor e) { examine(e); },
+        [this, &flips_here](halfedge_descriptor h, edge_descriptor e) { flip(h, e, flips_here); },
+        [this](edge_descriptor a) { examine(a); });
+  }
+
+  /// Flips the edge `e` of `h` (in the undo journal), with its bookkeeping: the surface deviation of
+  /// a near-planar region, the new diagonal on no input edge, the statistics, the visitor, and the
+  /// cap of `flips_here` flips in one round.
+  void flip(halfedge_descriptor h, edge_descriptor e, std::size_t& flips_here)
+  {
+    if(near_planar()) {
+      const std::size_t region = std::size_t(get(region_, face(h, tm_)));
+      if(region_merged_[region] &&
+         !traits_.coplanar_3_object()(get(vpm_, source(h, tm_)), get(vpm_, target(h, tm_)),
+                                      get(vpm_, target(next(h, tm_), tm_)),
+                                      get(vpm_, target(next(opposite(h, tm_), tm_), tm_)))) {
+        region_moved_[region] = true;
+        stats_.largest_flip_deviation = (std::max)(stats_.largest_flip_deviation, flip_deviation(h, region));
       }
-      const halfedge_descriptor ho = opposite(h, tm_);
-      const edge_descriptor around[4] = {edge(next(h, tm_), tm_), edge(prev(h, tm_), tm_),
-                                         edge(next(ho, tm_), tm_), edge(prev(ho, tm_), tm_)};
-      if(near_planar()) {
-        const std::size_t region = std::size_t(get(region_, face(h, tm_)));
-        if(region_merged_[region] &&
-           !traits_.coplanar_3_object()(get(vpm_, source(h, tm_)), get(vpm_, target(h, tm_)),
-                                        get(vpm_, target(next(h, tm_), tm_)),
-                                        get(vpm_, target(next(opposite(h, tm_), tm_), tm_)))) {
-          region_moved_[region] = true;
-          stats_.largest_flip_deviation = (std::max)(stats_.largest_flip_deviation, flip_deviation(h, region));
-        }
-      }
-      CGAL::Euler::flip_edge(h, tm_);
-      journal_.flipped(e);
-      Edge_data d = get(edge_data_, e);
-      d.input_edge = -1; // the new diagonal crosses a planar region: on no input edge
-      put(edge_data_, e, d);
-      ++stats_.flips;
-      visitor_.on_flip(h);
-      // In a planar region each flip lowers the lifted surface, so the flips end; this cap only
-      // guards against a cycle made by rounding of split points (inexact kernels).
-      if(++flips_here > 16 * num_edges(tm_) + 1024) {
-        if(near_planar() && region_merged_[std::size_t(get(region_, face(h, tm_)))])
-          throw Near_planar_region_stuck{get(region_, face(h, tm_))};
-        if(!stores_rounded_points())
-          CGAL_error_msg("flips inside a planar region with exact points do not end");
-        throw Precision_limit_reached("Delaunay_mesh: the rounding of split points to doubles reached its limit " +
-                                      near(source(h, tm_), target(h, tm_)) +
-                                      ": the edge flips inside a planar region do not end (more than " +
-                                      std::to_string(16 * num_edges(tm_) + 1024) +
-                                      " in one round), which only happens when rounded split points, off the "
-                                      "region's plane, make its quadrilaterals inconsistent" + rounding_note());
-      }
-      for(const edge_descriptor a : around)
-        examine(a);
+    }
+    CGAL::Euler::flip_edge(h, tm_);
+    journal_.flipped(e);
+    Edge_data d = get(edge_data_, e);
+    d.input_edge = -1; // the new diagonal crosses a planar region: on no input edge
+    put(edge_data_, e, d);
+    ++stats_.flips;
+    visitor_.on_flip(h);
+    // In a planar region each flip lowers the lifted surface, so the flips end; this cap only
+    // guards against a cycle made by rounding of split points (inexact kernels).
+    if(++flips_here > 16 * num_edges(tm_) + 1024) {
+      if(near_planar() && region_merged_[std::size_t(get(region_, face(h, tm_)))])
+        throw Near_planar_region_stuck{get(region_, face(h, tm_))};
+      if(!stores_rounded_points())
+        CGAL_error_msg("flips inside a planar region with exact points do not end");
+      throw Precision_limit_reached("Delaunay_mesh: the rounding of split points to doubles reached its limit " +
+                                    near(source(h, tm_), target(h, tm_)) +
+                                    ": the edge flips inside a planar region do not end (more than " +
+                                    std::to_string(16 * num_edges(tm_) + 1024) +
+                                    " in one round), which only happens when rounded split points, off the "
+                                    "region's plane, make its quadrilaterals inconsistent" + rounding_note());
     }
   }
 

@@ -21,6 +21,7 @@
 #include <CGAL/Delaunay_mesh/exceptions.h>
 #include <CGAL/Delaunay_mesh/internal/candidate_samples.h>
 #include <CGAL/Delaunay_mesh/internal/double_coordinates.h>
+#include <CGAL/Delaunay_mesh/internal/lawson_flips.h>
 #include <CGAL/Delaunay_mesh/internal/local_delaunay.h>
 #include <CGAL/Delaunay_mesh/internal/mesh_operations.h>
 #include <CGAL/Delaunay_mesh/internal/planar_regions.h>
@@ -105,7 +106,7 @@ public:
       }
       for(const edge_descriptor e : edges(tm_))
         examine(e);
-      flip_until_locally_delaunay();
+      flip_region();
       repair();
       measure_deviations();
     } catch(...) {
@@ -206,36 +207,28 @@ private:
       work_.push_back(e);
   }
 
-  void flip_until_locally_delaunay()
+  /// Lawson's flips from the edges in `flips_` (lawson_flips.h); an NLD edge that cannot be
+  /// flipped goes to the work list.
+  void flip_region()
   {
     std::size_t n = 0;
-    while(!flips_.empty()) {
-      const edge_descriptor e = flips_.back();
-      flips_.pop_back();
-      const halfedge_descriptor h = halfedge(e, tm_);
-      if(is_border_edge(h, tm_) || delaunay_sign(h, tm_, vpm_, traits_) != CGAL::NEGATIVE)
-        continue;
-      if(!is_flippable(h)) {
-        work_.push_back(e);
-        continue;
-      }
-      const halfedge_descriptor ho = opposite(h, tm_);
-      const edge_descriptor around[4] = {edge(next(h, tm_), tm_), edge(prev(h, tm_), tm_), edge(next(ho, tm_), tm_),
-                                         edge(prev(ho, tm_), tm_)};
-      CGAL::Euler::flip_edge(h, tm_);
-      journal_.flipped(e);
-      put(edge_input_, e, std::int32_t(-1)); // a diagonal of a planar region: on no input edge
-      ++result_.flips;
-      visitor_.on_flip(h);
-      if(++n > flip_cap_) {
-        if(!stores_rounded_points())
-          CGAL_error_msg("flips inside a planar region with exact points do not end");
-        throw Precision_limit_reached("Delaunay_mesh: the rounding of split points to doubles reached its limit: "
-                                      "the edge flips inside a planar region do not end");
-      }
-      for(const edge_descriptor a : around)
-        examine(a);
-    }
+    flip_until_locally_delaunay(
+        flips_, tm_, vpm_, traits_, [this](halfedge_descriptor h) { return is_flippable(h); },
+        [this](edge_descriptor e) { work_.push_back(e); },
+        [this, &n](halfedge_descriptor h, edge_descriptor e) {
+          CGAL::Euler::flip_edge(h, tm_);
+          journal_.flipped(e);
+          put(edge_input_, e, std::int32_t(-1)); // a diagonal of a planar region: on no input edge
+          ++result_.flips;
+          visitor_.on_flip(h);
+          if(++n > flip_cap_) {
+            if(!stores_rounded_points())
+              CGAL_error_msg("flips inside a planar region with exact points do not end");
+            throw Precision_limit_reached("Delaunay_mesh: the rounding of split points to doubles reached its limit: "
+                                          "the edge flips inside a planar region do not end");
+          }
+        },
+        [this](edge_descriptor a) { examine(a); });
   }
 
   // --- splits ---------------------------------------------------------------------------------
@@ -284,7 +277,7 @@ private:
         continue;
       if(!is_border_edge(h, tm_) && is_flippable(h)) {
         flips_.push_back(e);
-        flip_until_locally_delaunay();
+        flip_region();
         continue;
       }
       const std::int32_t e_in = get(edge_input_, e);
@@ -313,7 +306,7 @@ private:
         if(!is_border(g, tm_))
           examine(edge(prev(g, tm_), tm_));
       }
-      flip_until_locally_delaunay();
+      flip_region();
       if((result_.repair_splits & 255) == 0)
         visitor_.on_progress(result_.sample_splits + result_.repair_splits, work_.size());
     }
