@@ -67,10 +67,10 @@ enum class Processing_order
   /// exceed \f$ \pi \f$ the most are split before the short ones their neighbours' splits make (the
   /// `Split_rule::ADAPTIVE`'s order in its runs; see \ref Delaunay_mesh_split_rules)
   PRIORITY,
-  /// `PRIORITY`, then, if that run made splits, `STACK` capped at one split fewer; the smaller
-  /// result is kept (the first run made again when it was the smaller). Neither order needs fewer
-  /// splits on every mesh; this costs about two runs (measured: 2.0 times the time of `PRIORITY`
-  /// over the libcgal-demo meshes). The second run is made only with a visitor that declares
+  /// `STACK`, then, if that run made splits, `PRIORITY` capped at one split fewer; the smaller
+  /// result is kept (the stack run made again when it was the smaller). Neither order needs fewer
+  /// splits on every mesh; this costs about two runs (\ref Delaunay_mesh_order "Processing order"
+  /// in the user manual). The second run is made only with a visitor that declares
   /// `on_restart()` (the default visitor does); another visitor sees the `PRIORITY` run alone.
   /// The default of `Split_rule::ADAPTIVE`.
   BEST_OF_PRIORITY_AND_STACK

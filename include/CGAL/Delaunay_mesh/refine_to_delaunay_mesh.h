@@ -37,69 +37,57 @@ namespace Delaunay_mesh {
 
 namespace internal {
 
-/// `Processing_order::BEST_OF_PRIORITY_AND_STACK`, its second step: a run with `first`'s options
-/// made `first_splits` splits and was undone; the same run with the stack order follows, capped at one
-/// split fewer, and if it does not finish below that, the first run is made again (the undo journal
-/// cannot replay). The result left in `tm` is returned.
-template <class Refinement, class TriangleMesh, class VPM, class Traits, class Visitor, class OriginMap>
-Refinement_statistics smaller_of_two_orders(TriangleMesh& tm, VPM vpm, const Traits& traits, Visitor& visitor,
-                                            OriginMap origin_map, const Refinement_options& first,
-                                            std::size_t first_splits)
-{
-  CGAL_precondition(first_splits > 0 && !first.keep_journal);
-  Refinement_options o = first;
-  o.order = Processing_order::STACK;
-  o.maximum_number_of_splits = (std::min)(o.maximum_number_of_splits, first_splits - 1);
-  notify_restart(visitor);
-  {
-    Refinement stack_run(tm, vpm, traits, visitor, origin_map, o);
-    try {
-      return stack_run.run();
-    } catch(const Split_limit_exceeded&) { // not smaller (rolled back, as the ones below)
-    } catch(const Precision_limit_reached&) {
-    } catch(const Work_limit_reached&) {
-    } catch(const Cascade_detected&) {
-    }
-  }
-  notify_restart(visitor);
-  Refinement again(tm, vpm, traits, visitor, origin_map, first);
-  return again.run();
-}
-
 /// `Processing_order::BEST_OF_PRIORITY_AND_STACK` with a rule other than `Split_rule::ADAPTIVE`:
-/// the priority run, then, if it made splits, `smaller_of_two_orders()`.
+/// the stack run; if it made splits, it is undone and the priority run follows, capped at one split
+/// fewer; if that one does not finish below the cap, the stack run is made again (the undo journal
+/// cannot replay it).
 template <class Refinement, class TriangleMesh, class VPM, class Traits, class Visitor, class OriginMap>
 Refinement_statistics best_of_two_orders(TriangleMesh& tm, VPM vpm, const Traits& traits, Visitor visitor,
                                          OriginMap origin_map, Refinement_options options)
 {
   CGAL::Real_timer timer;
   timer.start();
+  options.order = Processing_order::STACK;
   options.keep_journal = true;
-  std::size_t first_splits = 0;
-  try {
-    Refinement first(tm, vpm, traits, visitor, origin_map, options);
-    Refinement_statistics s = first.run();
+  Refinement_statistics s;
+  {
+    Refinement stack_run(tm, vpm, traits, visitor, origin_map, options); // the caller's cap ends the call
+    s = stack_run.run();
     if(s.splits == 0)
       return s;
-    first_splits = s.splits;
-    first.undo();
-  } catch(const Split_limit_exceeded&) { // the caller's cap: the stack order alone, under the same cap
-    options.order = Processing_order::STACK;
+    stack_run.undo();
+  }
+  Refinement_options o = options;
+  o.order = Processing_order::PRIORITY;
+  o.keep_journal = false;
+  o.maximum_number_of_splits = (std::min)(o.maximum_number_of_splits, s.splits - 1);
+  notify_restart(visitor);
+  bool stack_again = false; // the priority run was not smaller, or did not finish (rolled back)
+  try {
+    Refinement priority_run(tm, vpm, traits, visitor, origin_map, o);
+    s = priority_run.run();
+  } catch(const Split_limit_exceeded&) {
+    stack_again = true;
+  } catch(const Precision_limit_reached&) {
+    stack_again = true;
+  } catch(const Work_limit_reached&) {
+    stack_again = true;
+  }
+  if(stack_again) {
     options.keep_journal = false;
     notify_restart(visitor);
-    Refinement stack_run(tm, vpm, traits, visitor, origin_map, options);
-    Refinement_statistics s = stack_run.run();
-    s.seconds = timer.time();
-    return s;
+    Refinement again(tm, vpm, traits, visitor, origin_map, options);
+    s = again.run();
   }
-  options.keep_journal = false;
-  Refinement_statistics s = smaller_of_two_orders<Refinement>(tm, vpm, traits, visitor, origin_map, options, first_splits);
   s.seconds = timer.time();
   return s;
 }
 
 /// The last resort of `Split_rule::ADAPTIVE` (see \ref Delaunay_mesh_split_rules), with the
-/// default visitor. The local rule runs first, and is stopped (the mesh given back by the undo
+/// default visitor. With `compare_orders` (`Processing_order::BEST_OF_PRIORITY_AND_STACK`) the
+/// first trial below, the local rule with the stack order (stopped), is made first, and the local
+/// rule's run then capped at one split fewer; when that run stops at the cap, the stack run is made
+/// again and kept. The local rule runs first otherwise, and is stopped (the mesh given back by the undo
 /// journal) as soon as it makes more than `cascade_splits_per_nld_edge` splits per NLD edge of the
 /// input to split — its splits cascade, a thing of CAD meshes with long thin fans and of zigzag
 /// cones, never of the organic meshes measured — or when it stops at the rounding limit of an
@@ -134,44 +122,6 @@ Refinement_statistics adaptive_portfolio(TriangleMesh& tm, VPM vpm, const Traits
     if(!failure)
       failure = std::current_exception(); // that run was rolled back; the others may do without it
   };
-  {
-    // BEST_OF_PRIORITY_AND_STACK: the first run is kept in the journal, undone if it made splits,
-    // and compared with the stack order.
-    Refinement_options local = user;
-    local.cascade_splits_per_nld_edge = cascade_splits_per_nld_edge;
-    local.keep_journal = compare_orders;
-    std::size_t first_splits = 0;
-    try {
-      Refinement first(tm, vpm, traits, visitor, origin_map, local);
-      Refinement_statistics s = first.run();
-      if(!compare_orders || s.splits == 0)
-        return s;
-      first_splits = s.splits;
-      first.undo();
-    } catch(const Split_limit_exceeded&) { // the caller's cap: the stack order may stay below it
-      if(!compare_orders)
-        throw;
-    } catch(const Precision_limit_reached&) {
-      keep_first_failure();
-    } catch(const Work_limit_reached&) {
-      keep_first_failure();
-    } catch(const Cascade_detected&) { // rolled back
-    }
-    if(first_splits > 0) {
-      local.keep_journal = false;
-      try {
-        Refinement_statistics s =
-            smaller_of_two_orders<Refinement>(tm, vpm, traits, visitor, origin_map, local, first_splits);
-        s.seconds = timer.time();
-        return s;
-      } catch(const Cascade_detected&) { // the first run made again (other descriptors) failed: the trials
-      } catch(const Precision_limit_reached&) {
-        keep_first_failure();
-      } catch(const Work_limit_reached&) {
-        keep_first_failure();
-      }
-    }
-  }
   // The trials: {rule, order, protect_angle, stopped at 8 N}; 10 degrees of protection. The first
   // one changes only the order: the stack follows a cascade where it starts, which on regular
   // meshes (the cylinders of anisotropy_benchmark) keeps the splits consistent.
@@ -186,13 +136,64 @@ Refinement_statistics adaptive_portfolio(TriangleMesh& tm, VPM vpm, const Traits
                            {Split_rule::DYER, Processing_order::STACK, 0., false},
                            {Split_rule::ADAPTIVE, user.order, 10. * 3.14159265358979323846 / 180., false},
                            {Split_rule::ADAPTIVE, user.order, 0., false}};
-  const int n_trials = user.order == Processing_order::STACK ? 3 : 4; // the caller's stack: no first trial
-  const Trial* const first_trial = trials + (4 - n_trials);
   Refinement_statistics best;
   int best_trial = -1;
   bool best_is_in_the_mesh = false;
-  for(int k = 0; k < n_trials; ++k) {
-    const Trial& t = first_trial[k];
+  // BEST_OF_PRIORITY_AND_STACK: the first trial, the stack run (stopped), is made before the first
+  // run, which is then capped at one split fewer. The first run usually needs fewer splits: it is
+  // then the last one made, and the stack run costs one run.
+  const bool stack_first = compare_orders && user.order != Processing_order::STACK;
+  if(stack_first) {
+    Refinement_options o = user;
+    o.order = Processing_order::STACK;
+    o.cascade_splits_per_nld_edge = cascade_splits_per_nld_edge;
+    o.keep_journal = true;
+    try {
+      Refinement stack_run(tm, vpm, traits, visitor, origin_map, o);
+      best = stack_run.run();
+      if(best.splits == 0) {
+        best.seconds = timer.time();
+        return best;
+      }
+      best_trial = 0;
+      stack_run.undo();
+    } catch(const Split_limit_exceeded&) { // the caller's cap
+    } catch(const Precision_limit_reached&) {
+      keep_first_failure();
+    } catch(const Work_limit_reached&) {
+      keep_first_failure();
+    } catch(const Cascade_detected&) {
+    }
+  }
+  bool lost_to_the_stack = false;
+  {
+    Refinement_options local = user;
+    local.cascade_splits_per_nld_edge = cascade_splits_per_nld_edge;
+    if(best_trial >= 0)
+      local.maximum_number_of_splits = (std::min)(local.maximum_number_of_splits, best.splits - 1);
+    if(stack_first)
+      notify_restart(visitor);
+    try {
+      Refinement first(tm, vpm, traits, visitor, origin_map, local);
+      Refinement_statistics s = first.run();
+      s.seconds = timer.time();
+      return s;
+    } catch(const Split_limit_exceeded&) {
+      if(best_trial >= 0)
+        lost_to_the_stack = true; // or the caller's cap, which the stack run kept to
+      else if(!compare_orders)
+        throw; // the caller's cap
+    } catch(const Precision_limit_reached&) {
+      keep_first_failure();
+    } catch(const Work_limit_reached&) {
+      keep_first_failure();
+    } catch(const Cascade_detected&) { // rolled back
+    }
+  }
+  const int first_k = stack_first ? 1 : (user.order == Processing_order::STACK ? 1 : 0); // trial 0 made or moot
+  const int n_trials = lost_to_the_stack ? first_k : 4;
+  for(int k = first_k; k < n_trials; ++k) {
+    const Trial& t = trials[k];
     const bool last = k + 1 == n_trials;
     Refinement_options o = user;
     o.rule = t.rule;
@@ -206,12 +207,11 @@ Refinement_statistics adaptive_portfolio(TriangleMesh& tm, VPM vpm, const Traits
     else if(t.rule != Split_rule::DYER && best_trial < 0 &&
             user.maximum_number_of_splits == (std::numeric_limits<std::size_t>::max)())
       o.cascade_splits_per_nld_edge = trial_splits_per_nld_edge; // Dyer's run failed, and no cap bounds these
-    const int i = int(&t - trials);
     notify_restart(visitor);
     Refinement trial(tm, vpm, traits, visitor, origin_map, o);
     try {
       best = trial.run();
-      best_trial = i;
+      best_trial = k;
       best_is_in_the_mesh = last;
       if(!last)
         trial.undo();
