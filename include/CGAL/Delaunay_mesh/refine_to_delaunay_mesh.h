@@ -90,7 +90,7 @@ Refinement_statistics best_of_two_orders(TriangleMesh& tm, VPM vpm, const Traits
 /// again and kept. The local rule runs first otherwise, and is stopped (the mesh given back by the undo
 /// journal) as soon as it makes more than `cascade_splits_per_nld_edge` splits per NLD edge of the
 /// input to split — its splits cascade, a thing of CAD meshes with long thin fans and of zigzag
-/// cones, never of the organic meshes measured — or when it stops at the rounding limit of an
+/// cones (on which meshes: the user manual, section "Split rules") — or when it stops at the rounding limit of an
 /// inexact kernel. Then, in this order: the local rule with the stack order (unless the caller's
 /// order is the stack), stopped in the same way; Dyer's rule; the adaptive rule protecting small
 /// angles at input vertices by Dyer points; the local rule again, unstopped; each capped at one
@@ -124,7 +124,7 @@ Refinement_statistics adaptive_portfolio(TriangleMesh& tm, VPM vpm, const Traits
   };
   // The trials: {rule, order, protect_angle, stopped at 8 N}; 10 degrees of protection. The first
   // one changes only the order: the stack follows a cascade where it starts, which on regular
-  // meshes (the cylinders of anisotropy_benchmark) keeps the splits consistent.
+  // meshes keeps the splits consistent (measured: the user manual, section "Processing order").
   struct Trial
   {
     Split_rule rule;
@@ -405,8 +405,7 @@ Refinement_statistics adaptive_portfolio(TriangleMesh& tm, VPM vpm, const Traits
 /// O(n) for the set-up (validation, candidate pools, planar regions) and for the final count, plus a
 /// constant amount of work (a bounded number of exact predicates) per split and per flip:
 /// O(n + S + F) for meshes of bounded vertex degree. S is output-sensitive and not bounded a priori
-/// (measured on the libcgal-demo meshes: from 0.0003 (bunny00) to 2.2 (man) splits per input vertex,
-/// see \ref Delaunay_mesh_performance "Performance"); each flip
+/// (measured values: \ref Delaunay_mesh_perf_refine "Performance of the refinement"); each flip
 /// inside a planar region lowers the lifted surface, so the flips of a round end.
 ///
 /// \sa `validate_input_mesh()`, `is_delaunay_mesh()`, `simplify_delaunay_mesh()`

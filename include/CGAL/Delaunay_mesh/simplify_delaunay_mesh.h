@@ -160,9 +160,9 @@ namespace Delaunay_mesh {
 /// checks and the quadrics, then O(log n) per priority-queue operation; each removal updates the
 /// entries of the 1-ring of the kept vertex, and each exact evaluation tests at most d collapses with
 /// O(d) exact predicates each (a type-II test also simulates flips in the hole). For bounded degrees,
-/// O(n log n) in all. Measured on the 20 pairs of the benchmark: a median 1.49x the time of \cgal's
-/// Garland-Heckbert edge collapse with `Placement::HALF_EDGE`, 3.15x with `Placement::OPTIMAL` (each
-/// moved candidate tests both stars; see \ref Delaunay_mesh_performance "Performance").
+/// O(n log n) in all. `Placement::OPTIMAL` costs more time than `Placement::HALF_EDGE` (each moved
+/// candidate tests both stars); measured times against \cgal's Garland-Heckbert edge collapse:
+/// \ref Delaunay_mesh_perf_simplify "Performance of the simplification".
 ///
 /// \sa `refine_to_delaunay_mesh()` (to get a Delaunay mesh first), `replay_simplification()`
 /// \cgalExample{examples/simplify_progressive.cpp}

@@ -135,7 +135,8 @@ Butterfly unfold_butterfly(typename boost::graph_traits<TriangleMesh>::halfedge_
       continue;
     }
     // A wing inside a planar region is counted too: although a flip could repair it, the flip
-    // reshapes the region around s and measured runs need fewer splits when it is avoided.
+    // reshapes the region around s (measured: the user manual, section "Measurements behind the
+    // design choices").
     w.wing[i] = Wing_kind::INTERIOR;
     // the wing edge runs between the 3D points of P and Q (in either direction)
     const auto x = xyz(target(next(go, tm), tm));

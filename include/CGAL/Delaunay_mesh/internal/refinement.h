@@ -624,10 +624,9 @@ private:
   }
 
   /// The key of `Processing_order::PRIORITY`: -(cot alpha + cot beta) |e|^4 of the NLD edge of `h`
-  /// (one cotangent on the boundary), in double precision: it only orders the work list. Measured
-  /// on the 116 libcgal-demo triangle meshes with the adaptive rule, this order needs 10 % fewer
-  /// splits than the stack (|e| alone: 13 % fewer on 28 of them, but up to 1.4x more on others;
-  /// the violation alone: 9 %).
+  /// (one cotangent on the boundary), in double precision: it only orders the work list. How many
+  /// splits it saves against the stack and against |e| or the violation alone: the user manual,
+  /// section "Processing order".
   double split_priority(halfedge_descriptor h) const
   {
     const std::array<double, 3> a = xyz(source(h, tm_)), b = xyz(target(h, tm_));
@@ -995,8 +994,8 @@ private:
       const Point_3 x = A + tf * AB;
       if(!CGAL::collinear_are_strictly_ordered_along_line(pa, x, pb))
         continue;
-      if(nld_after_split_at(h, x, 1, i) == 0) { // only a foot that leaves nothing NLD (measured:
-                                                // taking any better foot adds splits on the anisotropic torus)
+      if(nld_after_split_at(h, x, 1, i) == 0) { // only a foot that leaves nothing NLD (why: the user
+                                                // manual, section "Measurements behind the design choices")
         foot = x;
         t = td;
         return true;
@@ -1222,8 +1221,8 @@ private:
   /// window only by coincidence (odds about w / bound for each rounded point tried), and every
   /// change of the triangles around v puts a new rounded point next to it. So once a split has put
   /// the rounded point `s` next to such a corner, on one of its boundary edges (where it stays for
-  /// good), and an edge at the corner is still NLD (after the flips), this stops with Precision_limit_reached instead of letting the splits cascade (a single
-  /// rotated cap triangle: 490,000 splits to the safety net). With exact points (an
+  /// good), and an edge at the corner is still NLD (after the flips), this stops with Precision_limit_reached instead of letting the splits cascade (what
+  /// a single rotated cap triangle did before: the user manual, section "Termination"). With exact points (an
   /// exact-constructions kernel) the exact foot of an apex meets the window: a cap takes one split.
   void check_corners_after_split(vertex_descriptor s, const Input_edge& ie, double t) const
   {

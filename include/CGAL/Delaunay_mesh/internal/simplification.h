@@ -490,7 +490,7 @@ private:
   // Type II on the two half-edge collapses of least quadric error. With Placement::HALF_EDGE only
   // where no type-I collapse exists (the paper's rule); with Placement::OPTIMAL it competes with
   // type I on the error with the flips' term (measured against the paper's rule and against
-  // trying every neighbour, see benchmark/RESULTS.md, "Issue 14, item 3").
+  // trying every neighbour: the user manual, section "Measurements behind the design choices").
   static constexpr std::size_t type_II_candidates() { return 2; }
   bool rank_type_II() const { return placement_ == Placement::OPTIMAL; }
 };

@@ -91,12 +91,12 @@ inline bool nearest_candidate(const Split_profile& p, double t_target, double t1
 ///  1. a ring distance inside I_s (see `Butterfly::ring`): the triangle at that vertex becomes
 ///     isosceles, which stops cascades of splits around small angles;
 ///  2. otherwise the point of I_s nearest to the middle of I_0, kept 10 % of the width of I_s
-///     away from its ends (the middle of I_0 balances the two new halves; measured on the
-///     libcgal-demo meshes it needs fewer splits than the middle of I_s).
+///     away from its ends (the middle of I_0 balances the two new halves).
 /// The split point is the candidate of C_e nearest to that target if one lies inside I_s (the
 /// paper's "take a sample in C_e ∩ I_s"); when C_e has none there, the target itself: the paper's
-/// "nearest sample" can land far outside I_s on coarse pools and start long cascades (one obtuse
-/// boundary triangle of height 0.01 took 9,718 splits that way, 2 this way).
+/// "nearest sample" can land far outside I_s on coarse pools and start long cascades. (The
+/// measurements behind both choices: the user manual, section "Measurements behind the design
+/// choices".)
 struct Geometry_aware_split_rule
 {
   Split_decision operator()(const Split_profile& p) const
@@ -241,14 +241,15 @@ inline int nld_edges_after_split(const Butterfly& w, double x)
 /// 0.4 (0.5 - min(x, L - x) / L): the fewest NLD edges first, then the most balanced halves. The
 /// best-scored candidate whose stored point makes no zero-area triangle is taken (the profile's
 /// exact test, with rounded points). Candidates closer than 2 % of L to an end are not considered.
-/// (Scoring in the unfolded plane only chose the same points on 28 libcgal-demo meshes, 0.06 % fewer
-/// splits, in about half the time, but cascaded on the needle pair of fuzz/regressions with Epeck.) With `protect_angle` > 0 (the
+/// (Scoring in the unfolded plane only is cheaper but cascaded on the needle pair of
+/// fuzz/regressions with Epeck.) With `protect_angle` > 0 (the
 /// driver's last resort, never the first run), the Dyer points of a sub-edge at an input vertex
 /// whose angle is smaller get 3 off their score.
 ///
 /// Preferring the ring and Dyer points over the look-ahead everywhere, or protecting small angles
-/// in the first run, wins on some CAD meshes (pinion: 469 splits instead of 6,132) and loses on the
-/// organic ones (man: +7 % at 3 degrees, +13 % at 5); hence the last resort instead.
+/// in the first run, wins on some CAD meshes and loses on the organic ones; hence the last resort
+/// instead. (The measurements behind these choices: the user manual, section "Measurements behind
+/// the design choices".)
 struct Adaptive_split_rule
 {
   /// Protection of small angles: when an end of the sub-edge is an input vertex whose angle in the

@@ -9,10 +9,8 @@
 // decrease-key and no per-node allocation; memory stays below 2 entries (16 bytes each) per
 // vertex in the queue. Ties are broken by vertex index, so the order is deterministic.
 //
-// Measured against CGAL's Modifiable_priority_queue (pairing heap) in the same driver: the whole
-// simplification to 10 % took 0.69x the time on armadillo Loop-subdivided twice (416 K vertices,
-// 18.6 s vs 27.0 s), 0.7-0.9x on 0.1 M vertices and 0.8-1.0x on the 17-38 K vertex demo meshes;
-// the pairing heap's share of the time grew with the mesh (16 % at 0.1 M, 28 % at 1 M vertices).
+// Chosen over CGAL's Modifiable_priority_queue (pairing heap) on measured times: the user manual,
+// section "Measurements behind the design choices".
 
 #ifndef CGAL_DELAUNAY_MESH_INTERNAL_VERTEX_QUEUE_H
 #define CGAL_DELAUNAY_MESH_INTERNAL_VERTEX_QUEUE_H
