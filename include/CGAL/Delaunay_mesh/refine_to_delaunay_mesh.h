@@ -418,6 +418,8 @@ Refinement_statistics refine_to_delaunay_mesh(TriangleMesh& tm,
   using parameters::choose_parameter;
   using parameters::get_parameter;
   typedef internal::Refinement_parameters<TriangleMesh, NamedParameters> P;
+  CGAL::Real_timer timer;
+  timer.start();
   const P in(tm, np);
 
   internal::Refinement_options options;
@@ -435,6 +437,7 @@ Refinement_statistics refine_to_delaunay_mesh(TriangleMesh& tm,
       choose_parameter(get_parameter(np, internal_np::cosine_of_maximum_angle), 0.);
   if(!(options.cosine_of_maximum_angle <= 1.)) // NaN too
     throw std::invalid_argument("Delaunay_mesh: cosine_of_maximum_angle must be in (0, 1] (or <= 0: off)");
+  internal::check_input_mesh(tm, in.vpm, in.traits); // once, for every run below; throws before any change
 
   typedef internal::Delaunay_refinement<TriangleMesh, typename P::Vertex_point_map, typename P::Traits,
                                         typename P::Visitor, typename P::Origin_map>
@@ -450,6 +453,7 @@ Refinement_statistics refine_to_delaunay_mesh(TriangleMesh& tm,
     result = refinement.run();
   }
   CGAL_expensive_postcondition(is_delaunay_mesh(tm, parameters::vertex_point_map(in.vpm).geom_traits(in.traits)));
+  result.seconds = timer.time(); // the whole call: validation and every run
   return result;
 }
 

@@ -144,8 +144,7 @@ public:
   {
     CGAL::Real_timer timer;
     timer.start();
-    check_input_mesh(tm_, vpm_, traits_); // throws before anything is modified
-    for(int attempt = 1;; ++attempt) {
+    for(int attempt = 1;; ++attempt) { // the input was checked (check_input_mesh()) by the caller
       try {
         return refine(timer);
       } catch(const Near_planar_region_stuck& stuck) { // the mesh is given back already
