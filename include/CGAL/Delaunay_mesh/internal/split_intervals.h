@@ -85,12 +85,11 @@ inline Split_interval best_split_interval(const Butterfly& w)
   // Wing constraints: lower bounds for the wings at a (w1, w4), upper bounds for those at b (w2, w3).
   double bound[4];
   bool counted[4];
-  const bool at_a[4] = {true, false, false, true};
   for(int i = 0; i < 4; ++i) {
     counted[i] = false;
-    const Point_2d& apex = (i < 2) ? w.c : w.d;
+    const Point_2d& apex = wings[std::size_t(i)].apex_is_c ? w.c : w.d;
     switch(w.wing[i]) {
-      case Wing_kind::INTERIOR: bound[i] = second_axis_intersection(at_a[i] ? 0. : L, apex, w.x[i]); break;
+      case Wing_kind::INTERIOR: bound[i] = second_axis_intersection(wings[std::size_t(i)].end_is_a ? 0. : L, apex, w.x[i]); break;
       case Wing_kind::BOUNDARY: bound[i] = apex.x; break;
       default: continue;
     }
@@ -109,7 +108,7 @@ inline Split_interval best_split_interval(const Butterfly& w)
         continue;
       if(!counted[i]) { valid = false; break; }
       ++kept;
-      if(at_a[i]) lo = (std::max)(lo, bound[i]);
+      if(wings[std::size_t(i)].end_is_a) lo = (std::max)(lo, bound[i]);
       else hi = (std::min)(hi, bound[i]);
     }
     if(!valid || !(lo < hi))

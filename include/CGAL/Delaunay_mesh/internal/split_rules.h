@@ -214,8 +214,8 @@ inline int nld_edges_after_split(const Butterfly& w, double x)
   for(int i = 0; i < 4; ++i) {
     if(w.wing[i] == Wing_kind::ABSENT)
       continue;
-    const Point_2d& end = (i == 0 || i == 3) ? A : B;
-    const Point_2d& apex = (i < 2) ? w.c : w.d;
+    const Point_2d& end = wings[std::size_t(i)].end_is_a ? A : B;
+    const Point_2d& apex = wings[std::size_t(i)].apex_is_c ? w.c : w.d;
     double c = cot_at(S, end, apex);
     if(w.wing[i] == Wing_kind::INTERIOR)
       c += cot_at(w.x[i], end, apex);
