@@ -60,7 +60,6 @@
 #include <cmath>
 #include <cstdint>
 #include <deque>
-#include <limits>
 #include <type_traits>
 #include <vector>
 
@@ -121,8 +120,6 @@ public:
     }
     std::sort(vertex_index_.begin(), vertex_index_.end(),
               [](const auto& a, const auto& b) { return a.first < b.first; });
-    double l_min = (std::numeric_limits<double>::max)();
-    std::vector<double> lengths;
     std::int32_t k = 0;
     for(const edge_descriptor e : edges(tm_)) {
       const halfedge_descriptor h = halfedge(e, tm_); // the direction of Split_vertex_origin
@@ -133,27 +130,14 @@ public:
       ie.border = is_border_edge(h, tm_);
       edges_.push_back(ie);
       edge_index_.push_back(std::make_pair(edge_key(ie.source, ie.target), k++));
-      lengths.push_back(std::sqrt(squared_length(ie.source, ie.target)));
-      l_min = (std::min)(l_min, lengths.back());
     }
     std::sort(edge_index_.begin(), edge_index_.end());
-    double sin_theta_min = 1.;
-    for(const face_descriptor f : faces(tm_)) {
-      const halfedge_descriptor h = halfedge(f, tm_);
-      const std::int32_t p[3] = {index(source(h, tm_)), index(target(h, tm_)), index(target(next(h, tm_), tm_))};
-      for(int j = 0; j < 3; ++j) { // sine of the angle at p[j]
-        const auto o = xyz(p[j]), u = xyz(p[(j + 1) % 3]), w = xyz(p[(j + 2) % 3]);
-        const double a[3] = {u[0] - o[0], u[1] - o[1], u[2] - o[2]}, b[3] = {w[0] - o[0], w[1] - o[1], w[2] - o[2]};
-        const double c[3] = {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-        const double s = std::sqrt((c[0] * c[0] + c[1] * c[1] + c[2] * c[2]) /
-                                   ((a[0] * a[0] + a[1] * a[1] + a[2] * a[2]) * (b[0] * b[0] + b[1] * b[1] + b[2] * b[2])));
-        if(a[0] * b[0] + a[1] * b[1] + a[2] * b[2] > 0.) // an acute angle: the smallest is among them
-          sin_theta_min = (std::min)(sin_theta_min, s);
-      }
-    }
-    candidates_ = Candidate_samples(l_min, std::asin((std::min)(1., sin_theta_min)));
+    // C_e of eq. 1-2, from the same set-up as the refinement's (edges in the order of edges(tm))
+    const Edge_candidates c = candidate_samples_of_edges(
+      tm_, [this](vertex_descriptor v) { return double_coordinates(get(vpm_, v)); });
+    candidates_ = c.samples;
     for(std::size_t j = 0; j < edges_.size(); ++j)
-      edges_[j].pool = candidates_.pool(lengths[j]);
+      edges_[j].pool = c.pools[j];
     samples_.assign(edges_.size(), std::vector<double>());
     exact_.resize(vertices_.size());
     has_exact_.assign(vertices_.size(), false);
@@ -323,11 +307,6 @@ public:
 
 private:
   std::array<double, 3> xyz(std::int32_t v) const { return double_coordinates(get(vpm_, vertices_[std::size_t(v)])); }
-  double squared_length(std::int32_t a, std::int32_t b) const
-  {
-    const auto p = xyz(a), q = xyz(b);
-    return (p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2]);
-  }
 
   // --- points of generators, as intervals and exactly -------------------------------------------
 
