@@ -19,6 +19,7 @@
 #include <CGAL/Delaunay_mesh/validate_input_mesh.h>
 
 #include <CGAL/Named_function_parameters.h>
+#include <CGAL/Surface_mesh/Surface_mesh.h>
 #include <CGAL/assertions.h>
 #include <CGAL/property_map.h>
 
@@ -36,6 +37,41 @@ namespace CGAL {
 namespace Delaunay_mesh {
 
 namespace internal {
+
+/// Between two runs of one call: the elements an undone run removed are collected, so that the
+/// next run, and the result, are made on a mesh without removed elements (CGAL packages such as
+/// Heat_method_3 index a `Surface_mesh`'s vertices 0 ... n - 1). Only a `Surface_mesh`, and only
+/// when every removed vertex comes after every live one (always so unless the caller's input had
+/// removed elements of its own): the vertices then keep their indices. Other mesh types delete
+/// what they remove.
+template <class TriangleMesh>
+void collect_undone_elements(TriangleMesh&)
+{}
+
+template <class P>
+void collect_undone_elements(CGAL::Surface_mesh<P>& sm)
+{
+  typedef typename CGAL::Surface_mesh<P>::Vertex_index Vertex_index;
+  if(!sm.has_garbage())
+    return;
+  bool seen_removed = false;
+  for(std::size_t i = 0; i < sm.num_vertices(); ++i) {
+    const bool removed = sm.is_removed(Vertex_index(typename CGAL::Surface_mesh<P>::size_type(i)));
+    if(seen_removed && !removed)
+      return; // a live vertex after a removed one: collecting would renumber it
+    seen_removed = seen_removed || removed;
+  }
+  sm.collect_garbage();
+}
+
+/// Before each run of one call after the first: the removed elements of the undone runs are
+/// collected, and the visitor is told that the mesh is the input again.
+template <class TriangleMesh, class Visitor>
+void restart(TriangleMesh& tm, Visitor& visitor)
+{
+  collect_undone_elements(tm);
+  notify_restart(visitor);
+}
 
 /// `Processing_order::BEST_OF_PRIORITY_AND_STACK` with a rule other than `Split_rule::ADAPTIVE`:
 /// the stack run; if it made splits, it is undone and the priority run follows, capped at one split
@@ -61,7 +97,7 @@ Refinement_statistics best_of_two_orders(TriangleMesh& tm, VPM vpm, const Traits
   o.order = Processing_order::PRIORITY;
   o.keep_journal = false;
   o.maximum_number_of_splits = (std::min)(o.maximum_number_of_splits, s.splits - 1);
-  notify_restart(visitor);
+  restart(tm, visitor);
   bool stack_again = false; // the priority run was not smaller, or did not finish (rolled back)
   try {
     Refinement priority_run(tm, vpm, traits, visitor, origin_map, o);
@@ -75,7 +111,7 @@ Refinement_statistics best_of_two_orders(TriangleMesh& tm, VPM vpm, const Traits
   }
   if(stack_again) {
     options.keep_journal = false;
-    notify_restart(visitor);
+    restart(tm, visitor);
     Refinement again(tm, vpm, traits, visitor, origin_map, options);
     s = again.run();
   }
@@ -172,7 +208,7 @@ Refinement_statistics adaptive_portfolio(TriangleMesh& tm, VPM vpm, const Traits
     if(best_trial >= 0)
       local.maximum_number_of_splits = (std::min)(local.maximum_number_of_splits, best.splits - 1);
     if(stack_first)
-      notify_restart(visitor);
+      restart(tm, visitor);
     try {
       Refinement first(tm, vpm, traits, visitor, origin_map, local);
       Refinement_statistics s = first.run();
@@ -207,7 +243,7 @@ Refinement_statistics adaptive_portfolio(TriangleMesh& tm, VPM vpm, const Traits
     else if(t.rule != Split_rule::DYER && best_trial < 0 &&
             user.maximum_number_of_splits == (std::numeric_limits<std::size_t>::max)())
       o.cascade_splits_per_nld_edge = trial_splits_per_nld_edge; // Dyer's run failed, and no cap bounds these
-    notify_restart(visitor);
+    restart(tm, visitor);
     Refinement trial(tm, vpm, traits, visitor, origin_map, o);
     try {
       best = trial.run();
@@ -235,7 +271,7 @@ Refinement_statistics adaptive_portfolio(TriangleMesh& tm, VPM vpm, const Traits
     o.rule = trials[best_trial].rule;
     o.order = trials[best_trial].order;
     o.protect_angle = trials[best_trial].protect_angle;
-    notify_restart(visitor);
+    restart(tm, visitor);
     Refinement final_run(tm, vpm, traits, visitor, origin_map, o);
     best = final_run.run();
   }
