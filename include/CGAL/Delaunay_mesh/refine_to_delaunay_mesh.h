@@ -435,7 +435,10 @@ Refinement_statistics adaptive_portfolio(TriangleMesh& tm, VPM vpm, const Traits
 /// and in their order, and the input's triangles. (Halfedge and face descriptors may be
 /// different, a `Surface_mesh` holds the removed elements until `collect_garbage()`, and the
 /// visitor has seen the undone operations: it is not called during the undo.) The undo journal
-/// costs about 32 bytes per split or flip during the run.
+/// costs about 32 bytes per split or flip during the run. On success, a `Surface_mesh` that came in
+/// without removed elements comes out without them: the elements of the runs undone within the
+/// call (the second order, the last resort) are collected before the next run, the vertices keeping
+/// their indices; halfedge and face indices may then differ from the input's.
 ///
 /// <b>Complexity:</b> with n the size of the input, S the number of splits and F the number of flips,
 /// O(n) for the set-up (validation, candidate pools, planar regions) and for the final count, plus a
