@@ -19,6 +19,7 @@
 #include <CGAL/Delaunay_mesh/validate_input_mesh.h>
 
 #include <CGAL/Named_function_parameters.h>
+#include <CGAL/Real_timer.h>
 #include <CGAL/Surface_mesh/Surface_mesh.h>
 #include <CGAL/assertions.h>
 #include <CGAL/property_map.h>
@@ -51,16 +52,11 @@ void collect_undone_elements(TriangleMesh&)
 template <class P>
 void collect_undone_elements(CGAL::Surface_mesh<P>& sm)
 {
-  typedef typename CGAL::Surface_mesh<P>::Vertex_index Vertex_index;
   if(!sm.has_garbage())
     return;
-  bool seen_removed = false;
-  for(std::size_t i = 0; i < sm.num_vertices(); ++i) {
-    const bool removed = sm.is_removed(Vertex_index(typename CGAL::Surface_mesh<P>::size_type(i)));
-    if(seen_removed && !removed)
+  for(const auto v : sm.vertices())
+    if(std::size_t(v) >= sm.number_of_vertices())
       return; // a live vertex after a removed one: collecting would renumber it
-    seen_removed = seen_removed || removed;
-  }
   sm.collect_garbage();
 }
 
@@ -81,8 +77,6 @@ template <class Refinement, class TriangleMesh, class VPM, class Traits, class V
 Refinement_statistics best_of_two_orders(TriangleMesh& tm, VPM vpm, const Traits& traits, Visitor visitor,
                                          OriginMap origin_map, Refinement_options options)
 {
-  CGAL::Real_timer timer;
-  timer.start();
   options.order = Processing_order::STACK;
   options.keep_journal = true;
   Refinement_statistics s;
@@ -115,7 +109,6 @@ Refinement_statistics best_of_two_orders(TriangleMesh& tm, VPM vpm, const Traits
     Refinement again(tm, vpm, traits, visitor, origin_map, options);
     s = again.run();
   }
-  s.seconds = timer.time();
   return s;
 }
 
@@ -151,8 +144,6 @@ Refinement_statistics adaptive_portfolio(TriangleMesh& tm, VPM vpm, const Traits
     Refinement only(tm, vpm, traits, visitor, origin_map, user);
     return only.run();
   }
-  CGAL::Real_timer timer;
-  timer.start();
   std::exception_ptr failure; // the first run stopped at the rounding limit or by the safety net
   const auto keep_first_failure = [&failure] {
     if(!failure)
@@ -178,7 +169,8 @@ Refinement_statistics adaptive_portfolio(TriangleMesh& tm, VPM vpm, const Traits
   // BEST_OF_PRIORITY_AND_STACK: the first trial, the stack run (stopped), is made before the first
   // run, which is then capped at one split fewer. The first run usually needs fewer splits: it is
   // then the last one made, and the stack run costs one run.
-  const bool stack_first = compare_orders && user.order != Processing_order::STACK;
+  CGAL_precondition(!compare_orders || user.order == Processing_order::PRIORITY);
+  const bool stack_first = compare_orders;
   if(stack_first) {
     Refinement_options o = user;
     o.order = Processing_order::STACK;
@@ -187,10 +179,8 @@ Refinement_statistics adaptive_portfolio(TriangleMesh& tm, VPM vpm, const Traits
     try {
       Refinement stack_run(tm, vpm, traits, visitor, origin_map, o);
       best = stack_run.run();
-      if(best.splits == 0) {
-        best.seconds = timer.time();
+      if(best.splits == 0)
         return best;
-      }
       best_trial = 0;
       stack_run.undo();
     } catch(const Split_limit_exceeded&) { // the caller's cap
@@ -211,9 +201,7 @@ Refinement_statistics adaptive_portfolio(TriangleMesh& tm, VPM vpm, const Traits
       restart(tm, visitor);
     try {
       Refinement first(tm, vpm, traits, visitor, origin_map, local);
-      Refinement_statistics s = first.run();
-      s.seconds = timer.time();
-      return s;
+      return first.run();
     } catch(const Split_limit_exceeded&) {
       if(best_trial >= 0)
         lost_to_the_stack = true; // or the caller's cap, which the stack run kept to
@@ -226,7 +214,7 @@ Refinement_statistics adaptive_portfolio(TriangleMesh& tm, VPM vpm, const Traits
     } catch(const Cascade_detected&) { // rolled back
     }
   }
-  const int first_k = stack_first ? 1 : (user.order == Processing_order::STACK ? 1 : 0); // trial 0 made or moot
+  const int first_k = stack_first || user.order == Processing_order::STACK ? 1 : 0; // trial 0 made or moot
   const int n_trials = lost_to_the_stack ? first_k : 4;
   for(int k = first_k; k < n_trials; ++k) {
     const Trial& t = trials[k];
@@ -275,7 +263,6 @@ Refinement_statistics adaptive_portfolio(TriangleMesh& tm, VPM vpm, const Traits
     Refinement final_run(tm, vpm, traits, visitor, origin_map, o);
     best = final_run.run();
   }
-  best.seconds = timer.time();
   return best;
 }
 
