@@ -184,11 +184,17 @@ bool is_type_I_collapse(typename boost::graph_traits<TriangleMesh>::halfedge_des
   const auto along = traits.orientation_along_normal_3_object();
   const bool moved = (new_point != nullptr);
 
-  // The new star of w as CCW triangles (w, p, q), and for those coming from v (or, when w moves,
-  // all of them) the outer apex across (p, q) (null when (p, q) is a boundary edge).
+  // The test is a conjunction of exact predicates, made in the order in which they most often fail
+  // (measured: a new spoke that is not locally Delaunay, then a new triangle turned the wrong way),
+  // so that a doomed collapse costs little; the order changes no decision.
+
+  // The new star of w as CCW triangles (w, p, q), each with the old center it comes from (v or w)
+  // and the outer apex across (p, q) (null when (p, q) is a boundary edge). Only those from v (or,
+  // when w moves, all of them) change.
   struct Star_triangle
   {
     vertex_descriptor p, q;
+    vertex_descriptor center;
     bool from_v;
     bool outer_border;
     vertex_descriptor outer;
@@ -209,29 +215,24 @@ bool is_type_I_collapse(typename boost::graph_traits<TriangleMesh>::halfedge_des
       Star_triangle t;
       t.p = y;
       t.q = x;
+      t.center = center;
       t.from_v = (center == v);
       t.outer_border = is_border(opposite(hnn, tm), tm);
       t.outer = t.outer_border ? vertex_descriptor() : target(next(opposite(hnn, tm), tm), tm);
-      if(t.from_v || moved) {
-        const auto& py = get(vpm, y);
-        const auto& px = get(vpm, x);
-        const auto& pc = get(vpm, center);
-        // (a) for the side (y, x): proper, and turned as the triangle (center, y, x) it comes from
-        if(collinear(pw, py, px) || agree(pc, pw, py, px) != CGAL::POSITIVE)
-          return false;
-        // the link edge (y, x): new angle at w, unchanged one across
-        const CGAL::Sign sg = t.outer_border ? cot(py, px, pw) : cot_sum(py, px, pw, get(vpm, t.outer));
-        if(sg == CGAL::NEGATIVE)
-          return false;
-        // (b) the link edge (y, x) against the triangle outside
-        if(!t.outer_border) {
-          const auto& po = get(vpm, t.outer);
-          if(is_folded(py, px, pw, po, traits) && !is_folded(py, px, pc, po, traits))
-            return false;
-        }
-      }
       star.push_back(t);
     }
+  }
+  const auto changes = [moved](const Star_triangle& t) { return t.from_v || moved; };
+
+  // (a) for each side (y, x) of the hole: the new triangle is proper, and turned as the triangle
+  // (center, y, x) it comes from
+  for(const Star_triangle& t : star) {
+    if(!changes(t))
+      continue;
+    const auto& py = get(vpm, t.p);
+    const auto& px = get(vpm, t.q);
+    if(collinear(pw, py, px) || agree(get(vpm, t.center), pw, py, px) != CGAL::POSITIVE)
+      return false;
   }
 
   // The apices of the two triangles of (v, w): their spokes lose that triangle (and become boundary
@@ -242,7 +243,13 @@ bool is_type_I_collapse(typename boost::graph_traits<TriangleMesh>::halfedge_des
   const vertex_descriptor apex_right = right ? target(next(go, tm), tm) : vertex_descriptor();
 
   // Spokes (w, x), each once: the new triangles (w, x, r) and (x, w, s) around it (one of them for
-  // a boundary spoke).
+  // a boundary spoke); the new star must be a manifold fan and every changed spoke locally Delaunay.
+  struct Spoke
+  {
+    vertex_descriptor x, r, s;
+  };
+  static thread_local std::vector<Spoke> spokes; // the interior changed spokes, for (b) below
+  spokes.clear();
   for(std::size_t i = 0; i < star.size(); ++i) {
     for(const vertex_descriptor x : {star[i].p, star[i].q}) {
       int n = 0;
@@ -272,16 +279,40 @@ bool is_type_I_collapse(typename boost::graph_traits<TriangleMesh>::halfedge_des
           return false;
         continue;
       }
-      const auto& pr = get(vpm, tr->q);
-      const auto& ps = get(vpm, ts->p);
-      if(cot_sum(pw, px, pr, ps) == CGAL::NEGATIVE)
+      if(tr == nullptr || ts == nullptr)
+        return false; // two triangles turned the same way at x: not a manifold fan
+      if(cot_sum(pw, px, get(vpm, tr->q), get(vpm, ts->p)) == CGAL::NEGATIVE)
         return false;
-      // (b) a folded spoke only where an edge it replaces, (v, x) or (w, x), was folded
-      if(is_folded(pw, px, pr, ps, traits) && !is_folded_edge(v, x, tm, vpm, traits) &&
-         !is_folded_edge(w, x, tm, vpm, traits))
-        return false;
+      spokes.push_back(Spoke{x, tr->q, ts->p});
     }
   }
+
+  // The sides (y, x) of the hole: the new angle at w and the unchanged one across
+  for(const Star_triangle& t : star) {
+    if(!changes(t))
+      continue;
+    const auto& py = get(vpm, t.p);
+    const auto& px = get(vpm, t.q);
+    const CGAL::Sign sg = t.outer_border ? cot(py, px, pw) : cot_sum(py, px, pw, get(vpm, t.outer));
+    if(sg == CGAL::NEGATIVE)
+      return false;
+  }
+
+  // (b) each side (y, x) against the triangle outside, folded only if it was before; a folded
+  // spoke only where an edge it replaces, (v, x) or (w, x), was folded
+  for(const Star_triangle& t : star) {
+    if(!changes(t) || t.outer_border)
+      continue;
+    const auto& py = get(vpm, t.p);
+    const auto& px = get(vpm, t.q);
+    const auto& po = get(vpm, t.outer);
+    if(is_folded(py, px, pw, po, traits) && !is_folded(py, px, get(vpm, t.center), po, traits))
+      return false;
+  }
+  for(const Spoke& sp : spokes)
+    if(is_folded(pw, get(vpm, sp.x), get(vpm, sp.r), get(vpm, sp.s), traits) &&
+       !is_folded_edge(v, sp.x, tm, vpm, traits) && !is_folded_edge(w, sp.x, tm, vpm, traits))
+      return false;
 
   // (a) for the sides (w, a) and (b, w) of the hole: the new triangle there from v's star, (w, a, y)
   // or (w, y, b), also agrees with the vanishing triangle (v, w, a) or (w, v, b).
