@@ -131,10 +131,10 @@ enum class Placement
   /// vertex with its input point (bit for bit, with any kernel), and the recorded removals replay
   /// without any construction.
   HALF_EDGE,
-  /// The point of least quadric error: the optimum of \f$ Q_v + Q_w \f$ when it is well defined, else
-  /// the best point of the segment [v, w], else w; the first of them whose collapse keeps the mesh
-  /// Delaunay and unfolded, decided by the exact predicates on the double coordinates stored for
-  /// the new point. A vertex on a boundary or feature line moves only along its edge of that line,
+  /// The point of least quadric error among the optimum of \f$ Q_v + Q_w \f$ (when it is well
+  /// defined), the midpoint of that optimum and w, the best point of the segment [v, w], and w,
+  /// whose collapse keeps the mesh Delaunay and unfolded, decided by the exact predicates on the
+  /// double coordinates stored for the new point. A vertex on a boundary or feature line moves only along its edge of that line,
   /// a fixed vertex or a corner of lines never; type-II removals stay half-edge collapses, and
   /// compete with the type-I collapse of the same vertex on their error with the flips' term. Vertices
   /// may thus get new points (with double coordinates, recorded in `Removal::point`).

@@ -46,7 +46,7 @@ namespace Delaunay_mesh {
 /// moved or created: every vertex left is an input vertex with its input point, so exact kernels
 /// work unchanged; type-II flips do change the surface, within the error reported. With
 /// `Placement::OPTIMAL` a type-I collapse may move the kept vertex to the optimum of the quadric,
-/// or to the best point of the collapsed edge (see `Placement`): the error is lower, the kept
+/// halfway from it, or to the best point of the collapsed edge (see `Placement`): the error is lower, the kept
 /// vertices are no longer all input points, and every test is still exact, on the double
 /// coordinates stored for the new point. The mesh stays a valid 2-manifold with its
 /// genus and boundary cycles; a boundary vertex, or a vertex on exactly two constrained edges, is

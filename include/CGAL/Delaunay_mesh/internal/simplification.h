@@ -17,9 +17,10 @@
 // is a Delaunay mesh, with no more folded edges than the input (removability.h).
 //
 // Placement::OPTIMAL widens the type-I candidates of each edge (v, v') to the quadric optimum of
-// Q_v + Q_v' (when well conditioned) and the best point of the segment, besides v' itself; they
-// are tried in the order of their quadric error, each with the exact tests on the double
-// coordinates that would be stored. Type II stays a half-edge collapse.
+// Q_v + Q_v' (when well conditioned), the midpoint of that optimum and v' (a second point, for
+// where the optimum fails the Delaunay tests) and the best point of the segment, besides v'
+// itself; they are tried in the order of their quadric error, each with the exact tests on the
+// double coordinates that would be stored. Type II stays a half-edge collapse.
 
 #ifndef CGAL_DELAUNAY_MESH_INTERNAL_SIMPLIFICATION_H
 #define CGAL_DELAUNAY_MESH_INTERNAL_SIMPLIFICATION_H
@@ -67,7 +68,8 @@ class Delaunay_simplification
   typedef std::array<double, 3> Xyz;
 
   // A type-I target of a collapse: the kept vertex stays (kind 0), or moves to `pos`: the best
-  // point of the edge (kind 1) or the quadric optimum (kind 2).
+  // point of the edge (kind 1), the quadric optimum (kind 2) or the midpoint of the optimum and
+  // the kept vertex's point (kind 3).
   struct Candidate
   {
     double error;
@@ -373,8 +375,13 @@ private:
       if(!collapse_is_allowed(opposite(g, tm_), tm_, is_fixed(), is_feature()))
         continue;
       Xyz x;
-      if(anywhere && Q.optimum(x) && x != pw && x != pv)
+      if(anywhere && Q.optimum(x) && x != pw && x != pv) {
         out.push_back(Candidate{Q.error(x), g, 2, x});
+        // a second point where the optimum fails the Delaunay tests: halfway back to w
+        const Xyz m{{0.5 * (x[0] + pw[0]), 0.5 * (x[1] + pw[1]), 0.5 * (x[2] + pw[2])}};
+        if(m != pw && m != pv && m != x)
+          out.push_back(Candidate{Q.error(m), g, 3, m});
+      }
       const double t = Q.segment_optimum(pw, pv);
       if(t > 0. && t < 1.) {
         const Xyz s{{pw[0] + t * (pv[0] - pw[0]), pw[1] + t * (pv[1] - pw[1]), pw[2] + t * (pv[2] - pw[2])}};
