@@ -338,6 +338,9 @@ void run_package(CGAL::Surface_mesh<typename K::Point_3>& tm, std::size_t max_sp
   DM_FUZZ_REQUIRE(valid_ignoring_isolated(tm), "invalid mesh after refinement");
   DM_FUZZ_REQUIRE(input_vertices_kept(tm, input_vertices, input_points), "an input vertex moved");
   const std::set<VI> input_set(input_vertices.begin(), input_vertices.end());
+  std::size_t moved_points = 0;
+  const auto traits_point_on_segment = DM::Delaunay_mesh_traits_3<typename CGAL::Kernel_traits<
+      typename std::decay<decltype(tm.point(*vertices(tm).begin()))>::type>::Kernel>().construct_point_on_segment_3_object();
   for(VI v : vertices(tm)) {
     if(input_set.count(v))
       continue;
@@ -354,11 +357,25 @@ void run_package(CGAL::Surface_mesh<typename K::Point_3>& tm, std::size_t max_sp
       DM_FUZZ_REQUIRE(CGAL::collinear(pa, p, pb) && CGAL::collinear_are_strictly_ordered_along_line(pa, p, pb),
                       "an Epeck split point is not exactly inside its input edge");
     } else {
-      for(int c = 0; c < 3; ++c)
-        DM_FUZZ_REQUIRE(p[c] >= (std::min)(pa[c], pb[c]) && p[c] <= (std::max)(pa[c], pb[c]),
-                        "an Epick split point is outside its input edge's bounding box");
+      // within the input edge's bounding box, or, for the points moved off their edge to keep
+      // right angles (Refinement_statistics::right_angle_splits), within (2^16 + 4) ulps of the
+      // edge's largest coordinate of a + t (b - a)
+      bool inside = true;
+      double mag = 0., off = 0.;
+      for(int c = 0; c < 3; ++c) {
+        inside = inside && p[c] >= (std::min)(pa[c], pb[c]) && p[c] <= (std::max)(pa[c], pb[c]);
+        mag = (std::max)({mag, std::abs(pa[c]), std::abs(pb[c])});
+        off = (std::max)(off, std::abs(p[c] - (pa[c] + o.t * (pb[c] - pa[c]))));
+      }
+      const bool moved = !(p == traits_point_on_segment(pa, pb, o.t));
+      if(moved)
+        ++moved_points;
+      DM_FUZZ_REQUIRE(moved ? off <= (std::ldexp(1., 16) + 8.) * (std::nextafter(mag, 1e300) - mag) : inside,
+                      "an Epick split point is outside its input edge's bounding box, or moved too far");
     }
   }
+  if constexpr(!exact)
+    DM_FUZZ_REQUIRE(moved_points == st.right_angle_splits, "moved split points vs right_angle_splits");
   tm.remove_property_map(origins);
 
   std::size_t live = 0;

@@ -180,6 +180,36 @@ inline Soup torus(int n, int m, double R, double r)
   return s;
 }
 
+/// Rows of squashed triangles on a cylinder of radius 1 (the tessellation of the anisotropy
+/// benchmark): `around` points per circle, every other circle turned by half a step, circles
+/// (sqrt 3 / 2) (2 pi / around) / tau apart, `rows` bands of triangles, open at both ends. Every
+/// chord of a circle is a non-flippable NLD edge for tau > about 2 (apex angle 2 atan(tau / sqrt 3)),
+/// and its two apexes lie on the plane of symmetry through its middle, up to the rounding of
+/// cos and sin: with exact points one split at the middle of each chord makes a Delaunay mesh.
+inline Soup squashed_cylinder(int around, int rows, double tau)
+{
+  Soup s;
+  const double pi = 3.14159265358979323846;
+  const double h = std::sqrt(3.) / 2. * (2. * pi / around) / tau;
+  for(int j = 0; j <= rows; ++j)
+    for(int i = 0; i < around; ++i) {
+      const double u = 2. * pi * (i + 0.5 * (j % 2)) / around;
+      s.add(std::cos(u), std::sin(u), h * j);
+    }
+  auto id = [around](int i, int j) { return std::size_t(j * around + (i % around + around) % around); };
+  for(int j = 0; j < rows; ++j)
+    for(int i = 0; i < around; ++i) {
+      if(j % 2 == 0) {
+        s.tri(id(i, j), id(i + 1, j), id(i, j + 1));
+        s.tri(id(i + 1, j), id(i + 1, j + 1), id(i, j + 1));
+      } else {
+        s.tri(id(i, j), id(i + 1, j), id(i + 1, j + 1));
+        s.tri(id(i, j), id(i + 1, j + 1), id(i, j + 1));
+      }
+    }
+  return s;
+}
+
 } // namespace dmt
 
 #endif // DELAUNAY_MESH_TEST_HAND_BUILT_MESHES_H

@@ -261,7 +261,7 @@ void check_refinement(const Mesh& tm, const Snapshot<Mesh>& s, const DM::Refinem
   CHECK(logged.size() == log.split_log.size()); // every vertex reported once
 
   std::size_t new_vertices = 0, bad_origin = 0, not_input_edge = 0, bad_t = 0, not_on_segment = 0,
-              not_exact = 0, boundary_mismatch = 0, new_on_boundary = 0, log_mismatch = 0;
+              not_exact = 0, boundary_mismatch = 0, new_on_boundary = 0, log_mismatch = 0, moved_points = 0;
   std::string first_bad;
   for(VD v : vertices(tm)) {
     if(s.index.count(v))
@@ -298,15 +298,34 @@ void check_refinement(const Mesh& tm, const Snapshot<Mesh>& s, const DM::Refinem
                    std::abs(CGAL::to_double(((ep - ea) * (eb - ea)) / (eb - ea).squared_length()) - o.t) <=
                        4 * std::numeric_limits<double>::epsilon() * std::abs(o.t);
     }
-    if(!identical_points(p, construct(a, b, o.t)) && !exact_foot && not_exact++ == 0)
+    // with rounded points a vertex may be moved off its edge to keep right angles (issue 9): by
+    // at most (2^16 + 4) ulps of the edge's largest coordinate from a + t (b - a), counted in
+    // Refinement_statistics::right_angle_splits
+    double moved_by = 0., move_bound = 0.;
+    bool moved = false;
+    if constexpr(!is_exact_construction_point<typename MT::Point>()) {
+      if(!identical_points(p, construct(a, b, o.t))) {
+        double mag = 0.;
+        for(int c = 0; c < 3; ++c) {
+          mag = (std::max)({mag, std::abs(double(a[c])), std::abs(double(b[c]))});
+          const double x = double(a[c]) + o.t * (double(b[c]) - double(a[c]));
+          moved_by = (std::max)(moved_by, std::abs(double(p[c]) - x));
+        }
+        move_bound = (std::ldexp(1., 16) + 8.) * (std::nextafter(mag, 1e300) - mag);
+        moved = moved_by <= move_bound;
+        if(moved)
+          ++moved_points;
+      }
+    }
+    if(!identical_points(p, construct(a, b, o.t)) && !exact_foot && !moved && not_exact++ == 0)
       first_bad = "vertex at " + point_string(p) + " differs from its origin's point " +
-                  point_string(construct(a, b, o.t));
+                  point_string(construct(a, b, o.t)) + " by " + std::to_string(moved_by);
     if constexpr(is_exact_construction_point<typename MT::Point>()) {
       if(!CGAL::collinear(a, p, b) || !CGAL::collinear_are_strictly_ordered_along_line(a, p, b))
         ++not_on_segment;
     } else {
       for(int c = 0; c < 3; ++c)
-        if(p[c] < (std::min)(a[c], b[c]) || p[c] > (std::max)(a[c], b[c]))
+        if(p[c] < (std::min)(a[c], b[c]) - move_bound || p[c] > (std::max)(a[c], b[c]) + move_bound)
           ++not_on_segment;
     }
   }
@@ -316,6 +335,7 @@ void check_refinement(const Mesh& tm, const Snapshot<Mesh>& s, const DM::Refinem
   CHECK(bad_t == 0);
   CHECK(not_input_edge == 0);
   CHECK(not_exact == 0);
+  CHECK(moved_points == st.right_angle_splits);
   CHECK(not_on_segment == 0);
   CHECK(boundary_mismatch == 0);
   CHECK(new_on_boundary == st.boundary_splits);
@@ -437,6 +457,30 @@ void anisotropic_torus(const std::string& tag)
   INFO(tag << " anisotropic torus: " << st.splits << " splits on " << V << " vertices");
   CHECK(st.splits <= 3 * V);
   CHECK(topology(tm).euler() == 0);
+}
+
+/// Rows of squashed triangles on a cylinder (tau = 16, 12 x 201 vertices, apex angles of 165
+/// degrees; hand_built_meshes.h): every chord of a circle is NLD and non-flippable, and one split
+/// per chord, where both apexes see it at right angles, makes a Delaunay mesh. The default rule
+/// gets there on both kernels: with exact points by Dyer's exact midpoints (the last resort, which
+/// runs because the stack run needs more than 2 splits per NLD edge), with rounded points by moving
+/// the split points off their chords by a few ulps (Refinement_statistics::right_angle_splits;
+/// refine_and_check() bounds each move). Measured: as many splits as NLD edges on both kernels;
+/// before, 5.6 (Epick) and 5.8 (Epeck) times as many on the benchmark's version of 25,000 vertices.
+template <class Mesh>
+void squashed_rows_cylinder(const std::string& tag)
+{
+  Mesh tm = build_mesh<Mesh>(squashed_cylinder(12, 200, 16.));
+  const auto st = refine_and_check(tm, tag + " squashed cylinder 12x201, tau 16");
+  const std::size_t to_split = st.nld_before.non_flippable + st.nld_before.boundary;
+  INFO(tag << " squashed cylinder: " << st.splits << " splits for " << to_split << " NLD edges to split, "
+           << st.right_angle_splits << " moved off their chords");
+  CHECK(to_split >= 2000);
+  CHECK(st.splits <= to_split + to_split / 20);
+  if constexpr(!is_exact_construction_point<typename Mesh_types<Mesh>::Point>())
+    CHECK(st.right_angle_splits > 0);
+  else
+    CHECK(st.right_angle_splits == 0);
 }
 
 /// A CAD mesh (long thin fans): the default rule finishes, Delaunay, input vertices kept, with at

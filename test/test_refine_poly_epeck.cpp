@@ -25,6 +25,7 @@ TEST_CASE("Polyhedron/Epeck real meshes", "[refine][real][boundary][poly][epeck]
 }
 TEST_CASE("Polyhedron/Epeck hand-built cases", "[refine][hand-built][poly][epeck]") { dmt::hand_built_all<Poly>(TAG); }
 TEST_CASE("Polyhedron/Epeck anisotropic torus, default rule", "[refine][anisotropic][poly][epeck]") { dmt::anisotropic_torus<Poly>(TAG); }
+TEST_CASE("Polyhedron/Epeck squashed rows on a cylinder: one split per NLD edge", "[refine][anisotropic][poly][epeck]") { dmt::squashed_rows_cylinder<Poly>(TAG); }
 TEST_CASE("Polyhedron/Epeck CAD mesh pinion, default rule", "[refine][real][cad][poly][epeck]") { dmt::cad_mesh<Poly>("pinion.off", TAG, 1000); }
 TEST_CASE("Polyhedron/Epeck the last resort under a visitor with on_restart", "[refine][real][cad][visitor][poly][epeck]") { dmt::last_resort_restarts_the_visitor<Poly>(TAG); }
 TEST_CASE("Polyhedron/Epeck DYER + QUEUE on the toy model and a torus", "[refine][variants][poly][epeck]")

@@ -490,6 +490,10 @@ int refine(const Refine_options& o)
               << " % of the shortest edge there) from the exact point of their input edge"
               << (o.kernel == "epeck" ? " (rounded to nearest: half an ulp per coordinate at most)"
                                       : " (constructed in double: 5 * 2^-53 * |coordinate| at most)")
+              << (s.right_angle_splits > 0
+                      ? "; " + std::to_string(s.right_angle_splits) + " of them" +
+                            " moved off the edge to keep right angles (2^16 + 4 ulps of the edge's largest coordinate at most)"
+                      : std::string())
               << "\n";
   if(o.coplanar_angle > 0.)
     std::cout << "  faces within " << o.coplanar_angle << " degrees of coplanar: flips moved the surface by at most "

@@ -263,6 +263,7 @@ inline void write_json(std::ostream& os, const std::string& input, const std::st
   j["splits"] = s.splits;
   j["boundary_splits"] = s.boundary_splits;
   j["candidate_misses"] = s.candidate_misses;
+  j["right_angle_splits"] = s.right_angle_splits;
   j["nld_after"] = s.nld_after;
   j["largest_split_point_deviation"] = s.largest_split_point_deviation;
   j["largest_relative_split_point_deviation"] = s.largest_relative_split_point_deviation;

@@ -68,7 +68,9 @@ enum class Processing_order
   /// `Split_rule::ADAPTIVE`'s order in its runs; see \ref Delaunay_mesh_split_rules)
   PRIORITY,
   /// `STACK`, then, if that run made splits, `PRIORITY` capped at one split fewer; the smaller
-  /// result is kept (the stack run made again when it was the smaller). Neither order needs fewer
+  /// result is kept (the stack run made again when it was the smaller; with `Split_rule::ADAPTIVE`,
+  /// when the stack run won with more than 2 splits per NLD edge, the other runs of the last resort
+  /// are tried first). Neither order needs fewer
   /// splits on every mesh; this costs about two runs (\ref Delaunay_mesh_order "Processing order"
   /// in the user manual). The second run is made only with a visitor that declares
   /// `on_restart()` (the default visitor does); another visitor sees the `PRIORITY` run alone.

@@ -115,8 +115,9 @@ Refinement_statistics best_of_two_orders(TriangleMesh& tm, VPM vpm, const Traits
 /// The last resort of `Split_rule::ADAPTIVE` (see \ref Delaunay_mesh_split_rules), with the
 /// default visitor. With `compare_orders` (`Processing_order::BEST_OF_PRIORITY_AND_STACK`) the
 /// first trial below, the local rule with the stack order (stopped), is made first, and the local
-/// rule's run then capped at one split fewer; when that run stops at the cap, the stack run is made
-/// again and kept. The local rule runs first otherwise, and is stopped (the mesh given back by the undo
+/// rule's run then capped at one split fewer; when that run stops at the cap, the stack run is kept
+/// (made again) if it took at most `stack_win_splits_per_nld_edge` splits per NLD edge, and Dyer's
+/// rule and the protected adaptive rule below are tried first otherwise. The local rule runs first otherwise, and is stopped (the mesh given back by the undo
 /// journal) as soon as it makes more than `cascade_splits_per_nld_edge` splits per NLD edge of the
 /// input to split — its splits cascade, a thing of CAD meshes with long thin fans and of zigzag
 /// cones (on which meshes: the user manual, section "Split rules") — or when it stops at the rounding limit of an
@@ -134,6 +135,13 @@ Refinement_statistics best_of_two_orders(TriangleMesh& tm, VPM vpm, const Traits
 /// the next one is tried, and the first such exception is thrown if no run finishes.
 constexpr double cascade_splits_per_nld_edge = 8.;
 constexpr double trial_splits_per_nld_edge = 64.;
+/// With `Processing_order::BEST_OF_PRIORITY_AND_STACK`, when the stack run wins (the priority run
+/// stops at its cap), its result is kept without the later trials only if it took at most this many
+/// splits per NLD edge of the input to split; above, the priority run may have been stopped before
+/// it would cascade, so the trials are made as after a cascade (no libcgal-demo mesh gets there; the
+/// anisotropic cylinders of the benchmark do, on which Dyer's exact midpoints need one split per NLD
+/// edge with an exact kernel).
+constexpr double stack_win_splits_per_nld_edge = 2.;
 
 template <class Refinement, class TriangleMesh, class VPM, class Traits, class Visitor, class OriginMap>
 Refinement_statistics adaptive_portfolio(TriangleMesh& tm, VPM vpm, const Traits& traits, Visitor visitor,
@@ -215,7 +223,11 @@ Refinement_statistics adaptive_portfolio(TriangleMesh& tm, VPM vpm, const Traits
     }
   }
   const int first_k = stack_first || user.order == Processing_order::STACK ? 1 : 0; // trial 0 made or moot
-  const int n_trials = lost_to_the_stack ? first_k : 4;
+  const bool stack_win_is_final =
+      lost_to_the_stack && double(best.splits) <= stack_win_splits_per_nld_edge *
+                                                      double(best.nld_before.non_flippable + best.nld_before.boundary);
+  // After a lost priority run, the last trial would repeat it under the same cap: left out.
+  const int n_trials = stack_win_is_final ? first_k : lost_to_the_stack ? 3 : 4;
   for(int k = first_k; k < n_trials; ++k) {
     const Trial& t = trials[k];
     const bool last = k + 1 == n_trials;

@@ -27,6 +27,10 @@ struct Refinement_statistics
   std::size_t splits = 0;             ///< vertices inserted (interior and boundary splits)
   std::size_t boundary_splits = 0;    ///< of which on boundary edges
   std::size_t candidate_misses = 0;   ///< splits whose candidate sample fell outside the chosen interval
+  /// splits whose rounded point was moved off its input edge, by at most \f$2^{16} + 4\f$ ulps of the
+  /// edge's largest coordinate, so that the right angles of a symmetric tessellation survive the
+  /// rounding (`Split_rule::ADAPTIVE` with rounded split points only; see \ref Delaunay_mesh_rounding "Rounding")
+  std::size_t right_angle_splits = 0;
   std::size_t nld_after = 0;          ///< NLD edges of the output, counted exactly (0 on success)
   /// the largest distance between the point stored for a new vertex and the exact point
   /// `source + t (target - source)` of its input edge (`Split_vertex_origin`) that it stands for:

@@ -285,8 +285,10 @@ private:
         continue;
       const Input_edge& ie = input_edges_[vd.input_edge];
       const std::array<double, 3> p = unscaled_xyz(v);
-      const Split_point_deviation d(p, unscaled_xyz(ie.source), unscaled_xyz(ie.target), vd.t,
-                                    options_.round_split_points);
+      Split_point_deviation d(p, unscaled_xyz(ie.source), unscaled_xyz(ie.target), vd.t,
+                              options_.round_split_points);
+      if(vd.right_angle) // moved off the edge on purpose (right_angle_point())
+        d.bound = right_angle_point_bound(input_edge_ulp(ie));
       if(!(d.distance <= d.bound))
         throw std::runtime_error("Delaunay_mesh: a stored split point is farther from its input edge than the "
                                  "rounding of its construction allows (a traits class whose point construction "
@@ -862,7 +864,124 @@ private:
         return;
       }
     }
+    if(options_.rule == Split_rule::ADAPTIVE && (!exact_constructions || options_.round_split_points)) {
+      Point_3 q;
+      double t_q = 0.;
+      if(right_angle_point(h, e_in, decision.t, q, t_q)) {
+        insert_vertex(h, e_in, t_q, &q, true);
+        return;
+      }
+    }
     insert_vertex(h, e_in, decision.t);
+  }
+
+  /// Right angles that rounding breaks (rounded split points, the adaptive rule). Where the feet
+  /// of the two apexes of an interior NLD edge coincide (within `right_angle_feet_ulps` ulps of the
+  /// coordinates: a symmetric tessellation, such as rows of squashed triangles on a cylinder or a
+  /// torus), the split at that foot makes the four angles at the new vertex right, and a split of
+  /// each such edge there gives a Delaunay mesh (each wing then has two right angles opposite). The
+  /// nearest double point to the foot makes two of them slightly obtuse half of the time, and the
+  /// splits cascade. So the point is moved off the edge, away from both apexes (which the bend of
+  /// the two triangles allows), by 1, 2, 4, ... ulps up to 2^`right_angle_doublings`, until the
+  /// exact predicates on the stored point find all four angles at it non-obtuse and both halves
+  /// locally Delaunay, but never by more than `right_angle_relative_move` of the shorter half or
+  /// of the apexes' distances to the edge; it is taken if it leaves at most as many of the six edges NLD as the rule's
+  /// point (see the user manual, section "Rounding", for the bound of the move and the
+  /// measurements). The double computations only propose the point; every test is exact.
+  static constexpr double right_angle_feet_ulps = 64.;
+  static constexpr int right_angle_doublings = 16;
+  static constexpr double right_angle_relative_move = 1. / (1 << 30); // of the shorter half and the heights
+
+  /// The bound on the distance of such a point from the exact point of its input edge at its
+  /// parameter, for the ulp `ulp` of the largest coordinate of the edge's end points.
+  static double right_angle_point_bound(double ulp)
+  {
+    return (std::ldexp(1., right_angle_doublings) + 4.) * ulp;
+  }
+
+  /// The ulp of the largest absolute coordinate of the input edge `ie`'s end points.
+  double input_edge_ulp(const Input_edge& ie) const
+  {
+    const std::array<double, 3> a = unscaled_xyz(ie.source), b = unscaled_xyz(ie.target);
+    double mag = 0.;
+    for(int i = 0; i < 3; ++i)
+      mag = (std::max)({mag, std::abs(a[i]), std::abs(b[i])});
+    return std::nextafter(mag, std::numeric_limits<double>::infinity()) - mag;
+  }
+
+  /// The point described above for the NLD edge of `h` on input edge `e_in`, in `q`, with its
+  /// parameter `t_q` (the feet's); false if the feet are apart, outside the sub-edge, the two
+  /// triangles flat, or no move up to the bound passes the tests.
+  bool right_angle_point(halfedge_descriptor h, std::int32_t e_in, double t_rule, Point_3& q, double& t_q) const
+  {
+    const halfedge_descriptor sides[2] = {h, opposite(h, tm_)};
+    if(is_border(sides[0], tm_) || is_border(sides[1], tm_))
+      return false;
+    const Input_edge& ie = input_edges_[e_in];
+    const std::array<double, 3> a = unscaled_xyz(ie.source), b = unscaled_xyz(ie.target);
+    const std::array<double, 3> d{{b[0] - a[0], b[1] - a[1], b[2] - a[2]}};
+    const double d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+    const vertex_descriptor c[2] = {target(next(sides[0], tm_), tm_), target(next(sides[1], tm_), tm_)};
+    std::array<double, 3> apex[2];
+    double t_foot[2];
+    for(int i = 0; i < 2; ++i) {
+      apex[i] = unscaled_xyz(c[i]);
+      t_foot[i] = ((apex[i][0] - a[0]) * d[0] + (apex[i][1] - a[1]) * d[1] + (apex[i][2] - a[2]) * d[2]) / d2;
+    }
+    const double ulp = input_edge_ulp(ie);
+    const double t_a = parameter_on(source(h, tm_), e_in), t_b = parameter_on(target(h, tm_), e_in);
+    if(!(std::abs(t_foot[0] - t_foot[1]) * std::sqrt(d2) <= right_angle_feet_ulps * ulp))
+      return false;
+    const double t = 0.5 * (t_foot[0] + t_foot[1]);
+    if(!(t > (std::min)(t_a, t_b) && t < (std::max)(t_a, t_b)))
+      return false;
+    // the largest move: a tiny part of the shorter half and of the apexes' distances to the edge
+    // (far from the origin, or next to a needle, an ulp can be a large part of them: nothing moves)
+    double largest_move = right_angle_relative_move * (std::min)(std::abs(t - t_a), std::abs(t_b - t)) * std::sqrt(d2);
+    const std::array<double, 3> m = nearest_double_point_on_segment(a, b, t);
+    // w: away from both apexes, across the edge (minus the sum of their unit directions from m,
+    // without their parts along the edge)
+    std::array<double, 3> w{{0., 0., 0.}};
+    for(int k = 0; k < 2; ++k) {
+      std::array<double, 3> u{{apex[k][0] - m[0], apex[k][1] - m[1], apex[k][2] - m[2]}};
+      const double along = (u[0] * d[0] + u[1] * d[1] + u[2] * d[2]) / d2;
+      for(int i = 0; i < 3; ++i)
+        u[i] -= along * d[i];
+      const double norm = std::hypot(u[0], u[1], u[2]);
+      if(!(norm > 0.))
+        return false;
+      largest_move = (std::min)(largest_move, right_angle_relative_move * norm);
+      for(int i = 0; i < 3; ++i)
+        w[i] -= u[i] / norm;
+    }
+    const double w_norm = std::hypot(w[0], w[1], w[2]);
+    if(!(w_norm > 1e-3))
+      return false; // (nearly) flat: no direction leaves both angles acute
+    const auto cot = traits_.cotangent_sign_3_object();
+    const auto cot_sum = traits_.cotangent_sum_sign_3_object();
+    const auto collinear = traits_.collinear_3_object();
+    const Point_3& pa = get(vpm_, source(h, tm_));
+    const Point_3& pb = get(vpm_, target(h, tm_));
+    const Point_3& pc = get(vpm_, c[0]);
+    const Point_3& pd = get(vpm_, c[1]);
+    const int rule_count = nld_after_split_at(h, split_point(ie, t_rule));
+    for(int j = 0; j <= right_angle_doublings; ++j) {
+      if(std::ldexp(ulp, j) > largest_move)
+        break;
+      const double step = std::ldexp(ulp, j) / w_norm;
+      const Point_3 p(m[0] + step * w[0], m[1] + step * w[1], m[2] + step * w[2]);
+      bool ok = true;
+      for(const Point_3* x : {&pc, &pd})
+        ok = ok && !collinear(pa, p, *x) && !collinear(p, pb, *x) && cot(pa, *x, p) != CGAL::NEGATIVE &&
+             cot(pb, *x, p) != CGAL::NEGATIVE;
+      ok = ok && cot_sum(pa, p, pc, pd) != CGAL::NEGATIVE && cot_sum(p, pb, pc, pd) != CGAL::NEGATIVE;
+      if(ok && nld_after_split_at(h, p, rule_count + 1) <= rule_count) {
+        q = p;
+        t_q = t;
+        return true;
+      }
+    }
+    return false;
   }
 
   /// The input edge that the NLD edge of `h` lies on; throws if there is none (an NLD edge made by
@@ -1118,13 +1237,20 @@ private:
   /// Line 6: splits the edge of `h` (with a face) at parameter `t` of its input edge `e_in` (at
   /// `*exact_point` if given), then restores the local Delaunay property by flips inside the
   /// planar regions and queues what flips cannot fix.
-  void insert_vertex(halfedge_descriptor h, std::int32_t e_in, double t, const Point_3* exact_point = nullptr)
+  void insert_vertex(halfedge_descriptor h, std::int32_t e_in, double t, const Point_3* exact_point = nullptr,
+                     bool right_angle = false)
   {
     check_split_limits(h, e_in, t);
     const Input_edge& ie = input_edges_[e_in];
     const Point_3 p = exact_point ? *exact_point : split_point(ie, t);
     check_split_point(h, p);
     const vertex_descriptor s = split_edge(h, e_in, t, p);
+    if(right_angle) {
+      Vertex_data vd = get(vertex_data_, s);
+      vd.right_angle = true;
+      put(vertex_data_, s, vd);
+      ++stats_.right_angle_splits;
+    }
     push_new_nld_edges(s);
     flip_region();
     if(has_corners_)

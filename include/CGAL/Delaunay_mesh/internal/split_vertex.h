@@ -22,6 +22,7 @@ struct Split_vertex_data
 {
   std::int32_t input_edge = -1;
   double t = 0.;
+  bool right_angle = false; // moved off its edge to make right angles representable (refinement.h)
 };
 
 /// Records that the new vertex `s` lies on the input edge `e_in`, from `source` to `target`, at
