@@ -339,8 +339,7 @@ void run_package(CGAL::Surface_mesh<typename K::Point_3>& tm, std::size_t max_sp
   DM_FUZZ_REQUIRE(input_vertices_kept(tm, input_vertices, input_points), "an input vertex moved");
   const std::set<VI> input_set(input_vertices.begin(), input_vertices.end());
   std::size_t moved_points = 0;
-  const auto traits_point_on_segment = DM::Delaunay_mesh_traits_3<typename CGAL::Kernel_traits<
-      typename std::decay<decltype(tm.point(*vertices(tm).begin()))>::type>::Kernel>().construct_point_on_segment_3_object();
+  const auto traits_point_on_segment = DM::Delaunay_mesh_traits_3<K>().construct_point_on_segment_3_object();
   for(VI v : vertices(tm)) {
     if(input_set.count(v))
       continue;

@@ -288,7 +288,7 @@ private:
       Split_point_deviation d(p, unscaled_xyz(ie.source), unscaled_xyz(ie.target), vd.t,
                               options_.round_split_points);
       if(vd.right_angle) // moved off the edge on purpose (right_angle_point())
-        d.bound = right_angle_point_bound(input_edge_ulp(ie));
+        d.bound = right_angle_point_bound(input_edge_ulp(unscaled_xyz(ie.source), unscaled_xyz(ie.target)));
       if(!(d.distance <= d.bound))
         throw std::runtime_error("Delaunay_mesh: a stored split point is farther from its input edge than the "
                                  "rounding of its construction allows (a traits class whose point construction "
@@ -899,10 +899,9 @@ private:
     return (std::ldexp(1., right_angle_doublings) + 4.) * ulp;
   }
 
-  /// The ulp of the largest absolute coordinate of the input edge `ie`'s end points.
-  double input_edge_ulp(const Input_edge& ie) const
+  /// The ulp of the largest absolute coordinate of the points `a` and `b` (an input edge's ends).
+  static double input_edge_ulp(const std::array<double, 3>& a, const std::array<double, 3>& b)
   {
-    const std::array<double, 3> a = unscaled_xyz(ie.source), b = unscaled_xyz(ie.target);
     double mag = 0.;
     for(int i = 0; i < 3; ++i)
       mag = (std::max)({mag, std::abs(a[i]), std::abs(b[i])});
@@ -928,7 +927,7 @@ private:
       apex[i] = unscaled_xyz(c[i]);
       t_foot[i] = ((apex[i][0] - a[0]) * d[0] + (apex[i][1] - a[1]) * d[1] + (apex[i][2] - a[2]) * d[2]) / d2;
     }
-    const double ulp = input_edge_ulp(ie);
+    const double ulp = input_edge_ulp(a, b);
     const double t_a = parameter_on(source(h, tm_), e_in), t_b = parameter_on(target(h, tm_), e_in);
     if(!(std::abs(t_foot[0] - t_foot[1]) * std::sqrt(d2) <= right_angle_feet_ulps * ulp))
       return false;
