@@ -255,6 +255,7 @@ int main(int argc, char** argv)
   };
   add("cap (1 triangle, apex 1e-10 off its long side)", near_planar::cap(), false);
   add("needle (1 triangle, 1e6 x 1e-9)", near_planar::needle(), true);
+  add("butterfly: a cap below the rounding next to a triangle", near_planar::sub_ulp_cap_butterfly(seed), true);
   add("fan of 1,200 thin triangles", near_planar::fan(1200), true);
   add("cone of 1,500 thin triangles + fan", near_planar::cone(1500), true);
   add("cylinder of 200 quads (h 50), fanned caps", near_planar::cylinder(200), true);

@@ -13,7 +13,7 @@
 // same mesh and skipped) is read as a polygon soup; it is measured if it is a triangle mesh whose
 // soup is an oriented (or orientable) manifold mesh without duplicated vertices and that passes
 // validate_input_mesh(); isolated vertices are removed first. Each refinement
-// (refine_to_delaunay_mesh(), default parameters, Surface_mesh<Epick>) runs in a forked child
+// (refine_to_delaunay_mesh(), default parameters, Surface_mesh<Epick>, or Surface_mesh<Epeck> with --kernel epeck) runs in a forked child
 // with a time-out and a split limit (--max-splits-per-vertex times the input's vertices); every
 // output is checked with is_delaunay_mesh().
 //
@@ -24,7 +24,9 @@
 #include <CGAL/Delaunay_mesh/is_delaunay_mesh.h>
 #include <CGAL/Delaunay_mesh/refine_to_delaunay_mesh.h>
 
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/boost/graph/copy_face_graph.h>
 #include <CGAL/IO/polygon_soup_io.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
@@ -58,6 +60,7 @@ namespace CH = dm_bench::child;
 typedef CGAL::Exact_predicates_inexact_constructions_kernel Epick;
 typedef Epick::Point_3 Point;
 typedef CGAL::Surface_mesh<Point> Mesh;
+typedef CGAL::Surface_mesh<CGAL::Exact_predicates_exact_constructions_kernel::Point_3> Exact_mesh;
 
 namespace DM = CGAL::Delaunay_mesh;
 namespace DMP = CGAL::Delaunay_mesh::parameters;
@@ -163,23 +166,40 @@ std::string load(const std::string& path, Mesh& mesh)
 
 bool order_given = false;                                 // --order; else each rule's default order
 DM::Processing_order order = DM::Processing_order::STACK; // --order
+bool exact_kernel = false;                                // --kernel epeck: Surface_mesh<Epeck>
+
+template <class TM>
+DM::Refinement_statistics refine_and_time(TM& tm, std::size_t max_splits, DM::Split_rule rule, Result& r)
+{
+  const double start = now_seconds();
+  const auto np = DMP::maximum_number_of_splits(max_splits, DMP::split_rule(rule));
+  const DM::Refinement_statistics s = order_given ? DM::refine_to_delaunay_mesh(tm, DMP::processing_order(order, np))
+                                                  : DM::refine_to_delaunay_mesh(tm, np);
+  r.seconds = now_seconds() - start;
+  r.delaunay = DM::is_delaunay_mesh(tm);
+  return s;
+}
 
 Result measure(const Mesh& input, std::size_t max_splits_per_vertex, DM::Split_rule rule)
 {
   Result r;
   try {
-    Mesh tm = input;
-    r.vertices = tm.number_of_vertices();
-    r.edges = tm.number_of_edges();
-    r.faces = tm.number_of_faces();
-    for(const auto e : tm.edges())
-      if(tm.is_border(e))
+    r.vertices = input.number_of_vertices();
+    r.edges = input.number_of_edges();
+    r.faces = input.number_of_faces();
+    for(const auto e : input.edges())
+      if(input.is_border(e))
         ++r.border_edges;
-    const double start = now_seconds();
-    const auto np = DMP::maximum_number_of_splits(max_splits_per_vertex * r.vertices + 1000, DMP::split_rule(rule));
-    const DM::Refinement_statistics s = order_given ? DM::refine_to_delaunay_mesh(tm, DMP::processing_order(order, np))
-                                                    : DM::refine_to_delaunay_mesh(tm, np);
-    r.seconds = now_seconds() - start;
+    const std::size_t cap = max_splits_per_vertex * r.vertices + 1000;
+    DM::Refinement_statistics s;
+    if(exact_kernel) {
+      Exact_mesh tm; // the same points, converted exactly
+      CGAL::copy_face_graph(input, tm);
+      s = refine_and_time(tm, cap, rule, r);
+    } else {
+      Mesh tm = input;
+      s = refine_and_time(tm, cap, rule, r);
+    }
     r.nld_flippable = s.nld_before.flippable;
     r.nld_non_flippable = s.nld_before.non_flippable;
     r.nld_boundary = s.nld_before.boundary;
@@ -187,7 +207,6 @@ Result measure(const Mesh& input, std::size_t max_splits_per_vertex, DM::Split_r
     r.boundary_splits = s.boundary_splits;
     r.flips = s.flips;
     r.nld_after = s.nld_after;
-    r.delaunay = DM::is_delaunay_mesh(tm);
     r.status = CH::OK;
   } catch(const DM::Split_limit_exceeded& e) {
     r.status = CH::EXCEPTION;
@@ -304,7 +323,7 @@ void write_report(std::ostream& out, const std::vector<Entry>& entries, const Li
   out << "Every file of `" << data_dir << "` (" << all << " files: .off, and .ply/.stl whose stem has no .off) "
       << "is read as a polygon soup; the " << (measured + failed)
       << " that are manifold triangle meshes (closed or with boundary, isolated vertices removed) are refined with "
-         "the default parameters (unless --rule or --order says otherwise: adaptive rule with its default order (the better of priority and stack), the other rules with the stack order, Surface_mesh<Epick>), each in a forked child "
+         "the default parameters (unless --rule or --order says otherwise: adaptive rule with its default order (the better of priority and stack), the other rules with the stack order, Surface_mesh<Epick>, or Surface_mesh<Epeck> with --kernel epeck), each in a forked child "
          "(time-out "
       << timeout << " s, split limit " << k << " × V + 1000). " << n_skipped << " files are skipped:\n\n";
   for(const auto& s : skipped) {
@@ -432,7 +451,7 @@ void write_comparison(std::ostream& out, const std::vector<Entry>& entries)
     t.rows.push_back(row);
   }
   out << "### The split rules side by side\n\n";
-  out << "Total splits over the " << n_all << " meshes on which every rule ran (Surface_mesh<Epick>, each rule with its default order: adaptive the better of priority and stack, the others stack):\n\n";
+  out << "Total splits over the " << n_all << " meshes on which every rule ran (Surface_mesh<" << (exact_kernel ? "Epeck" : "Epick") << ">, each rule with its default order: adaptive the better of priority and stack, the others stack):\n\n";
   for(std::size_t i = 0; i < n_compared; ++i)
     out << "- " << compared_rules[i].second << ": **" << count(total[i]) << "**"
         << (i > 0 ? " (default / this: " + fmt("%.3f", safe_ratio(double(total[0]), double(total[i]))) + ")" : "")
@@ -460,7 +479,7 @@ int main(int argc, char** argv)
   wording.measurement = "one mesh";
   wording.no_fork = "refine in this process (a crash ends the benchmark)";
   Command_line command("split_ratio_benchmark", DELAUNAY_MESH_DATA_DIR, 300, wording);
-  std::string png_path, rule_name, order_name;
+  std::string png_path, rule_name, order_name, kernel_name = "epick";
   std::string plot_data_path = std::string(DELAUNAY_MESH_BENCHMARK_BINARY_DIR) + "/split_ratio.dat";
   std::size_t k = 500;
   std::vector<std::string> only_lists;
@@ -475,6 +494,8 @@ int main(int argc, char** argv)
       "order", po::value<std::string>(&order_name)->value_name("ORDER"),
       "stack, queue, priority or best (default: each rule's default, best (of priority and stack) for adaptive, stack for the others)")(
       "compare", "also run every rule on every mesh and compare their splits")(
+      "kernel", po::value<std::string>(&kernel_name)->value_name("K"),
+      "epick (default) or epeck: refine Surface_mesh<Epeck> copies (exact split points)")(
       "only", po::value<std::vector<std::string> >(&only_lists)->composing()->value_name("NAMES"),
       "only the meshes whose file name contains one of the comma-separated NAMES");
   command.parse(argc, argv);
@@ -486,6 +507,11 @@ int main(int argc, char** argv)
     std::cerr << "--rule: unknown rule " << rule_name << " (adaptive, geometry, dyer or midpoint)\n";
     return 1;
   }
+  if(kernel_name != "epick" && kernel_name != "epeck") {
+    std::cerr << "--kernel: unknown kernel " << kernel_name << " (epick or epeck)\n";
+    return 1;
+  }
+  exact_kernel = kernel_name == "epeck";
   if(!order_name.empty()) {
     order_given = true;
     if(order_name == "queue") order = DM::Processing_order::QUEUE;

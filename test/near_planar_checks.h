@@ -247,6 +247,83 @@ void cap_and_needle(const std::string& tag, bool with_rounded_points)
     }
 }
 
+/// A cap below the rounding next to a proper triangle (near_planar::sub_ulp_cap_butterfly(), seeds
+/// 1-8). The cap's two wings are boundary edges, LD only on opposite sides of the foot of its apex,
+/// so a single split of the shared edge works only at that exact foot, which no double parameter
+/// gives.
+/// - Exact constructions: a Delaunay mesh in at most 2 splits (the foot, then the boundary edge of
+///   the other triangle that the foot may leave NLD), with the default rule and the paper's (before,
+///   Epeck stopped with "no double parameter is left" or ran to its safety net; Dyer's and the
+///   midpoint rule still do on some seeds: the second split needs a point of a window on the other
+///   triangle's boundary edge that they do not look for).
+/// - Rounded points: a Delaunay mesh or Precision_limit_reached, the input restored. With Dyer's
+///   rule and the cap's apex at the very point Dyer's rule stores on the shared edge (taken from a
+///   first refinement with a proper apex), the message says that the rounded split point is
+///   collinear with the apex (a zero-area triangle).
+template <class Mesh>
+void sub_ulp_cap_butterfly(const std::string& tag)
+{
+  typedef Mesh_types<Mesh> MT;
+  constexpr bool exact = is_exact_construction_point<typename MT::Point>();
+  int caps = 0;
+  for(unsigned seed = 1; seed <= 8; ++seed) {
+    near_planar::Triangles t = near_planar::sub_ulp_cap_butterfly(seed);
+    const auto E = [&t](std::size_t i) { return EPoint(t.points[i][0], t.points[i][1], t.points[i][2]); };
+    if(CGAL::collinear(E(0), E(1), E(2)))
+      continue; // the rounding kept the midpoint on the line: no cap
+    ++caps;
+    const std::string what = tag + " sub-ulp cap butterfly (seed " + std::to_string(seed) + ")";
+    if constexpr(exact) {
+      for(const DM::Split_rule rule : {DM::Split_rule::ADAPTIVE, DM::Split_rule::GEOMETRY_AWARE}) {
+        const auto st = refine_checked<Mesh>(t, DMP::split_rule(rule), what, false);
+        CHECK(st.splits >= 1);
+        CHECK(st.splits <= 2);
+      }
+    } else {
+      {
+        Mesh tm = build_mesh<Mesh>(to_soup(t));
+        const Surface_state<Mesh> state(tm);
+        try {
+          DM::refine_to_delaunay_mesh(tm);
+          INFO(what);
+          CHECK(exact_delaunay_report(tm).nld() == 0);
+        } catch(const DM::Precision_limit_reached& e) {
+          INFO(what << ": " << e.what());
+          CHECK(Surface_state<Mesh>(tm) == state);
+          CHECK(std::string(e.what()).find("ulps of its coordinates") != std::string::npos);
+        }
+      }
+      // Dyer's point on ab depends only on ab: found with a proper apex, then made the apex.
+      near_planar::Triangles proper = t;
+      proper.points[2][1] += 0.05;
+      Mesh first = build_mesh<Mesh>(to_soup(proper));
+      typename One_run_recording_visitor<typename MT::VD>::Log log;
+      DM::refine_to_delaunay_mesh(first, DMP::split_rule(DM::Split_rule::DYER)
+                                             .visitor(One_run_recording_visitor<typename MT::VD>(&log)));
+      REQUIRE(!log.split_log.empty());
+      const auto& p = get(default_vpm(first), log.split_log.front().first);
+      t.points[2] = {{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}};
+      if(CGAL::collinear(E(0), E(1), E(2)))
+        continue;
+      Mesh tm = build_mesh<Mesh>(to_soup(t));
+      const Surface_state<Mesh> state(tm);
+      std::string message;
+      try {
+        DM::refine_to_delaunay_mesh(tm, DMP::split_rule(DM::Split_rule::DYER));
+        FAIL_CHECK(what << ", Dyer's point as the apex: no exception");
+      } catch(const DM::Precision_limit_reached& e) {
+        message = e.what();
+      }
+      INFO(what << ", Dyer's point as the apex: " << message);
+      CHECK(Surface_state<Mesh>(tm) == state);
+      CHECK(message.find("is collinear with the apex of a triangle") != std::string::npos);
+      CHECK(message.find("zero-area triangle") != std::string::npos);
+    }
+  }
+  INFO(tag);
+  CHECK(caps >= 6);
+}
+
 /// The planar inputs with and without the tolerance: unrotated, the tolerance changes nothing;
 /// rotated (three seeds), it gives the splits of the unrotated input and about its flips.
 template <class Mesh>

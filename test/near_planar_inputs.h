@@ -14,6 +14,8 @@
 //   zigzag    a double cone whose rim alternates between radius 1 and 0.99 (apexes at +-1)
 //   strip     a flat strip of n long thin triangles (width 1, 0.01 per triangle pair, sheared so
 //             every diagonal is NLD: unrotated, n / 2 flips and no split)
+//   sub_ulp_cap_butterfly  two triangles on one edge, one of them a cap whose apex is off the
+//             edge by the rounding of its coordinates only
 //
 // and random rotations (a uniform random unit quaternion from CGAL::Random with a fixed seed; the
 // rotated coordinates are rounded to doubles, which is what makes flat parts not exactly flat).
@@ -149,6 +151,33 @@ inline Triangles strip(int n = 1000)
     t.tri(b0, b1, t1);
     t.tri(b0, t1, t0);
   }
+  return t;
+}
+
+/// Two triangles (a, b, c) and (b, a, d) sharing the edge ab (length about 2, a and b random from
+/// `seed`, in general position), where (a, b, c) is a cap below the rounding: c is the midpoint of
+/// a and b computed in double, off their line by the rounding of its coordinates only (not at all if
+/// the rounding happens to keep it there: the caller checks with an exact predicate). Its angle
+/// at c is pi minus about 1e-16; d lies about 1 away on the other side.
+inline Triangles sub_ulp_cap_butterfly(unsigned seed)
+{
+  CGAL::Random random(seed);
+  std::array<double, 3> a, b;
+  const auto coordinate = [&random] { // all 53 bits random (get_double() alone fills about 32)
+    const double high = random.get_double();
+    return high + std::ldexp(random.get_double(), -28);
+  };
+  for(int i = 0; i < 3; ++i) {
+    a[i] = coordinate();
+    b[i] = coordinate() + (i == 0 ? 2. : 0.);
+  }
+  Triangles t;
+  t.add(a[0], a[1], a[2]);
+  t.add(b[0], b[1], b[2]);
+  t.add(0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]), 0.5 * (a[2] + b[2]));
+  t.add(0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]) - 1., 0.5 * (a[2] + b[2]) + 0.25);
+  t.tri(0, 1, 2);
+  t.tri(1, 0, 3);
   return t;
 }
 

@@ -20,6 +20,10 @@ TEST_CASE("Poly/Epick cap and needle", "[near-planar][degenerate]")
 {
   dmt::near_planar_tests::cap_and_needle<Mesh>(TAG, false);
 }
+TEST_CASE("Poly/Epick a cap below the rounding next to a triangle", "[near-planar][degenerate]")
+{
+  dmt::near_planar_tests::sub_ulp_cap_butterfly<Mesh>(TAG);
+}
 TEST_CASE("Poly/Epick planar inputs with the tolerance", "[near-planar][tolerance]")
 {
   dmt::near_planar_tests::planar_inputs_with_tolerance<Mesh>(TAG);

@@ -1077,10 +1077,36 @@ private:
     return n;
   }
 
+  /// The wings of side `i` (0: the triangle of `h`, 1: the other one) of a split of the edge of
+  /// `h` at `p`: whether a boundary one (`boundary_only`) or any of them would be NLD, by the
+  /// traits' exact predicates. A boundary wing (a, c) is LD exactly when `p` lies on b's side of the
+  /// foot of c (its angle at `p` is then at most pi/2), (c, b) when `p` lies on a's side of it.
+  bool wing_nld_after_split_at(halfedge_descriptor h, const Point_3& p, int i, bool boundary_only) const
+  {
+    const auto cot_sum = traits_.cotangent_sum_sign_3_object();
+    const auto cot = traits_.cotangent_sign_3_object();
+    const halfedge_descriptor side = i == 0 ? h : opposite(h, tm_);
+    if(is_border(side, tm_))
+      return false;
+    for(const halfedge_descriptor g : {next(side, tm_), prev(side, tm_)}) {
+      const halfedge_descriptor go = opposite(g, tm_);
+      if(boundary_only && !is_border(go, tm_))
+        continue;
+      const Point_3& u = get(vpm_, source(g, tm_));
+      const Point_3& v = get(vpm_, target(g, tm_));
+      const CGAL::Sign sg = is_border(go, tm_) ? cot(u, v, p) : cot_sum(u, v, p, get(vpm_, target(next(go, tm_), tm_)));
+      if(sg == CGAL::NEGATIVE)
+        return true;
+    }
+    return false;
+  }
+
   /// Exact constructions only: when the split point of the rule leaves NLD edges (exact
   /// look-ahead), the foot of an apex that is an input vertex on the input edge, constructed
   /// exactly (its parameter is a number of the kernel, not a double), if it lies strictly inside
-  /// the sub-edge and leaves none of the six edges of the split NLD. The foot makes the angles at the new vertex in the
+  /// the sub-edge and leaves none of the six edges of the split NLD, or, where the rule's point
+  /// leaves a boundary wing of the apex's triangle NLD, none of that triangle's wings and fewer of
+  /// the six edges than the rule's point. The foot makes the angles at the new vertex in the
   /// apex's triangle right: on a cap (an apex close to the edge) it is the one point that makes
   /// both wings Delaunay, and a double parameter cannot express it. `t` is then a double
   /// approximation of the foot's parameter (for the rules and Split_vertex_origin).
@@ -1088,7 +1114,8 @@ private:
   {
     typedef typename CGAL::Kernel_traits<Point_3>::Kernel K;
     typedef typename K::FT FT;
-    if(nld_after_split_at(h, split_point(input_edges_[e_in], t_rule), 1) == 0)
+    const Point_3 rule_point = split_point(input_edges_[e_in], t_rule);
+    if(nld_after_split_at(h, rule_point, 1) == 0)
       return false; // the rule's point leaves nothing NLD
     const Input_edge& ie = input_edges_[e_in];
     const Point_3& A = get(vpm_, ie.source);
@@ -1111,8 +1138,15 @@ private:
       const Point_3 x = A + tf * AB;
       if(!CGAL::collinear_are_strictly_ordered_along_line(pa, x, pb))
         continue;
-      if(nld_after_split_at(h, x, 1, i) == 0) { // only a foot that leaves nothing NLD (why: the user
-                                                // manual, section "Measurements behind the design choices")
+      // A foot that leaves nothing NLD; or, where the rule's point leaves a boundary wing of this
+      // side NLD, one that leaves no wing of this side NLD and fewer of the six edges NLD than the
+      // rule's point. A boundary wing is LD only on one side of the foot, so with two of them (a
+      // cap on the boundary) the foot is the one point of the edge that leaves that side Delaunay,
+      // and no double parameter gives it (why not any better foot: the user manual, section
+      // "Measurements behind the design choices").
+      if(nld_after_split_at(h, x, 1, i) == 0 ||
+         (wing_nld_after_split_at(h, rule_point, i, true) && !wing_nld_after_split_at(h, x, i, false) &&
+          nld_after_split_at(h, x, 6, i) < nld_after_split_at(h, rule_point))) {
         foot = x;
         t = td;
         return true;
