@@ -1,5 +1,6 @@
 // The named parameters of refine_to_delaunay_mesh(): split rule, processing order, a visitor, a
-// cap on the number of splits, and the tolerance for nearly planar parts (cosine_of_maximum_angle).
+// cap on the number of splits, the tolerance for nearly planar parts (cosine_of_maximum_angle),
+// and the moves that keep right angles under rounding (right_angle_points).
 //
 //   refine_with_named_parameters [IN.off]
 
@@ -178,5 +179,40 @@ int main(int argc, char** argv)
        !DM::is_delaunay_mesh(cad) || !DM::is_delaunay_mesh(one_run))
       return 1;
   }
+
+  // 6. Right angles kept by a move off the edge. Rows of squashed triangles on a cylinder (circles
+  //    of 12 points, every other one turned by half a step, 16 times closer than in an equilateral
+  //    tessellation): both apexes of each chord see it at a right angle from the same foot, which a
+  //    double point on the chord misses by a rounding error. By default the adaptive rule moves such
+  //    split points off their chords by a few ulps (right_angle_splits counts them), and one split
+  //    per chord is enough; right_angle_points(false) keeps every split point within the rounding
+  //    of its edge, and the splits cascade.
+  Mesh rows;
+  {
+    const double pi = 3.14159265358979323846, h = std::sqrt(3.) / 2. * (2. * pi / 12.) / 16.;
+    std::vector<Mesh::Vertex_index> v;
+    for(int j = 0; j <= 100; ++j)
+      for(int i = 0; i < 12; ++i)
+        v.push_back(rows.add_vertex(K::Point_3(std::cos(2. * pi * (i + 0.5 * (j % 2)) / 12.),
+                                               std::sin(2. * pi * (i + 0.5 * (j % 2)) / 12.), h * j)));
+    const auto at = [&v](int i, int j) { return v[std::size_t(12 * j + i % 12)]; };
+    for(int j = 0; j < 100; ++j)
+      for(int i = 0; i < 12; ++i) {
+        const bool even = j % 2 == 0;
+        rows.add_face(at(i, j), at(i + 1, j), even ? at(i, j + 1) : at(i + 1, j + 1));
+        rows.add_face(even ? at(i + 1, j) : at(i, j), at(i + 1, j + 1), at(i, j + 1));
+      }
+  }
+  Mesh rows_on_edges = rows;
+  const DM::Refinement_statistics moved = DM::refine_to_delaunay_mesh(rows);
+  const DM::Refinement_statistics on_edges =
+      DM::refine_to_delaunay_mesh(rows_on_edges, DMP::right_angle_points(false));
+  std::cout << "\nsquashed rows on a cylinder (" << num_vertices(rows_on_edges) - on_edges.splits << " vertices): "
+            << moved.splits << " splits (" << moved.right_angle_splits << " moved off their edges by at most "
+            << moved.largest_split_point_deviation << "), " << on_edges.splits
+            << " with right_angle_points(false) (largest distance of a split point from its edge: "
+            << on_edges.largest_split_point_deviation << ")\n";
+  if(!DM::is_delaunay_mesh(rows) || !DM::is_delaunay_mesh(rows_on_edges) || on_edges.right_angle_splits != 0)
+    return 1;
   return DM::is_delaunay_mesh(mesh) ? 0 : 1;
 }

@@ -467,6 +467,7 @@ void anisotropic_torus(const std::string& tag)
 /// the split points off their chords by a few ulps (Refinement_statistics::right_angle_splits;
 /// refine_and_check() bounds each move). Measured: as many splits as NLD edges on both kernels;
 /// before, 5.6 (Epick) and 5.8 (Epeck) times as many on the benchmark's version of 25,000 vertices.
+/// With rounded points, right_angle_points(false) turns the moves off.
 template <class Mesh>
 void squashed_rows_cylinder(const std::string& tag)
 {
@@ -477,9 +478,18 @@ void squashed_rows_cylinder(const std::string& tag)
            << st.right_angle_splits << " moved off their chords");
   CHECK(to_split >= 2000);
   CHECK(st.splits <= to_split + to_split / 20);
-  if constexpr(!is_exact_construction_point<typename Mesh_types<Mesh>::Point>())
+  if constexpr(!is_exact_construction_point<typename Mesh_types<Mesh>::Point>()) {
     CHECK(st.right_angle_splits > 0);
-  else
+    // parameters::right_angle_points(false): no point leaves its edge (refine_and_check() finds
+    // every new vertex identical to the construction of its origin), and the splits cascade as
+    // before the moves existed
+    Mesh on_edges = build_mesh<Mesh>(squashed_cylinder(12, 200, 16.));
+    const auto st_off = refine_and_check(on_edges, tag + " squashed cylinder, right_angle_points(false)",
+                                         DMP::right_angle_points(false));
+    INFO(tag << " squashed cylinder, right_angle_points(false): " << st_off.splits << " splits");
+    CHECK(st_off.right_angle_splits == 0);
+    CHECK(st_off.splits > 2 * to_split);
+  } else
     CHECK(st.right_angle_splits == 0);
 }
 

@@ -89,6 +89,11 @@ const char* const help_text =
     "                         and of their neighbour's) count as coplanar (e.g. 0.01 for\n"
     "                         flat CAD parts under rounding); the output is then within\n"
     "                         the reported distance of the input instead of on it (off)\n"
+    "  --right-angle-points on|off\n"
+    "                         on (default): with the adaptive rule, a rounded split point whose\n"
+    "                         edge's two apexes have the same foot may move off the edge, by\n"
+    "                         at most 2^16 + 4 ulps, to keep the four angles at it right;\n"
+    "                         off: every new vertex within the rounding of its input edge\n"
     "  --stats FILE.json      write the refinement statistics to FILE.json\n"
     "  --colored-ply FILE.ply also write OUT with colours, for viewing: new vertices red; faces along\n"
     "                         the input's NLD edges coloured by class (see check), the other faces\n"
@@ -213,6 +218,7 @@ struct Refine_options
   std::string input, output, stats, colored_ply, kernel = "epick", rule = "adaptive", order;
   std::size_t max_splits = (std::numeric_limits<std::size_t>::max)();
   double coplanar_angle = 0.; // degrees; 0: off
+  bool right_angle_points = true; // --right-angle-points on|off
   std::string construction = "edge-refinement"; // or geodesic-voronoi, naive-sampling
 };
 
@@ -273,7 +279,7 @@ DM::Voronoi_refinement_statistics refine_mesh(Mesh& mesh, const Refine_options& 
 {
   dm_tool::Progress_visitor visitor;
   visitor.splits = record;
-  const auto np = DMP::cosine_of_maximum_angle(
+  const auto np = DMP::right_angle_points(o.right_angle_points, DMP::cosine_of_maximum_angle(
                       o.coplanar_angle > 0. ? std::cos(o.coplanar_angle * 3.14159265358979323846 / 180.) : 0.,
                       DMP::round_split_points(
                       o.kernel == "epeck",
@@ -288,7 +294,7 @@ DM::Voronoi_refinement_statistics refine_mesh(Mesh& mesh, const Refine_options& 
                                                 DMP::split_rule(o.rule == "dyer"       ? DM::Split_rule::DYER
                                                                 : o.rule == "adaptive" ? DM::Split_rule::ADAPTIVE
                                                                 : o.rule == "midpoint" ? DM::Split_rule::MIDPOINT
-                                                                                       : DM::Split_rule::GEOMETRY_AWARE)))))
+                                                                                       : DM::Split_rule::GEOMETRY_AWARE))))))
                       .visitor(visitor);
   DM::Voronoi_refinement_statistics s;
   try {
@@ -511,7 +517,7 @@ int refine(const Refine_options& o)
 int run_refine(int argc, char** argv)
 {
   const Arguments a(argc, argv, {"--kernel", "--rule", "--order", "--stats", "--max-splits", "--colored-ply",
-                                 "--construction", "--coplanar-angle"});
+                                 "--construction", "--coplanar-angle", "--right-angle-points"});
   if(a.positional.size() != 2)
     throw usage_error("refine needs an input and an output file");
   Refine_options o;
@@ -555,6 +561,14 @@ int run_refine(int argc, char** argv)
     if(o.construction != "edge-refinement")
       throw usage_error("--coplanar-angle is an option of --construction edge-refinement, not " + o.construction);
     o.coplanar_angle = value;
+  }
+  if(a.options.count("--right-angle-points")) {
+    const std::string v = a.get("--right-angle-points", "");
+    if(v != "on" && v != "off")
+      throw usage_error("--right-angle-points must be on or off, not '" + v + "'");
+    if(o.construction != "edge-refinement")
+      throw usage_error("--right-angle-points is an option of --construction edge-refinement, not " + o.construction);
+    o.right_angle_points = v == "on";
   }
   if(!dm_tool::is_writable_format(dm_tool::extension(o.output)))
     throw usage_error("cannot write '" + o.output + "': the output must end in .off, .ply or .obj");

@@ -637,6 +637,26 @@ expect 0 "the result is a Delaunay mesh" -- "$tool" check fan_dm.off
 expect 1 "bad --coplanar-angle" -- "$tool" refine tilted_fan.off x.off --coplanar-angle 90
 expect 1 "--coplanar-angle needs a number" -- "$tool" refine tilted_fan.off x.off --coplanar-angle small
 
+# --- --right-angle-points (issue 9): rows of squashed triangles on a cylinder (12 points per
+# circle, every other circle turned by half a step, tau 16): by default the split points of the
+# chords move off them by a few ulps, one split per chord; off, none moves and the splits cascade.
+awk 'BEGIN { pi = atan2(0, -1); n = 12; r = 60; h = sqrt(3) / 2 * (2 * pi / n) / 16;
+  print "OFF"; print n * (r + 1), 2 * n * r, 0;
+  for (j = 0; j <= r; ++j) for (i = 0; i < n; ++i) { u = 2 * pi * (i + 0.5 * (j % 2)) / n; printf "%.17g %.17g %.17g\n", cos(u), sin(u), h * j }
+  for (j = 0; j < r; ++j) for (i = 0; i < n; ++i) { a = j * n + i; b = j * n + (i + 1) % n; c = a + n; d = b + n;
+    if (j % 2 == 0) { print 3, a, b, c; print 3, b, d, c } else { print 3, a, b, d; print 3, a, d, c } } }' >squashed_rows.off
+expect 0 "squashed rows, right-angle points on (default)" -- "$tool" refine squashed_rows.off rows_on.off --stats rows_on.json
+contains out.txt "moved off the edge to keep right angles"
+expect 0 "squashed rows, --right-angle-points off" -- "$tool" refine squashed_rows.off rows_off.off --right-angle-points off --stats rows_off.json
+grep -q "moved off the edge" out.txt && fail "--right-angle-points off: a point was moved off its edge"
+grep -q '"right_angle_splits": 0' rows_off.json || fail "--right-angle-points off: right_angle_splits is not 0"
+on=$(sed -n 's/.*"splits": *\([0-9]*\).*/\1/p' rows_on.json | head -1)
+off=$(sed -n 's/.*"splits": *\([0-9]*\).*/\1/p' rows_off.json | head -1)
+[[ -n $on && -n $off && $off -gt $on ]] && pass "--right-angle-points off: $off splits, more than $on" ||
+  fail "--right-angle-points off: $off splits, on: $on"
+expect 0 "the result without moves is a Delaunay mesh" -- "$tool" check rows_off.off
+expect 1 "bad --right-angle-points" -- "$tool" refine squashed_rows.off x.off --right-angle-points maybe
+
 if [[ $failures -ne 0 ]]; then
   echo "$failures check(s) failed"
   exit 1

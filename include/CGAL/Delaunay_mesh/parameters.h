@@ -150,6 +150,7 @@ enum processing_order_t { processing_order };
 enum vertex_origin_map_t { vertex_origin_map };
 enum maximum_number_of_splits_t { maximum_number_of_splits };
 enum round_split_points_t { round_split_points };
+enum right_angle_points_t { right_angle_points };
 enum target_number_of_vertices_t { target_number_of_vertices };
 enum maximum_error_t { maximum_error };
 enum levels_t { levels };
@@ -223,6 +224,7 @@ struct Named_parameters : public CGAL::Named_function_parameters<T, Tag, Base>
   CGAL_DELAUNAY_MESH_CHAIN(vertex_origin_map, internal_np::vertex_origin_map_t)
   CGAL_DELAUNAY_MESH_CHAIN(maximum_number_of_splits, internal_np::maximum_number_of_splits_t)
   CGAL_DELAUNAY_MESH_CHAIN(round_split_points, internal_np::round_split_points_t)
+  CGAL_DELAUNAY_MESH_CHAIN(right_angle_points, internal_np::right_angle_points_t)
   CGAL_DELAUNAY_MESH_CHAIN(target_number_of_vertices, internal_np::target_number_of_vertices_t)
   CGAL_DELAUNAY_MESH_CHAIN(maximum_error, internal_np::maximum_error_t)
   CGAL_DELAUNAY_MESH_CHAIN(construction, internal_np::construction_t)
@@ -295,6 +297,18 @@ CGAL_DELAUNAY_MESH_NAMED_PARAMETER(maximum_number_of_splits, internal_np::maximu
 /// exact-constructions kernel).
 /// \cgalInclude{CGAL/Delaunay_mesh/parameters.h}
 CGAL_DELAUNAY_MESH_NAMED_PARAMETER(round_split_points, internal_np::round_split_points_t)
+/// \ingroup PkgDelaunayMeshRef
+/// `right_angle_points(bool b [, np])`: with rounded split points (a kernel that constructs in
+/// double, or `round_split_points(true)`) and `Split_rule::ADAPTIVE`, whether
+/// `refine_to_delaunay_mesh()` may move the split point of an interior NLD edge whose two apexes
+/// have the same foot on it off the edge, by at most \f$ (2^{16} + 4) \f$ ulps, so that the four
+/// angles at it stay right or acute (default `true`; such vertices are counted in
+/// `Refinement_statistics::right_angle_splits`). With `false`, every split point is within the
+/// rounding of its construction from its input edge (5 ulps per coordinate with `Epick`, half an ulp
+/// with `round_split_points(true)`), at the price of more splits on symmetric tessellations (the
+/// user manual, section \ref Delaunay_mesh_rounding "Rounding").
+/// \cgalInclude{CGAL/Delaunay_mesh/parameters.h}
+CGAL_DELAUNAY_MESH_NAMED_PARAMETER(right_angle_points, internal_np::right_angle_points_t)
 
 /// \ingroup PkgDelaunayMeshRef
 /// `target_number_of_vertices(std::size_t n [, np])`: `simplify_delaunay_mesh()` stops at `n`

@@ -379,6 +379,18 @@ Refinement_statistics adaptive_portfolio(TriangleMesh& tm, VPM vpm, const Traits
 ///                     doubles and read back as a Delaunay mesh, each new vertex within half an ulp
 ///                     per coordinate of its input edge; see \ref Delaunay_mesh_rounding "Rounding"}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{right_angle_points}
+///     \cgalParamDescription{with rounded split points and `Split_rule::ADAPTIVE`: whether a split point
+///                           of an interior NLD edge whose two apexes have the same foot on it may be
+///                           moved off the edge, by at most \f$ (2^{16} + 4) \f$ ulps, to keep the
+///                           four angles at it right or acute
+///                           (`Delaunay_mesh::parameters::right_angle_points()`)}
+///     \cgalParamType{`bool`}
+///     \cgalParamDefault{`true`}
+///     \cgalParamExtra{with `false`, every split point is within the rounding of its construction from
+///                     its input edge; symmetric tessellations then need more splits; see
+///                     \ref Delaunay_mesh_rounding "Rounding"}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{cosine_of_maximum_angle}
 ///     \cgalParamDescription{lets nearly planar parts be flipped as if they were flat: input faces whose
 ///                           normals make an angle of at most `acos(c)` with the normal of their region's
@@ -470,6 +482,7 @@ Refinement_statistics refine_to_delaunay_mesh(TriangleMesh& tm,
   options.order = compare_orders ? Processing_order::PRIORITY : order; // what each run uses
   options.maximum_number_of_splits = in.maximum_number_of_splits;
   options.round_split_points = in.round_split_points;
+  options.right_angle_points = choose_parameter(get_parameter(np, internal_np::right_angle_points), true);
   options.work_bound = options.maximum_number_of_splits == (std::numeric_limits<std::size_t>::max)(); // no cap
   options.cosine_of_maximum_angle =
       choose_parameter(get_parameter(np, internal_np::cosine_of_maximum_angle), 0.);

@@ -76,6 +76,7 @@ struct Refinement_options
   Processing_order order = Processing_order::PRIORITY;
   std::size_t maximum_number_of_splits = (std::numeric_limits<std::size_t>::max)();
   bool round_split_points = false; // store the nearest double point to each exact split point
+  bool right_angle_points = true;  // parameters::right_angle_points(): right_angle_point() allowed
   double protect_angle = 0.;       // Adaptive_split_rule::protect_angle
   bool keep_journal = false;       // after success, keep the undo journal for undo()
   double cosine_of_maximum_angle = 0.; // > 0: near-planar regions (planar_regions.h), issue 10
@@ -864,7 +865,8 @@ private:
         return;
       }
     }
-    if(options_.rule == Split_rule::ADAPTIVE && (!exact_constructions || options_.round_split_points)) {
+    if(options_.rule == Split_rule::ADAPTIVE && options_.right_angle_points &&
+       (!exact_constructions || options_.round_split_points)) {
       Point_3 q;
       double t_q = 0.;
       if(right_angle_point(h, e_in, decision.t, q, t_q)) {
