@@ -171,6 +171,24 @@ struct Split_counter : DM::Default_refinement_visitor
   void on_split(V, const DM::Split_vertex_origin<V>&) { ++*n; }
 };
 
+/// Refines `t` with `np`: either a Delaunay mesh, or Precision_limit_reached with the input restored
+/// and the sizes in ulps in the message.
+template <class Mesh, class NP>
+void delaunay_or_precision_limit(const near_planar::Triangles& t, const NP& np, const std::string& what)
+{
+  Mesh tm = build_mesh<Mesh>(to_soup(t));
+  const Surface_state<Mesh> state(tm);
+  try {
+    DM::refine_to_delaunay_mesh(tm, np);
+    INFO(what);
+    CHECK(exact_delaunay_report(tm).nld() == 0);
+  } catch(const DM::Precision_limit_reached& e) {
+    INFO(what << ": " << e.what());
+    CHECK(Surface_state<Mesh>(tm) == state);
+    CHECK(std::string(e.what()).find("ulps of its coordinates") != std::string::npos);
+  }
+}
+
 /// Cap and needle: with exact constructions, one split each (the exact foot), rotated or not;
 /// with doubles, the unrotated needle in one split, and the rotated ones end with a Delaunay mesh
 /// or a documented exception, the input restored. `with_rounded_points`: also the default rule on
@@ -195,20 +213,8 @@ void cap_and_needle(const std::string& tag, bool with_rounded_points)
           CHECK(st.splits == 1);
           CHECK(st.largest_split_point_deviation == 0.);
         }
-      } else {
-        // the paper's rule stops at the rounding at once (or succeeds)
-        Mesh tm = build_mesh<Mesh>(to_soup(t));
-        const Surface_state<Mesh> state(tm);
-        try {
-          DM::refine_to_delaunay_mesh(tm, DMP::split_rule(DM::Split_rule::GEOMETRY_AWARE));
-          INFO(what);
-          CHECK(exact_delaunay_report(tm).nld() == 0);
-        } catch(const DM::Precision_limit_reached& e) {
-          INFO(what << ": " << e.what());
-          CHECK(Surface_state<Mesh>(tm) == state);
-          CHECK(std::string(e.what()).find("ulps of its coordinates") != std::string::npos);
-        }
-      }
+      } else // the paper's rule stops at the rounding at once (or succeeds)
+        delaunay_or_precision_limit<Mesh>(t, DMP::split_rule(DM::Split_rule::GEOMETRY_AWARE), what);
     }
   }
   // Rounded split points on the rotated cap and needle with the default rule (and the stored
@@ -280,19 +286,7 @@ void sub_ulp_cap_butterfly(const std::string& tag)
         CHECK(st.splits <= 2);
       }
     } else {
-      {
-        Mesh tm = build_mesh<Mesh>(to_soup(t));
-        const Surface_state<Mesh> state(tm);
-        try {
-          DM::refine_to_delaunay_mesh(tm);
-          INFO(what);
-          CHECK(exact_delaunay_report(tm).nld() == 0);
-        } catch(const DM::Precision_limit_reached& e) {
-          INFO(what << ": " << e.what());
-          CHECK(Surface_state<Mesh>(tm) == state);
-          CHECK(std::string(e.what()).find("ulps of its coordinates") != std::string::npos);
-        }
-      }
+      delaunay_or_precision_limit<Mesh>(t, DMP::default_values(), what);
       // Dyer's point on ab depends only on ab: found with a proper apex, then made the apex.
       near_planar::Triangles proper = t;
       proper.points[2][1] += 0.05;
