@@ -1067,16 +1067,24 @@ private:
       for(const halfedge_descriptor g : {next(sides[i], tm_), prev(sides[i], tm_)}) {
         if(n >= limit)
           return n;
-        const Point_3& u = get(vpm_, source(g, tm_));
-        const Point_3& v = get(vpm_, target(g, tm_));
-        const halfedge_descriptor go = opposite(g, tm_);
-        const CGAL::Sign sg = is_border(go, tm_) ? cot(u, v, p)
-                                                 : cot_sum(u, v, p, get(vpm_, target(next(go, tm_), tm_)));
-        if(sg == CGAL::NEGATIVE)
+        if(wing_is_nld_after_split_at(g, p))
           ++n;
       }
     }
     return n;
+  }
+
+  /// Whether the wing of halfedge `g` (an edge of a triangle at the edge to split, other than that
+  /// edge) would be NLD once the split point `p` replaces that triangle's apex across `g`, by the
+  /// traits' exact predicates.
+  bool wing_is_nld_after_split_at(halfedge_descriptor g, const Point_3& p) const
+  {
+    const Point_3& u = get(vpm_, source(g, tm_));
+    const Point_3& v = get(vpm_, target(g, tm_));
+    const halfedge_descriptor go = opposite(g, tm_);
+    const CGAL::Sign sg = is_border(go, tm_) ? traits_.cotangent_sign_3_object()(u, v, p)
+                                             : traits_.cotangent_sum_sign_3_object()(u, v, p, get(vpm_, target(next(go, tm_), tm_)));
+    return sg == CGAL::NEGATIVE;
   }
 
   /// The wings of side `i` (0: the triangle of `h`, 1: the other one) of a split of the edge of
@@ -1085,21 +1093,12 @@ private:
   /// foot of c (its angle at `p` is then at most pi/2), (c, b) when `p` lies on a's side of it.
   bool wing_nld_after_split_at(halfedge_descriptor h, const Point_3& p, int i, bool boundary_only) const
   {
-    const auto cot_sum = traits_.cotangent_sum_sign_3_object();
-    const auto cot = traits_.cotangent_sign_3_object();
     const halfedge_descriptor side = i == 0 ? h : opposite(h, tm_);
     if(is_border(side, tm_))
       return false;
-    for(const halfedge_descriptor g : {next(side, tm_), prev(side, tm_)}) {
-      const halfedge_descriptor go = opposite(g, tm_);
-      if(boundary_only && !is_border(go, tm_))
-        continue;
-      const Point_3& u = get(vpm_, source(g, tm_));
-      const Point_3& v = get(vpm_, target(g, tm_));
-      const CGAL::Sign sg = is_border(go, tm_) ? cot(u, v, p) : cot_sum(u, v, p, get(vpm_, target(next(go, tm_), tm_)));
-      if(sg == CGAL::NEGATIVE)
+    for(const halfedge_descriptor g : {next(side, tm_), prev(side, tm_)})
+      if((!boundary_only || is_border(opposite(g, tm_), tm_)) && wing_is_nld_after_split_at(g, p))
         return true;
-    }
     return false;
   }
 
@@ -1119,6 +1118,12 @@ private:
     const Point_3 rule_point = split_point(input_edges_[e_in], t_rule);
     if(nld_after_split_at(h, rule_point, 1) == 0)
       return false; // the rule's point leaves nothing NLD
+    int rule_nld = -1; // the full count for the rule's point, made once if a side needs it
+    const auto rule_point_nld = [&] {
+      if(rule_nld < 0)
+        rule_nld = nld_after_split_at(h, rule_point);
+      return rule_nld;
+    };
     const Input_edge& ie = input_edges_[e_in];
     const Point_3& A = get(vpm_, ie.source);
     const typename K::Vector_3 AB = get(vpm_, ie.target) - A;
@@ -1148,7 +1153,7 @@ private:
       // "Measurements behind the design choices").
       if(nld_after_split_at(h, x, 1, i) == 0 ||
          (wing_nld_after_split_at(h, rule_point, i, true) && !wing_nld_after_split_at(h, x, i, false) &&
-          nld_after_split_at(h, x, 6, i) < nld_after_split_at(h, rule_point))) {
+          nld_after_split_at(h, x, 6, i) < rule_point_nld())) {
         foot = x;
         t = td;
         return true;
