@@ -522,6 +522,38 @@ void cad_mesh(const std::string& file, const std::string& tag, std::size_t max_s
   CHECK(DM::is_delaunay_mesh(one_run));
 }
 
+/// dragknob (161 vertices, 45 NLD edges to split): the local rule's run finishes, but with 262
+/// splits, more than 5 per NLD edge (`rival_splits_per_nld_edge`), so the paper's rule and the
+/// midpoint rule are tried too (the rivals, capped at the best so far); the paper's rule needs 240
+/// on Surface_mesh<Epick>. The default call needs no more splits than any simple rule run alone,
+/// and fewer than its local rule alone (a visitor that sees one run).
+template <class Mesh>
+void rivals_on_a_small_cad_mesh(const std::string& tag)
+{
+  const Mesh input = load_mesh<Mesh>("dragknob.off");
+  Mesh tm = input;
+  const auto st = refine_and_check(tm, tag + " dragknob");
+  const std::size_t to_split = st.nld_before.non_flippable + st.nld_before.boundary;
+  const std::pair<DM::Split_rule, const char*> rules[3] = {{DM::Split_rule::GEOMETRY_AWARE, "GEOMETRY_AWARE"},
+                                                           {DM::Split_rule::DYER, "DYER"},
+                                                           {DM::Split_rule::MIDPOINT, "MIDPOINT"}};
+  for(const auto& rule : rules) {
+    Mesh alone = input;
+    const auto st_rule = refine_and_check(alone, tag + " dragknob " + rule.second, DMP::split_rule(rule.first));
+    INFO(tag << " dragknob: default " << st.splits << " splits, " << rule.second << " " << st_rule.splits);
+    CHECK(st.splits <= st_rule.splits);
+  }
+  Mesh one_run = input;
+  typename One_run_recording_visitor<typename Mesh_types<Mesh>::VD>::Log log;
+  One_run_recording_visitor<typename Mesh_types<Mesh>::VD> visitor(&log);
+  const auto st_one = DM::refine_to_delaunay_mesh(one_run, DMP::visitor(visitor));
+  INFO(tag << " dragknob: default " << st.splits << " splits for " << to_split << " NLD edges to split, local rule alone "
+           << st_one.splits);
+  CHECK(st_one.splits > 5 * to_split); // the condition for the rivals
+  CHECK(st.splits < st_one.splits);
+  CHECK(DM::is_delaunay_mesh(one_run));
+}
+
 /// On pinion the last resort fires (the local rule's splits cascade): a visitor with on_restart() is
 /// told, and what it saw after the last restart is the returned run.
 template <class Mesh>

@@ -28,6 +28,7 @@ TEST_CASE("Polyhedron/Epeck anisotropic torus, default rule", "[refine][anisotro
 TEST_CASE("Polyhedron/Epeck squashed rows on a cylinder: one split per NLD edge", "[refine][anisotropic][poly][epeck]") { dmt::squashed_rows_cylinder<Poly>(TAG); }
 TEST_CASE("Polyhedron/Epeck CAD mesh pinion, default rule", "[refine][real][cad][poly][epeck]") { dmt::cad_mesh<Poly>("pinion.off", TAG, 1000); }
 TEST_CASE("Polyhedron/Epeck the last resort under a visitor with on_restart", "[refine][real][cad][visitor][poly][epeck]") { dmt::last_resort_restarts_the_visitor<Poly>(TAG); }
+TEST_CASE("Polyhedron/Epeck rivals of the local rule on a small CAD mesh (dragknob)", "[refine][real][cad][poly][epeck]") { dmt::rivals_on_a_small_cad_mesh<Poly>(TAG); }
 TEST_CASE("Polyhedron/Epeck DYER + QUEUE on the toy model and a torus", "[refine][variants][poly][epeck]")
 {
   for(const auto& soup : {dmt::toy_model(), dmt::torus(24, 6, 3., 1.)}) {

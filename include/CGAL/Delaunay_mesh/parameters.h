@@ -34,7 +34,9 @@ enum class Split_rule
   /// the halves are. After a bounded number of splits outside the candidate pools on one input
   /// edge, only the pools' candidates (eq. 1-2 of Liu et al. 2015) are used there; runs whose splits
   /// cascade are stopped and replaced by a last resort whose runs are all bounded (see
-  /// \ref Delaunay_mesh_termination "Termination"). Its default order is `Processing_order::PRIORITY`.
+  /// \ref Delaunay_mesh_termination "Termination"); where a run finishes with more than 5 splits per
+  /// NLD edge to split, the paper's rule and the midpoint rule are tried too, capped at the best so
+  /// far. Its default order is `Processing_order::PRIORITY`.
   ADAPTIVE,
   /// Liu et al. 2015, Algorithm 2: unfold the butterfly of the edge, intersect the interval
   /// \f$ I_0 \f$ (both halves Delaunay) with as many of \f$ I_1 \dots I_4 \f$ (neighbour edges stay
@@ -70,7 +72,7 @@ enum class Processing_order
   /// `STACK`, then, if that run made splits, `PRIORITY` capped at one split fewer; the smaller
   /// result is kept (the stack run made again when it was the smaller; with `Split_rule::ADAPTIVE`,
   /// when the stack run won with more than 2 splits per NLD edge, the other runs of the last resort
-  /// are tried first). Neither order needs fewer
+  /// and the paper's and the midpoint rule are tried first). Neither order needs fewer
   /// splits on every mesh; this costs about two runs (\ref Delaunay_mesh_order "Processing order"
   /// in the user manual). The second run is made only with a visitor that declares
   /// `on_restart()` (the default visitor does); another visitor sees the `PRIORITY` run alone.

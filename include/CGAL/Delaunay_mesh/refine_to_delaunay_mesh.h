@@ -33,6 +33,7 @@
 #include <stdexcept>
 #include <type_traits>
 #include <utility>
+#include <vector>
 
 namespace CGAL {
 namespace Delaunay_mesh {
@@ -142,6 +143,12 @@ constexpr double trial_splits_per_nld_edge = 64.;
 /// anisotropic cylinders of the benchmark do, on which Dyer's exact midpoints need one split per NLD
 /// edge with an exact kernel).
 constexpr double stack_win_splits_per_nld_edge = 2.;
+/// When the first run of `Split_rule::ADAPTIVE` finishes with more than this many splits per NLD
+/// edge of the input to split (more than twice the paper's Table 1 level, about 2.3), or when the
+/// stack run wins without being final, the paper's rule and the midpoint rule (the rivals) are
+/// tried too, each capped at one split fewer than the best so far (they run on 7 of the 116
+/// libcgal-demo meshes and win on 4; measured in the user manual, section "Split rules").
+constexpr double rival_splits_per_nld_edge = 5.;
 
 template <class Refinement, class TriangleMesh, class VPM, class Traits, class Visitor, class OriginMap>
 Refinement_statistics adaptive_portfolio(TriangleMesh& tm, VPM vpm, const Traits& traits, Visitor visitor,
@@ -160,6 +167,9 @@ Refinement_statistics adaptive_portfolio(TriangleMesh& tm, VPM vpm, const Traits
   // The trials: {rule, order, protect_angle, stopped at 8 N}; 10 degrees of protection. The first
   // one changes only the order: the stack follows a cascade where it starts, which on regular
   // meshes keeps the splits consistent (measured: the user manual, section "Processing order").
+  // The rivals, the paper's rule and the midpoint rule with the stack, follow where the local rule
+  // finished but was not small (a finished first run, above `rival_splits_per_nld_edge`, or a stack
+  // win); the last entry stands for the first run, for its re-run.
   struct Trial
   {
     Split_rule rule;
@@ -167,10 +177,14 @@ Refinement_statistics adaptive_portfolio(TriangleMesh& tm, VPM vpm, const Traits
     double protect_angle;
     bool stopped;
   };
-  const Trial trials[4] = {{Split_rule::ADAPTIVE, Processing_order::STACK, 0., true},
-                           {Split_rule::DYER, Processing_order::STACK, 0., false},
-                           {Split_rule::ADAPTIVE, user.order, 10. * 3.14159265358979323846 / 180., false},
-                           {Split_rule::ADAPTIVE, user.order, 0., false}};
+  enum { STACK_RUN = 0, DYER_RUN, PROTECTED_RUN, UNSTOPPED_RUN, PAPER_RIVAL, MIDPOINT_RIVAL, FIRST_RUN };
+  const Trial trials[FIRST_RUN + 1] = {{Split_rule::ADAPTIVE, Processing_order::STACK, 0., true},
+                                       {Split_rule::DYER, Processing_order::STACK, 0., false},
+                                       {Split_rule::ADAPTIVE, user.order, 10. * 3.14159265358979323846 / 180., false},
+                                       {Split_rule::ADAPTIVE, user.order, 0., false},
+                                       {Split_rule::GEOMETRY_AWARE, Processing_order::STACK, 0., false},
+                                       {Split_rule::MIDPOINT, Processing_order::STACK, 0., false},
+                                       {Split_rule::ADAPTIVE, user.order, 0., true}};
   Refinement_statistics best;
   int best_trial = -1;
   bool best_is_in_the_mesh = false;
@@ -189,7 +203,7 @@ Refinement_statistics adaptive_portfolio(TriangleMesh& tm, VPM vpm, const Traits
       best = stack_run.run();
       if(best.splits == 0)
         return best;
-      best_trial = 0;
+      best_trial = STACK_RUN;
       stack_run.undo();
     } catch(const Split_limit_exceeded&) { // the caller's cap
     } catch(const Precision_limit_reached&) {
@@ -200,6 +214,7 @@ Refinement_statistics adaptive_portfolio(TriangleMesh& tm, VPM vpm, const Traits
     }
   }
   bool lost_to_the_stack = false;
+  bool not_small = false; // the first run finished, with more than rival_splits_per_nld_edge
   {
     Refinement_options local = user;
     local.cascade_splits_per_nld_edge = cascade_splits_per_nld_edge;
@@ -207,9 +222,16 @@ Refinement_statistics adaptive_portfolio(TriangleMesh& tm, VPM vpm, const Traits
       local.maximum_number_of_splits = (std::min)(local.maximum_number_of_splits, best.splits - 1);
     if(stack_first)
       restart(tm, visitor);
+    local.keep_journal = true; // the journal is written anyway; kept, it can undo a large result
     try {
       Refinement first(tm, vpm, traits, visitor, origin_map, local);
-      return first.run();
+      const Refinement_statistics s = first.run();
+      if(double(s.splits) <= rival_splits_per_nld_edge * double(s.nld_before.non_flippable + s.nld_before.boundary))
+        return s;
+      best = s;
+      best_trial = FIRST_RUN;
+      first.undo();
+      not_small = true;
     } catch(const Split_limit_exceeded&) {
       if(best_trial >= 0)
         lost_to_the_stack = true; // or the caller's cap, which the stack run kept to
@@ -222,15 +244,27 @@ Refinement_statistics adaptive_portfolio(TriangleMesh& tm, VPM vpm, const Traits
     } catch(const Cascade_detected&) { // rolled back
     }
   }
-  const int first_k = stack_first || user.order == Processing_order::STACK ? 1 : 0; // trial 0 made or moot
   const bool stack_win_is_final =
       lost_to_the_stack && double(best.splits) <= stack_win_splits_per_nld_edge *
                                                       double(best.nld_before.non_flippable + best.nld_before.boundary);
-  // After a lost priority run, the last trial would repeat it under the same cap: left out.
-  const int n_trials = stack_win_is_final ? first_k : lost_to_the_stack ? 3 : 4;
-  for(int k = first_k; k < n_trials; ++k) {
+  // Which trials follow: none after a final stack win; the rivals after a finished first run that
+  // was not small; after a lost priority run, Dyer's rule, the protected rule and the rivals (the
+  // unstopped local rule would repeat the lost run under the same cap); after a cascade or a
+  // failure, the stack run (unless made or moot), Dyer's rule, the protected and the unstopped rule.
+  std::vector<int> to_try;
+  if(not_small)
+    to_try = {PAPER_RIVAL, MIDPOINT_RIVAL};
+  else if(lost_to_the_stack && !stack_win_is_final)
+    to_try = {DYER_RUN, PROTECTED_RUN, PAPER_RIVAL, MIDPOINT_RIVAL};
+  else if(!lost_to_the_stack) {
+    if(!stack_first && user.order != Processing_order::STACK)
+      to_try.push_back(STACK_RUN);
+    to_try.insert(to_try.end(), {DYER_RUN, PROTECTED_RUN, UNSTOPPED_RUN});
+  }
+  for(std::size_t i = 0; i < to_try.size(); ++i) {
+    const int k = to_try[i];
+    const bool last = i + 1 == to_try.size();
     const Trial& t = trials[k];
-    const bool last = k + 1 == n_trials;
     Refinement_options o = user;
     o.rule = t.rule;
     o.order = t.order;
