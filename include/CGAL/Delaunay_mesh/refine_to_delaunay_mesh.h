@@ -139,9 +139,9 @@ constexpr double trial_splits_per_nld_edge = 64.;
 /// With `Processing_order::BEST_OF_PRIORITY_AND_STACK`, when the stack run wins (the priority run
 /// stops at its cap), its result is kept without the later trials only if it took at most this many
 /// splits per NLD edge of the input to split; above, the priority run may have been stopped before
-/// it would cascade, so the trials are made as after a cascade (no libcgal-demo mesh gets there; the
-/// anisotropic cylinders of the benchmark do, on which Dyer's exact midpoints need one split per NLD
-/// edge with an exact kernel).
+/// it would cascade, so Dyer's rule, the protected rule and the rivals are tried (5 of the 116
+/// libcgal-demo meshes get there, and the anisotropic cylinders of the benchmark, on which Dyer's
+/// exact midpoints need one split per NLD edge with an exact kernel).
 constexpr double stack_win_splits_per_nld_edge = 2.;
 /// When the first run of `Split_rule::ADAPTIVE` finishes with more than this many splits per NLD
 /// edge of the input to split (more than twice the paper's Table 1 level, about 2.3), or when the

@@ -227,8 +227,9 @@ inline int nld_edges_after_split(const Butterfly& w, double x)
 
 /// The default rule. Each split weighs a few candidate points x of the sub-edge (distance from a)
 /// by a look-ahead and takes the best:
-///  - the middle of the sub-edge, and the point of I_s nearest to it (kept 5 % of the width of
-///    I_s inside);
+///  - the middle of the sub-edge, and the point of I_s nearest to it (kept 1 % of the width of
+///    I_s inside: at an end of I_s an angle sum is exactly pi, and 5 %, the midpoint rule's margin,
+///    took 3 % more splits on the 116 libcgal-demo meshes);
 ///  - isosceles distances: the ring distances of `Butterfly::ring`, and |ac|, |ad| from a, |bc|,
 ///    |bd| from b;
 ///  - "Dyer points": the two distances 2^k and 2^(k+1) from the end of the input edge the sub-edge
@@ -275,7 +276,7 @@ struct Adaptive_split_rule
     };
     add(0.5 * L, 0.);
     if(I.feasible) {
-      const double margin = 0.05 * (I.hi - I.lo);
+      const double margin = 0.01 * (I.hi - I.lo);
       add((std::max)(I.lo + margin, (std::min)(I.hi - margin, 0.5 * L)), 0.);
     }
     for(const double x : w.ring)
