@@ -5,7 +5,12 @@
 # tools/surface_distance.cpp (every new vertex within K ulps of an input edge, exact rationals).
 #
 #   cmake --build build -j2 --target delaunay_mesh verify_outputs dm_same_vertices dm_surface_distance
-#   benchmark/verify_refinements.sh build [--rule R] [--kernel K] [--timeout SEC]
+#   benchmark/verify_refinements.sh build [--rule R] [--kernel K] [--timeout SEC] [--ulps K] [refine options]
+#
+# K defaults to 65540 = 2^16 + 4, the documented bound of the default rule, whose right-angle
+# points may leave their edge by up to 2^16 ulps (manual, "Rounding"); pass
+# `--right-angle-points off --ulps 8` to check that every other new vertex is within the rounding
+# of its construction.
 #
 # Prints one line per mesh and a summary; exits 1 if any output fails a check.
 set -uo pipefail
@@ -13,10 +18,12 @@ set -uo pipefail
 build=${1:?usage: $0 BUILD_DIR [refine options...]}
 shift
 timeout_seconds=300
+ulps=65540
 opts=()
 while [[ $# -gt 0 ]]; do
   case $1 in
     --timeout) timeout_seconds=$2; shift 2 ;;
+    --ulps) ulps=$2; shift 2 ;;
     *) opts+=("$1"); shift ;;
   esac
 done
@@ -48,7 +55,7 @@ for in in "$build"/data/meshes/*.off; do
   v_in=$(sed -n 's/.*: \([0-9]*\) V -> .*/\1/p' <<<"$summary")
   v_out=$(sed -n 's/.* V -> \([0-9]*\) V.*/\1/p' <<<"$summary")
   if (( (v_out - v_in) * 3 * v_in <= 3000000000 )); then
-    "$build/bin/dm_surface_distance" "$in" "$out" --ulps 8 >"$work/dist" 2>&1
+    "$build/bin/dm_surface_distance" "$in" "$out" --ulps "$ulps" >"$work/dist" 2>&1
     case $? in
       0) ;;
       1) problems+=" a new vertex off the input edges;" ;;
@@ -67,5 +74,6 @@ done
 DM_VERIFY_FILES="${files[*]}" "$build/bin/verify_outputs" >"$work/exact" 2>&1
 exact_rc=$?
 tail -n 4 "$work/exact"
+echo "new vertices checked within $ulps ulps of an input edge"
 echo "refined $refined, rejected as input $rejected, failed or timed out $failed; vertex checks failed on $bad (input-vertex check not possible on $same_unreadable non-plain OFF inputs, distance check skipped on $distance_skipped large ones, not possible on $distance_unreadable that CGAL cannot read); exact Delaunay check: $([[ $exact_rc -eq 0 ]] && echo all passed || echo FAILED)"
 [[ $bad -eq 0 && $exact_rc -eq 0 ]]
