@@ -314,27 +314,61 @@ struct Adaptive_split_rule
         add((std::exp2(kk) - d_a) / (d_b - d_a) * L, dyer_bonus); // d_a -> 0, d_b -> L
     }
 
-    std::array<double, 16> score{};
-    std::array<int, 16> rank{};
+    // The score of candidate i is (nld_i + unbalance_i) - bonus_i, unbalance_i = 0.4 (0.5 -
+    // balance_i), and nld_i >= 0, so penalty_i = unbalance_i - bonus_i bounds it from below (also in
+    // floating point: rounding is monotonic). The look-ahead, the expensive part, is made in the order of the penalties, and
+    // stops once no candidate left can beat the best so far (ties go to the earlier candidate, as
+    // in a stable sort of the scores): the same choice as scoring every candidate.
+    std::array<double, 16> unbalance{}, penalty{};
+    const auto score_of = [&](int i) {
+      const double x = c[std::size_t(i)];
+      const int nld = p.exact_look_ahead ? (*p.exact_look_ahead)(parameter_between(p.t_a, p.t_b, x / L))
+                                         : nld_edges_after_split(w, x);
+      return double(nld) + unbalance[std::size_t(i)] - bonus[std::size_t(i)];
+    };
+    std::array<int, 16> order{};
     for(int i = 0; i < n; ++i) {
       const double x = c[std::size_t(i)];
       const double balance = (std::min)(x, L - x) / L; // (0, 0.5]
-      const int nld = p.exact_look_ahead ? (*p.exact_look_ahead)(parameter_between(p.t_a, p.t_b, x / L))
-                                         : nld_edges_after_split(w, x);
-      score[std::size_t(i)] = double(nld) + 0.4 * (0.5 - balance) - bonus[std::size_t(i)];
-      rank[std::size_t(i)] = i;
+      unbalance[std::size_t(i)] = 0.4 * (0.5 - balance);
+      penalty[std::size_t(i)] = unbalance[std::size_t(i)] - bonus[std::size_t(i)];
+      order[std::size_t(i)] = i;
     }
-    std::stable_sort(rank.begin(), rank.begin() + n,
-                     [&score](int i, int j) { return score[std::size_t(i)] < score[std::size_t(j)]; });
-    double best_x = n > 0 ? c[std::size_t(rank[0])] : 0.5 * L;
-    if(p.makes_degenerate_triangle)
-      for(int k = 0; k < n; ++k) {
+    std::stable_sort(order.begin(), order.begin() + n,
+                     [&penalty](int i, int j) { return penalty[std::size_t(i)] < penalty[std::size_t(j)]; });
+    std::array<double, 16> score{};
+    std::array<bool, 16> scored{};
+    int best = -1;
+    for(int k = 0; k < n; ++k) {
+      const int i = order[std::size_t(k)];
+      if(best >= 0 && (penalty[std::size_t(i)] > score[std::size_t(best)] ||
+                       (penalty[std::size_t(i)] == score[std::size_t(best)] && i > best)))
+        break; // i and every candidate after it score at least as much, and come later on ties
+      score[std::size_t(i)] = score_of(i);
+      scored[std::size_t(i)] = true;
+      if(best < 0 || score[std::size_t(i)] < score[std::size_t(best)] ||
+         (score[std::size_t(i)] == score[std::size_t(best)] && i < best))
+        best = i;
+    }
+    double best_x = n > 0 ? c[std::size_t(best)] : 0.5 * L;
+    if(p.makes_degenerate_triangle && n > 0 && (*p.makes_degenerate_triangle)(parameter_between(p.t_a, p.t_b, best_x / L))) {
+      // The best makes a zero-area triangle (rounded points): the next best, over all candidates.
+      std::array<int, 16> rank{};
+      for(int i = 0; i < n; ++i) {
+        if(!scored[std::size_t(i)])
+          score[std::size_t(i)] = score_of(i);
+        rank[std::size_t(i)] = i;
+      }
+      std::stable_sort(rank.begin(), rank.begin() + n,
+                       [&score](int i, int j) { return score[std::size_t(i)] < score[std::size_t(j)]; });
+      for(int k = 1; k < n; ++k) {
         const double x = c[std::size_t(rank[std::size_t(k)])];
         if(!(*p.makes_degenerate_triangle)(parameter_between(p.t_a, p.t_b, x / L))) {
           best_x = x;
           break;
         }
       }
+    }
     Split_decision d;
     d.t = parameter_between(p.t_a, p.t_b, best_x / L);
     d.in_interval = I.feasible && best_x >= I.lo && best_x <= I.hi;
