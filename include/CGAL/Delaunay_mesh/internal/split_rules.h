@@ -315,10 +315,11 @@ struct Adaptive_split_rule
     }
 
     // The score of candidate i is (nld_i + unbalance_i) - bonus_i, unbalance_i = 0.4 (0.5 -
-    // balance_i), and nld_i >= 0, so penalty_i = unbalance_i - bonus_i bounds it from below (also in
-    // floating point: rounding is monotonic). The look-ahead, the expensive part, is made in the order of the penalties, and
-    // stops once no candidate left can beat the best so far (ties go to the earlier candidate, as
-    // in a stable sort of the scores): the same choice as scoring every candidate.
+    // balance_i), and nld_i >= 0, so penalty_i = unbalance_i - bonus_i bounds it from below (also
+    // in floating point: rounding is monotonic). The look-ahead, the expensive part, is made in the
+    // order of the penalties, and stops once no candidate left can beat the best so far (ties go
+    // to the earlier candidate, as in a stable sort of the scores): the same choice as scoring
+    // every candidate.
     std::array<double, 16> unbalance{}, penalty{};
     const auto score_of = [&](int i) {
       const double x = c[std::size_t(i)];
@@ -351,7 +352,8 @@ struct Adaptive_split_rule
         best = i;
     }
     double best_x = n > 0 ? c[std::size_t(best)] : 0.5 * L;
-    if(p.makes_degenerate_triangle && n > 0 && (*p.makes_degenerate_triangle)(parameter_between(p.t_a, p.t_b, best_x / L))) {
+    if(p.makes_degenerate_triangle && n > 0 &&
+       (*p.makes_degenerate_triangle)(parameter_between(p.t_a, p.t_b, best_x / L))) {
       // The best makes a zero-area triangle (rounded points): the next best, over all candidates.
       std::array<int, 16> rank{};
       for(int i = 0; i < n; ++i) {
