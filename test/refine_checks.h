@@ -549,7 +549,7 @@ void rivals_on_a_small_cad_mesh(const std::string& tag)
   const auto st_one = DM::refine_to_delaunay_mesh(one_run, DMP::visitor(visitor));
   INFO(tag << " dragknob: default " << st.splits << " splits for " << to_split << " NLD edges to split, local rule alone "
            << st_one.splits);
-  CHECK(st_one.splits > 5 * to_split); // the condition for the rivals
+  CHECK(double(st_one.splits) > DM::internal::rival_splits_per_nld_edge * double(to_split)); // the rivals' condition
   CHECK(st.splits < st_one.splits);
   CHECK(DM::is_delaunay_mesh(one_run));
 }

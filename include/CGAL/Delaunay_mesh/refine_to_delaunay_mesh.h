@@ -150,6 +150,12 @@ constexpr double stack_win_splits_per_nld_edge = 2.;
 /// libcgal-demo meshes and win on 4; measured in the user manual, section "Split rules").
 constexpr double rival_splits_per_nld_edge = 5.;
 
+/// Whether the run of `s` took more than `k` splits per NLD edge of the input to split.
+inline bool more_splits_per_nld_edge_than(const Refinement_statistics& s, double k)
+{
+  return double(s.splits) > k * double(s.nld_before.non_flippable + s.nld_before.boundary);
+}
+
 template <class Refinement, class TriangleMesh, class VPM, class Traits, class Visitor, class OriginMap>
 Refinement_statistics adaptive_portfolio(TriangleMesh& tm, VPM vpm, const Traits& traits, Visitor visitor,
                                          OriginMap origin_map, const Refinement_options& user,
@@ -226,7 +232,7 @@ Refinement_statistics adaptive_portfolio(TriangleMesh& tm, VPM vpm, const Traits
     try {
       Refinement first(tm, vpm, traits, visitor, origin_map, local);
       const Refinement_statistics s = first.run();
-      if(double(s.splits) <= rival_splits_per_nld_edge * double(s.nld_before.non_flippable + s.nld_before.boundary))
+      if(!more_splits_per_nld_edge_than(s, rival_splits_per_nld_edge))
         return s;
       best = s;
       best_trial = FIRST_RUN;
@@ -245,8 +251,7 @@ Refinement_statistics adaptive_portfolio(TriangleMesh& tm, VPM vpm, const Traits
     }
   }
   const bool stack_win_is_final =
-      lost_to_the_stack && double(best.splits) <= stack_win_splits_per_nld_edge *
-                                                      double(best.nld_before.non_flippable + best.nld_before.boundary);
+      lost_to_the_stack && !more_splits_per_nld_edge_than(best, stack_win_splits_per_nld_edge);
   // Which trials follow: none after a final stack win; the rivals after a finished first run that
   // was not small; after a lost priority run, Dyer's rule, the protected rule and the rivals (the
   // unstopped local rule would repeat the lost run under the same cap); after a cascade or a
