@@ -318,6 +318,28 @@ void sub_ulp_cap_butterfly(const std::string& tag)
   CHECK(caps >= 6);
 }
 
+/// The rotated flat strip without the tolerance: its 500 diagonals are NLD and no longer flippable,
+/// so each is split. The end triangles have two boundary wings; where the rule's point leaves one
+/// NLD, the exact foot of the apex would leave none of that triangle's wings NLD, but from near an
+/// end of the diagonal it makes an angle near pi across, at the interior edge shared with the next
+/// pair, and the split runs on along the strip (before the exact foot was refused there: 9,318,
+/// 6,076 and 6,315 splits with Epeck on seeds 1, 3 and 4, against 2,787, 2,697 and 2,790 with
+/// Epick, for 451, 430 and 458 NLD edges). On both kernels: at most 8 splits per NLD edge of the
+/// input.
+template <class Mesh>
+void rotated_strip_without_tolerance(const std::string& tag)
+{
+  for(unsigned seed : {1u, 2u, 3u, 4u}) {
+    const std::string what = tag + " strip of 1000, rotated (seed " + std::to_string(seed) + ")";
+    const auto st = refine_checked<Mesh>(near_planar::rotated(near_planar::strip(1000), seed), DMP::default_values(),
+                                         what, false);
+    const std::size_t nld = st.nld_before.non_flippable + st.nld_before.boundary;
+    INFO(what << ": " << st.splits << " splits for " << nld << " NLD edges");
+    CHECK(nld >= 400);
+    CHECK(st.splits <= 8 * nld);
+  }
+}
+
 /// The planar inputs with and without the tolerance: unrotated, the tolerance changes nothing;
 /// rotated (three seeds), it gives the splits of the unrotated input and about its flips.
 template <class Mesh>

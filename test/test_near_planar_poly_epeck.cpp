@@ -24,6 +24,10 @@ TEST_CASE("Poly/Epeck a cap below the rounding next to a triangle", "[near-plana
 {
   dmt::near_planar_tests::sub_ulp_cap_butterfly<Mesh>(TAG);
 }
+TEST_CASE("Poly/Epeck the rotated flat strip without the tolerance", "[near-planar][degenerate]")
+{
+  dmt::near_planar_tests::rotated_strip_without_tolerance<Mesh>(TAG);
+}
 TEST_CASE("Poly/Epeck planar inputs with the tolerance", "[near-planar][tolerance]")
 {
   dmt::near_planar_tests::planar_inputs_with_tolerance<Mesh>(TAG);

@@ -24,6 +24,10 @@ TEST_CASE("SM/Epick a cap below the rounding next to a triangle", "[near-planar]
 {
   dmt::near_planar_tests::sub_ulp_cap_butterfly<Mesh>(TAG);
 }
+TEST_CASE("SM/Epick the rotated flat strip without the tolerance", "[near-planar][degenerate]")
+{
+  dmt::near_planar_tests::rotated_strip_without_tolerance<Mesh>(TAG);
+}
 TEST_CASE("SM/Epick planar inputs with the tolerance", "[near-planar][tolerance]")
 {
   dmt::near_planar_tests::planar_inputs_with_tolerance<Mesh>(TAG);

@@ -1087,18 +1087,24 @@ private:
     return sg == CGAL::NEGATIVE;
   }
 
+  /// Which wings `wing_nld_after_split_at()` looks at.
+  enum class Wings { ANY, BOUNDARY, INTERIOR };
+
   /// The wings of side `i` (0: the triangle of `h`, 1: the other one) of a split of the edge of
-  /// `h` at `p`: whether a boundary one (`boundary_only`) or any of them would be NLD, by the
-  /// traits' exact predicates. A boundary wing (a, c) is LD exactly when `p` lies on b's side of the
-  /// foot of c (its angle at `p` is then at most pi/2), (c, b) when `p` lies on a's side of it.
-  bool wing_nld_after_split_at(halfedge_descriptor h, const Point_3& p, int i, bool boundary_only) const
+  /// `h` at `p`: whether one of them of kind `which` (any, a boundary edge, an interior edge) would
+  /// be NLD, by the traits' exact predicates. A boundary wing (a, c) is LD exactly when `p` lies on
+  /// b's side of the foot of c (its angle at `p` is then at most pi/2), (c, b) when `p` lies on a's
+  /// side of it.
+  bool wing_nld_after_split_at(halfedge_descriptor h, const Point_3& p, int i, Wings which) const
   {
     const halfedge_descriptor side = i == 0 ? h : opposite(h, tm_);
     if(is_border(side, tm_))
       return false;
-    for(const halfedge_descriptor g : {next(side, tm_), prev(side, tm_)})
-      if((!boundary_only || is_border(opposite(g, tm_), tm_)) && wing_is_nld_after_split_at(g, p))
+    for(const halfedge_descriptor g : {next(side, tm_), prev(side, tm_)}) {
+      const bool boundary = is_border(opposite(g, tm_), tm_);
+      if((which == Wings::ANY || boundary == (which == Wings::BOUNDARY)) && wing_is_nld_after_split_at(g, p))
         return true;
+    }
     return false;
   }
 
@@ -1106,11 +1112,12 @@ private:
   /// look-ahead), the foot of an apex that is an input vertex on the input edge, constructed
   /// exactly (its parameter is a number of the kernel, not a double), if it lies strictly inside
   /// the sub-edge and leaves none of the six edges of the split NLD, or, where the rule's point
-  /// leaves a boundary wing of the apex's triangle NLD, none of that triangle's wings and fewer of
-  /// the six edges than the rule's point. The foot makes the angles at the new vertex in the
-  /// apex's triangle right: on a cap (an apex close to the edge) it is the one point that makes
-  /// both wings Delaunay, and a double parameter cannot express it. `t` is then a double
-  /// approximation of the foot's parameter (for the rules and Split_vertex_origin).
+  /// leaves a boundary wing of the apex's triangle NLD, none of that triangle's wings, no interior
+  /// wing of the other triangle and fewer of the six edges than the rule's point. The foot makes
+  /// the angles at the new vertex in the apex's triangle right: on a cap (an apex close to the
+  /// edge) it is the one point that makes both wings Delaunay, and a double parameter cannot
+  /// express it. `t` is then a double approximation of the foot's parameter (for the rules and
+  /// Split_vertex_origin).
   bool exact_foot(halfedge_descriptor h, std::int32_t e_in, double t_rule, Point_3& foot, double& t) const
   {
     typedef typename CGAL::Kernel_traits<Point_3>::Kernel K;
@@ -1146,13 +1153,17 @@ private:
       if(!CGAL::collinear_are_strictly_ordered_along_line(pa, x, pb))
         continue;
       // A foot that leaves nothing NLD; or, where the rule's point leaves a boundary wing of this
-      // side NLD, one that leaves no wing of this side NLD and fewer of the six edges NLD than the
-      // rule's point. A boundary wing is LD only on one side of the foot, so with two of them (a
-      // cap on the boundary) the foot is the one point of the edge that leaves that side Delaunay,
-      // and no double parameter gives it (why not any better foot: the user manual, section
-      // "Measurements behind the design choices").
+      // side NLD, one that leaves no wing of this side NLD, no interior wing of the other side NLD
+      // and fewer of the six edges NLD than the rule's point. A boundary wing is LD only on one
+      // side of the foot, so with two of them (a cap on the boundary) the foot is the one point of
+      // the edge that leaves that side Delaunay, and no double parameter gives it. An interior
+      // wing left NLD across would hand the split on to the neighbouring input edge: a foot near
+      // an end of a long sub-edge makes an angle near pi there, and along a strip of thin
+      // triangles each such split makes the next one (why not any better foot: the user manual,
+      // section "Measurements behind the design choices").
       if(nld_after_split_at(h, x, 1, i) == 0 ||
-         (wing_nld_after_split_at(h, rule_point, i, true) && !wing_nld_after_split_at(h, x, i, false) &&
+         (wing_nld_after_split_at(h, rule_point, i, Wings::BOUNDARY) &&
+          !wing_nld_after_split_at(h, x, i, Wings::ANY) && !wing_nld_after_split_at(h, x, 1 - i, Wings::INTERIOR) &&
           nld_after_split_at(h, x, 6, i) < rule_point_nld())) {
         foot = x;
         t = td;
