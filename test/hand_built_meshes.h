@@ -12,6 +12,7 @@
 #include <CGAL/Random.h>
 
 #include <array>
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -197,6 +198,38 @@ inline Soup squashed_cylinder(int around, int rows, double tau)
       s.add(std::cos(u), std::sin(u), h * j);
     }
   auto id = [around](int i, int j) { return std::size_t(j * around + (i % around + around) % around); };
+  for(int j = 0; j < rows; ++j)
+    for(int i = 0; i < around; ++i) {
+      if(j % 2 == 0) {
+        s.tri(id(i, j), id(i + 1, j), id(i, j + 1));
+        s.tri(id(i + 1, j), id(i + 1, j + 1), id(i, j + 1));
+      } else {
+        s.tri(id(i, j), id(i + 1, j), id(i + 1, j + 1));
+        s.tri(id(i, j), id(i + 1, j + 1), id(i, j + 1));
+      }
+    }
+  return s;
+}
+
+/// Rows of squashed triangles on a torus of radii 3 and 1, the tessellation of the anisotropy
+/// benchmark (benchmark/anisotropy_benchmark.cpp) with about `target` vertices: triangles of base
+/// b along the circles around the axis and height (sqrt 3 / 2) b / tau across them (tau measured
+/// on the circle of radius 3), every other circle turned by half a step, an even number of circles.
+inline Soup squashed_torus(double tau, double target)
+{
+  Soup s;
+  const double pi = 3.14159265358979323846, s3 = std::sqrt(3.) / 2.;
+  const double along = 6. * pi, across = 2. * pi;
+  const double b = std::sqrt(along * across * tau / (s3 * target));
+  const int around = (std::max)(3, int(std::lround(along / b)));
+  int rows = int(std::lround(across / (s3 * (along / around) / tau)));
+  rows = (std::max)(4, rows + rows % 2);
+  for(int j = 0; j < rows; ++j)
+    for(int i = 0; i < around; ++i) {
+      const double u = 2. * pi * (i + 0.5 * (j % 2)) / around, v = 2. * pi * j / rows;
+      s.add((3. + std::cos(v)) * std::cos(u), (3. + std::cos(v)) * std::sin(u), std::sin(v));
+    }
+  auto id = [around, rows](int i, int j) { return std::size_t((j % rows) * around + (i % around + around) % around); };
   for(int j = 0; j < rows; ++j)
     for(int i = 0; i < around; ++i) {
       if(j % 2 == 0) {

@@ -459,6 +459,30 @@ void anisotropic_torus(const std::string& tag)
   CHECK(topology(tm).euler() == 0);
 }
 
+/// The squashed torus of the anisotropy benchmark at tau = 16 with 5,000 vertices: the default
+/// rule needs no more splits than the midpoint rule alone. With exact points the first run of the
+/// adaptive rule cascades there (the feet of the two apexes of a chord differ by the rounding of
+/// the input, so no point of the chord leaves all four angles at it right); measured with
+/// Surface_mesh<Epeck>: Dyer's rule 150,150 splits, the protected adaptive rule 138,335, the
+/// unstopped one 75,667, the midpoint rule 40,956, which the last resort tries since (before, the
+/// default gave 75,667). With rounded points (Epick) the right-angle points give one split per
+/// chord.
+template <class Mesh>
+void squashed_torus_against_the_midpoint_rule(const std::string& tag)
+{
+  Mesh tm = build_mesh<Mesh>(squashed_torus(16., 5000.));
+  Mesh copy = tm;
+  const std::size_t V = topology(tm).vertices;
+  const auto st = refine_and_check(tm, tag + " squashed torus, tau 16");
+  const auto mid = refine_and_check(copy, tag + " squashed torus, tau 16, midpoint rule",
+                                    DMP::split_rule(DM::Split_rule::MIDPOINT));
+  INFO(tag << " squashed torus, tau 16, " << V << " vertices: " << st.splits << " splits, the midpoint rule "
+           << mid.splits);
+  CHECK(V >= 4500);
+  CHECK(st.splits <= mid.splits);
+  CHECK(topology(tm).euler() == 0);
+}
+
 /// Rows of squashed triangles on a cylinder (tau = 16, 12 x 201 vertices, apex angles of 165
 /// degrees; hand_built_meshes.h): every chord of a circle is NLD and non-flippable, and one split
 /// per chord, where both apexes see it at right angles, makes a Delaunay mesh. The default rule

@@ -30,6 +30,7 @@ TEST_CASE("Polyhedron/Epick real meshes", "[refine][real][large][boundary][poly]
 }
 TEST_CASE("Polyhedron/Epick hand-built cases", "[refine][hand-built][poly][epick]") { dmt::hand_built_all<Poly>(TAG); }
 TEST_CASE("Polyhedron/Epick anisotropic torus, default rule", "[refine][anisotropic][poly][epick]") { dmt::anisotropic_torus<Poly>(TAG); }
+TEST_CASE("Polyhedron/Epick squashed torus: no more splits than the midpoint rule", "[refine][anisotropic][poly][epick]") { dmt::squashed_torus_against_the_midpoint_rule<Poly>(TAG); }
 TEST_CASE("Polyhedron/Epick CAD mesh blade, default rule", "[refine][real][cad][poly][epick]") { dmt::cad_mesh<Poly>("blade.off", TAG, 400); }
 TEST_CASE("Polyhedron/Epick variants on the toy model", "[refine][variants][poly][epick]")
 {

@@ -123,8 +123,9 @@ Refinement_statistics best_of_two_orders(TriangleMesh& tm, VPM vpm, const Traits
 /// input to split — its splits cascade, a thing of CAD meshes with long thin fans and of zigzag
 /// cones (on which meshes: the user manual, section "Split rules") — or when it stops at the rounding limit of an
 /// inexact kernel. Then, in this order: the local rule with the stack order (unless the caller's
-/// order is the stack), stopped in the same way; Dyer's rule; the adaptive rule protecting small
-/// angles at input vertices by Dyer points; the local rule again, unstopped; each capped at one
+/// order is the stack), stopped in the same way; Dyer's rule; the midpoint rule with the stack
+/// order; the adaptive rule protecting small angles at input vertices by Dyer points; the local
+/// rule again, unstopped; each capped at one
 /// split fewer than the best so far. The smallest result is kept (re-run if it was not the last one
 /// made). Every run is finite: the stopped ones by their stop, Dyer's by Dyer et al.'s argument (or
 /// by the best before it), the others by the cap of the best so far. If no run before them finished
@@ -255,7 +256,9 @@ Refinement_statistics adaptive_portfolio(TriangleMesh& tm, VPM vpm, const Traits
   // Which trials follow: none after a final stack win; the rivals after a finished first run that
   // was not small; after a lost priority run, Dyer's rule, the protected rule and the rivals (the
   // unstopped local rule would repeat the lost run under the same cap); after a cascade or a
-  // failure, the stack run (unless made or moot), Dyer's rule, the protected and the unstopped rule.
+  // failure, the stack run (unless made or moot), Dyer's rule, the midpoint rival (before the two
+  // slow ones, which it then caps: with exact points on the anisotropic torus it is the smallest),
+  // the protected and the unstopped rule.
   std::vector<int> to_try;
   if(not_small)
     to_try = {PAPER_RIVAL, MIDPOINT_RIVAL};
@@ -264,7 +267,7 @@ Refinement_statistics adaptive_portfolio(TriangleMesh& tm, VPM vpm, const Traits
   else if(!lost_to_the_stack) {
     if(!stack_first && user.order != Processing_order::STACK)
       to_try.push_back(STACK_RUN);
-    to_try.insert(to_try.end(), {DYER_RUN, PROTECTED_RUN, UNSTOPPED_RUN});
+    to_try.insert(to_try.end(), {DYER_RUN, MIDPOINT_RIVAL, PROTECTED_RUN, UNSTOPPED_RUN});
   }
   for(std::size_t i = 0; i < to_try.size(); ++i) {
     const int k = to_try[i];
@@ -344,7 +347,7 @@ Refinement_statistics adaptive_portfolio(TriangleMesh& tm, VPM vpm, const Traits
 /// The split rule is `Split_rule::ADAPTIVE` unless `split_rule` says otherwise: candidate points of
 /// the edge weighed by a look-ahead (how many of the six edges the split makes or changes would be
 /// NLD), its work list ordered by `Processing_order::PRIORITY`, with a last resort on runs whose
-/// splits cascade (the first run stopped at 8 splits per NLD edge to split, then up to four more
+/// splits cascade (the first run stopped at 8 splits per NLD edge to split, then up to five more
 /// runs, the smallest result kept; see \ref Delaunay_mesh_split_rules "Split rules").
 ///
 /// Termination (\ref Delaunay_mesh_termination "Termination"): with `ADAPTIVE` and `MIDPOINT`, after
