@@ -474,6 +474,67 @@ void check_optimal_placement(const std::string& name, const std::string& tag)
   }
 }
 
+/// The largest distance from a boundary vertex of `before` to the boundary edges of `after`
+/// (double arithmetic, every pair), relative to the diagonal of the bounding box of `before`.
+template <class Mesh>
+double boundary_deviation(const Mesh& before, const Mesh& after)
+{
+  typedef CGAL::Simple_cartesian<double> DK;
+  const auto D = [](const auto& p) {
+    return DK::Point_3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+  };
+  std::vector<DK::Segment_3> segments;
+  for(const auto h : halfedges(after))
+    if(CGAL::is_border(h, after))
+      segments.emplace_back(D(get(CGAL::vertex_point, after, source(h, after))),
+                            D(get(CGAL::vertex_point, after, target(h, after))));
+  CGAL::Bbox_3 box;
+  double worst = 0.;
+  for(const auto v : vertices(before)) {
+    const DK::Point_3 p = D(get(CGAL::vertex_point, before, v));
+    box += p.bbox();
+    if(!CGAL::is_border(v, before))
+      continue;
+    double best = std::numeric_limits<double>::infinity();
+    for(const DK::Segment_3& sg : segments)
+      best = (std::min)(best, CGAL::squared_distance(p, sg));
+    worst = (std::max)(worst, best);
+  }
+  const double diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
+                                    CGAL::square(box.zmax() - box.zmin()));
+  return std::sqrt(worst) / diagonal;
+}
+
+/// The boundary planes of the quadrics (internal/quadrics.h, Quadric::of_boundary_edge()): the
+/// refined `holes.off` (304 boundary edges on 8 holes and an outer border), simplified to half its
+/// vertices, keeps its boundary within 0.1 % of its bounding-box diagonal, with either placement.
+/// Measured with Surface_mesh<Epick>: 0.027 % (half-edge) and 0.020 % (optimal); without the
+/// boundary planes 0.57 % and 0.44 % (a boundary vertex then costs only the planes of its faces,
+/// and the borders of the holes were cut short); simplify_benchmark: Hausdorff 4.0 -> 1.16 per
+/// mille at this target.
+template <class Mesh>
+void boundary_planes_keep_the_boundary(const std::string& tag)
+{
+  const Mesh refined = refined_mesh<Mesh>("holes.off");
+  REQUIRE(count_boundary_cycles(refined) >= 2);
+  for(const DM::Placement placement : {DM::Placement::HALF_EDGE, DM::Placement::OPTIMAL}) {
+    const std::string what = tag + " holes.off, " + (placement == DM::Placement::HALF_EDGE ? "half-edge" : "optimal");
+    Mesh tm = refined;
+    const Simplification_input in = take_simplification_input(tm);
+    DM::Simplification_sequence seq;
+    DM::Simplification_statistics st;
+    REQUIRE_NOTHROW(st = DM::simplify_delaunay_mesh(tm, DMP::target_number_of_vertices(in.live / 2, DMP::placement(placement))
+                                                              .visitor(DM::Simplification_recorder(seq))));
+    collect_garbage_if_any(tm);
+    const Exact_point_set moved = moved_points(seq);
+    check_simplification(tm, in, st, seq, in.live / 2, what, &moved);
+    const double deviation = boundary_deviation(refined, tm);
+    INFO(what << ": boundary deviation " << 100. * deviation << " % of the diagonal");
+    std::cout << "  " << what << ": boundary deviation " << 100. * deviation << " % of the diagonal" << std::endl;
+    CHECK(deviation < 1e-3);
+  }
+}
+
 } // namespace dmt
 
 #endif // DELAUNAY_MESH_TEST_SIMPLIFY_CHECKS_H

@@ -24,3 +24,8 @@ TEST_CASE("simplify Polyhedron/Epeck: optimal placement, with levels, replay, co
 {
   dmt::check_optimal_placement<Mesh>("elephant-with-holes.off", "Polyhedron/Epeck");
 }
+
+TEST_CASE("simplify Polyhedron/Epeck: the boundary planes of the quadrics keep the boundary", "[simplify][quadrics][poly][epeck]")
+{
+  dmt::boundary_planes_keep_the_boundary<Mesh>("Polyhedron/Epeck");
+}

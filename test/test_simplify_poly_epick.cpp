@@ -309,3 +309,8 @@ TEST_CASE("simplify Poly/Epick: optimal placement, with levels, replay, constrai
 {
   dmt::check_optimal_placement<Poly>("elephant.off", "Poly/Epick");
 }
+
+TEST_CASE("simplify Poly/Epick: the boundary planes of the quadrics keep the boundary", "[simplify][quadrics][poly][epick]")
+{
+  dmt::boundary_planes_keep_the_boundary<Poly>("Poly/Epick");
+}

@@ -37,3 +37,8 @@ TEST_CASE("simplify SM/Epeck: optimal placement, with levels, replay, constraint
 {
   dmt::check_optimal_placement<Mesh>("elephant-with-holes.off", "SM/Epeck");
 }
+
+TEST_CASE("simplify SM/Epeck: the boundary planes of the quadrics keep the boundary", "[simplify][quadrics][sm][epeck]")
+{
+  dmt::boundary_planes_keep_the_boundary<Mesh>("SM/Epeck");
+}

@@ -173,3 +173,8 @@ TEST_CASE("simplify SM/Epick: optimal placement, with levels, replay, constraint
 {
   dmt::check_optimal_placement<Mesh>("elephant-with-holes.off", "SM/Epick");
 }
+
+TEST_CASE("simplify SM/Epick: the boundary planes of the quadrics keep the boundary", "[simplify][quadrics][sm][epick]")
+{
+  dmt::boundary_planes_keep_the_boundary<Mesh>("SM/Epick");
+}

@@ -2,7 +2,8 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
 //
 // Garland-Heckbert plane quadrics (Liu et al. 2015, Section 5.3): Q_v sums the squared-distance
-// quadrics of the planes of v's faces, so that v'^T Q_v v' measures how far v' is from them.
+// quadrics of the planes of v's faces (and of the boundary planes of its boundary edges), so that
+// v'^T Q_v v' measures how far v' is from them.
 // The error only ranks removals; no decision about the Delaunay property depends on it.
 
 #ifndef CGAL_DELAUNAY_MESH_INTERNAL_QUADRICS_H
@@ -40,6 +41,31 @@ public:
     for(int i = 0; i < 4; ++i)
       for(int j = i; j < 4; ++j)
         Q.q_[k++] = v[i] * v[j];
+    return Q;
+  }
+
+  /// The quadric of the plane through the boundary edge (p, q) of the triangle (p, q, r) that is
+  /// perpendicular to the triangle, times `weight`: the boundary constraint of Garland and
+  /// Heckbert (1997), which makes moving a boundary vertex off its boundary line cost as moving
+  /// it off the surface does; zero for a degenerate triangle.
+  static Quadric of_boundary_edge(const std::array<double, 3>& p, const std::array<double, 3>& q,
+                                  const std::array<double, 3>& r, double weight)
+  {
+    const double e[3] = {q[0] - p[0], q[1] - p[1], q[2] - p[2]};
+    const double f[3] = {r[0] - p[0], r[1] - p[1], r[2] - p[2]};
+    const double n[3] = {e[1] * f[2] - e[2] * f[1], e[2] * f[0] - e[0] * f[2], e[0] * f[1] - e[1] * f[0]};
+    double a = e[1] * n[2] - e[2] * n[1], b = e[2] * n[0] - e[0] * n[2], c = e[0] * n[1] - e[1] * n[0];
+    const double len = std::sqrt(a * a + b * b + c * c);
+    Quadric Q;
+    if(!(len > 0.))
+      return Q;
+    a /= len; b /= len; c /= len;
+    const double d = -(a * p[0] + b * p[1] + c * p[2]);
+    const double v[4] = {a, b, c, d};
+    int k = 0;
+    for(int i = 0; i < 4; ++i)
+      for(int j = i; j < 4; ++j)
+        Q.q_[k++] = weight * v[i] * v[j];
     return Q;
   }
 

@@ -154,6 +154,15 @@ private:
         record(v).Q += Q;
         record(v).lambda += 1.;
       }
+      // boundary edges: the plane through the edge perpendicular to the face, for both ends
+      for(const halfedge_descriptor g : CGAL::halfedges_around_face(h, tm_)) {
+        if(!is_border(opposite(g, tm_), tm_))
+          continue;
+        const vertex_descriptor p = source(g, tm_), q = target(g, tm_), r = target(next(g, tm_), tm_);
+        const Quadric B = Quadric::of_boundary_edge(xyz(p), xyz(q), xyz(r), boundary_plane_weight);
+        record(p).Q += B;
+        record(q).Q += B;
+      }
     }
   }
 
@@ -499,6 +508,10 @@ private:
   // type I on the error with the flips' term (measured against the paper's rule and against
   // trying every neighbour: the user manual, section "Measurements behind the design choices").
   static constexpr std::size_t type_II_candidates() { return 2; }
+  /// The weight of the boundary planes in Q_v (Quadric::of_boundary_edge()): that of the
+  /// discontinuity planes of CGAL's Garland-Heckbert policies (their default multiplier), whose
+  /// face planes have unit normals as ours do.
+  static constexpr double boundary_plane_weight = 100.;
   bool rank_type_II() const { return placement_ == Placement::OPTIMAL; }
 };
 
