@@ -181,6 +181,27 @@ inline Soup torus(int n, int m, double R, double r)
   return s;
 }
 
+/// The triangles of `rows` bands between circles of `around` points each (circle j holds the points
+/// j * around to j * around + around - 1; every other circle turned by half a step), `circles`
+/// circles in all: rows + 1 for an open band, rows (even) for a closed one, whose last band joins
+/// the first circle.
+inline void offset_rows(Soup& s, int around, int rows, int circles)
+{
+  auto id = [around, circles](int i, int j) {
+    return std::size_t((j % circles) * around + (i % around + around) % around);
+  };
+  for(int j = 0; j < rows; ++j)
+    for(int i = 0; i < around; ++i) {
+      if(j % 2 == 0) {
+        s.tri(id(i, j), id(i + 1, j), id(i, j + 1));
+        s.tri(id(i + 1, j), id(i + 1, j + 1), id(i, j + 1));
+      } else {
+        s.tri(id(i, j), id(i + 1, j), id(i + 1, j + 1));
+        s.tri(id(i, j), id(i + 1, j + 1), id(i, j + 1));
+      }
+    }
+}
+
 /// Rows of squashed triangles on a cylinder of radius 1 (the tessellation of the anisotropy
 /// benchmark): `around` points per circle, every other circle turned by half a step, circles
 /// (sqrt 3 / 2) (2 pi / around) / tau apart, `rows` bands of triangles, open at both ends. Every
@@ -197,17 +218,7 @@ inline Soup squashed_cylinder(int around, int rows, double tau)
       const double u = 2. * pi * (i + 0.5 * (j % 2)) / around;
       s.add(std::cos(u), std::sin(u), h * j);
     }
-  auto id = [around](int i, int j) { return std::size_t(j * around + (i % around + around) % around); };
-  for(int j = 0; j < rows; ++j)
-    for(int i = 0; i < around; ++i) {
-      if(j % 2 == 0) {
-        s.tri(id(i, j), id(i + 1, j), id(i, j + 1));
-        s.tri(id(i + 1, j), id(i + 1, j + 1), id(i, j + 1));
-      } else {
-        s.tri(id(i, j), id(i + 1, j), id(i + 1, j + 1));
-        s.tri(id(i, j), id(i + 1, j + 1), id(i, j + 1));
-      }
-    }
+  offset_rows(s, around, rows, rows + 1);
   return s;
 }
 
@@ -229,17 +240,7 @@ inline Soup squashed_torus(double tau, double target)
       const double u = 2. * pi * (i + 0.5 * (j % 2)) / around, v = 2. * pi * j / rows;
       s.add((3. + std::cos(v)) * std::cos(u), (3. + std::cos(v)) * std::sin(u), std::sin(v));
     }
-  auto id = [around, rows](int i, int j) { return std::size_t((j % rows) * around + (i % around + around) % around); };
-  for(int j = 0; j < rows; ++j)
-    for(int i = 0; i < around; ++i) {
-      if(j % 2 == 0) {
-        s.tri(id(i, j), id(i + 1, j), id(i, j + 1));
-        s.tri(id(i + 1, j), id(i + 1, j + 1), id(i, j + 1));
-      } else {
-        s.tri(id(i, j), id(i + 1, j), id(i + 1, j + 1));
-        s.tri(id(i, j), id(i + 1, j + 1), id(i, j + 1));
-      }
-    }
+  offset_rows(s, around, rows, rows);
   return s;
 }
 

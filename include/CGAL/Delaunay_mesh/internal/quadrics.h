@@ -29,19 +29,7 @@ public:
   {
     const double ux = q[0] - p[0], uy = q[1] - p[1], uz = q[2] - p[2];
     const double vx = r[0] - p[0], vy = r[1] - p[1], vz = r[2] - p[2];
-    double a = uy * vz - uz * vy, b = uz * vx - ux * vz, c = ux * vy - uy * vx;
-    const double n = std::sqrt(a * a + b * b + c * c);
-    Quadric Q;
-    if(!(n > 0.))
-      return Q;
-    a /= n; b /= n; c /= n;
-    const double d = -(a * p[0] + b * p[1] + c * p[2]);
-    const double v[4] = {a, b, c, d};
-    int k = 0;
-    for(int i = 0; i < 4; ++i)
-      for(int j = i; j < 4; ++j)
-        Q.q_[k++] = v[i] * v[j];
-    return Q;
+    return of_plane(uy * vz - uz * vy, uz * vx - ux * vz, ux * vy - uy * vx, p, 1.);
   }
 
   /// The quadric of the plane through the boundary edge (p, q) of the triangle (p, q, r) that is
@@ -54,19 +42,7 @@ public:
     const double e[3] = {q[0] - p[0], q[1] - p[1], q[2] - p[2]};
     const double f[3] = {r[0] - p[0], r[1] - p[1], r[2] - p[2]};
     const double n[3] = {e[1] * f[2] - e[2] * f[1], e[2] * f[0] - e[0] * f[2], e[0] * f[1] - e[1] * f[0]};
-    double a = e[1] * n[2] - e[2] * n[1], b = e[2] * n[0] - e[0] * n[2], c = e[0] * n[1] - e[1] * n[0];
-    const double len = std::sqrt(a * a + b * b + c * c);
-    Quadric Q;
-    if(!(len > 0.))
-      return Q;
-    a /= len; b /= len; c /= len;
-    const double d = -(a * p[0] + b * p[1] + c * p[2]);
-    const double v[4] = {a, b, c, d};
-    int k = 0;
-    for(int i = 0; i < 4; ++i)
-      for(int j = i; j < 4; ++j)
-        Q.q_[k++] = weight * v[i] * v[j];
-    return Q;
+    return of_plane(e[1] * n[2] - e[2] * n[1], e[2] * n[0] - e[0] * n[2], e[0] * n[1] - e[1] * n[0], p, weight);
   }
 
   Quadric& operator+=(const Quadric& o)
@@ -134,6 +110,25 @@ public:
   }
 
 private:
+  /// `weight` times the quadric of the plane through `p` with normal (a, b, c) (normalized here);
+  /// zero for a zero normal.
+  static Quadric of_plane(double a, double b, double c, const std::array<double, 3>& p, double weight)
+  {
+    Quadric Q;
+    const double n = std::sqrt(a * a + b * b + c * c);
+    if(!(n > 0.))
+      return Q;
+    a /= n;
+    b /= n;
+    c /= n;
+    const double v[4] = {a, b, c, -(a * p[0] + b * p[1] + c * p[2])};
+    int k = 0;
+    for(int i = 0; i < 4; ++i)
+      for(int j = i; j < 4; ++j)
+        Q.q_[k++] = weight * v[i] * v[j];
+    return Q;
+  }
+
   std::array<double, 10> q_;
 };
 
