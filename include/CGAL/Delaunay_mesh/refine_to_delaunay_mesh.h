@@ -176,7 +176,8 @@ Refinement_statistics adaptive_portfolio(TriangleMesh& tm, VPM vpm, const Traits
   // meshes keeps the splits consistent (measured: the user manual, section "Processing order").
   // The rivals, the paper's rule and the midpoint rule with the stack, follow where the local rule
   // finished but was not small (a finished first run, above `rival_splits_per_nld_edge`, or a stack
-  // win); the last entry stands for the first run, for its re-run.
+  // win), and the midpoint rule also after a cascade; the last entry stands for the first run, for
+  // its re-run.
   struct Trial
   {
     Split_rule rule;
