@@ -30,6 +30,7 @@
 // the tables instead of ending the benchmark. The program prints a markdown report and writes it to
 // --out; with --png it writes the curve data (--plot-data) and a gnuplot script and runs gnuplot.
 
+#include <CGAL/Random.h>
 #include <CGAL/Delaunay_mesh/is_delaunay_mesh.h>
 #include <CGAL/Delaunay_mesh/refine_to_delaunay_mesh.h>
 #include <CGAL/Delaunay_mesh/simplification_visitor.h>
@@ -189,6 +190,11 @@ typedef CGAL::AABB_tree<Tree_traits> Tree;
 std::vector<Point> sample(const Mesh& m, double density)
 {
   std::vector<Point> points;
+  // CGAL 5.5.1's random sampler draws the face from the seeded generator, but the point inside
+  // the face from CGAL::get_default_random() (seeded from the clock; Generic_random_point_generator
+  // constructs Random_points_in_triangle_3 without its generator): seeded here too, or the
+  // distances of the same meshes differ from run to run (by up to 10 %, measured)
+  CGAL::get_default_random() = CGAL::Random(1);
   PMP::sample_triangle_mesh(m, std::back_inserter(points),
                             CGAL::parameters::number_of_points_per_area_unit(density)
                                 .do_sample_vertices(true)
