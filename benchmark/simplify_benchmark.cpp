@@ -193,7 +193,7 @@ std::vector<Point> sample(const Mesh& m, double density)
   // CGAL 5.5.1's random sampler draws the face from the seeded generator, but the point inside
   // the face from CGAL::get_default_random() (seeded from the clock; Generic_random_point_generator
   // constructs Random_points_in_triangle_3 without its generator): seeded here too, or the
-  // distances of the same meshes differ from run to run (by up to 10 %, measured)
+  // distances of the same meshes differ from run to run (by several per cent; benchmark/RESULTS.md)
   CGAL::get_default_random() = CGAL::Random(1);
   PMP::sample_triangle_mesh(m, std::back_inserter(points),
                             CGAL::parameters::number_of_points_per_area_unit(density)

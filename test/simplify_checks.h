@@ -21,6 +21,7 @@
 #include "refine_checks.h"
 
 #include <CGAL/Delaunay_mesh/simplify_delaunay_mesh.h>
+#include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/boost/graph/copy_face_graph.h>
 
 #include <algorithm>
@@ -488,18 +489,17 @@ double boundary_deviation(const Mesh& before, const Mesh& after)
     if(CGAL::is_border(h, after))
       segments.emplace_back(D(get(CGAL::vertex_point, after, source(h, after))),
                             D(get(CGAL::vertex_point, after, target(h, after))));
-  CGAL::Bbox_3 box;
   double worst = 0.;
   for(const auto v : vertices(before)) {
-    const DK::Point_3 p = D(get(CGAL::vertex_point, before, v));
-    box += p.bbox();
     if(!CGAL::is_border(v, before))
       continue;
+    const DK::Point_3 p = D(get(CGAL::vertex_point, before, v));
     double best = std::numeric_limits<double>::infinity();
     for(const DK::Segment_3& sg : segments)
       best = (std::min)(best, CGAL::squared_distance(p, sg));
     worst = (std::max)(worst, best);
   }
+  const CGAL::Bbox_3 box = CGAL::Polygon_mesh_processing::bbox(before);
   const double diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
                                     CGAL::square(box.zmax() - box.zmin()));
   return std::sqrt(worst) / diagonal;
