@@ -288,6 +288,32 @@ void check_simplification(const Mesh& tm, const Simplification_input& in, const 
   check_simplified_mesh(tm, in, what, moved);
 }
 
+/// The half-edge collapses of `tm` (no vertex constrained, no feature edge) that are type-I or
+/// type-II removals, type II also with flips beyond the hole as the simplification tries them
+/// once stuck: none may be left when it stops with Simplification_stop::NO_REMOVABLE_VERTEX.
+template <class Mesh>
+std::size_t removable_half_edge_collapses(const Mesh& tm)
+{
+  typedef typename boost::graph_traits<Mesh>::vertex_descriptor vertex_descriptor;
+  typedef typename boost::graph_traits<Mesh>::edge_descriptor edge_descriptor;
+  typedef typename CGAL::Kernel_traits<typename boost::property_traits<
+      typename boost::property_map<Mesh, CGAL::vertex_point_t>::const_type>::value_type>::Kernel Kernel;
+  const DM::Delaunay_mesh_traits_3<Kernel> traits;
+  const auto vpm = get(CGAL::vertex_point, tm);
+  const auto no_fixed = [](vertex_descriptor) { return false; };
+  const auto no_feature = [](edge_descriptor) { return false; };
+  std::size_t n = 0;
+  std::vector<std::array<vertex_descriptor, 2> > flips;
+  for(const auto g : halfedges(tm)) {
+    double d2 = 0.;
+    if(DM::internal::is_type_I_collapse(g, tm, vpm, traits, no_fixed, no_feature) ||
+       DM::internal::is_type_II_collapse(g, tm, vpm, traits, no_fixed, no_feature, flips, d2,
+                                         DM::internal::stuck_max_absorbed_triangles))
+      ++n;
+  }
+  return n;
+}
+
 /// Simplifies `tm` (a Delaunay mesh) to `target` vertices with `base_np` plus a recording visitor,
 /// checks everything, and returns the statistics (and the removals in `seq_out` if given).
 template <class Mesh, class NP>

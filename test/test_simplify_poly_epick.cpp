@@ -91,6 +91,16 @@ TEST_CASE("simplify Poly/Epick: real meshes at 50 % and 10 %", "[simplify][real]
   DYNAMIC_SECTION(file) { dmt::refine_and_simplify_fractions<Poly>(file, {0.5, 0.1}, "Poly/Epick"); }
 }
 
+TEST_CASE("simplify Poly/Epick: a torus stops only where no vertex is removable", "[simplify][stuck][poly][epick]")
+{
+  Poly tm = dmt::build_mesh<Poly>(dmt::torus(24, 12, 3., 1.));
+  DM::refine_to_delaunay_mesh(tm);
+  const auto st = dmt::simplify_and_check(tm, 4, "Poly/Epick torus 24x12");
+  CHECK(st.stop == DM::Simplification_stop::NO_REMOVABLE_VERTEX); // a torus needs >= 7 vertices
+  CHECK(dmt::removable_half_edge_collapses(tm) == 0);
+  CHECK(dmt::topology(tm).euler() == 0);
+}
+
 TEST_CASE("simplify Poly_with_id/Epick: constrained vertices are kept", "[simplify][constraints][poly][epick]")
 {
   Poly_id tm = dmt::refined_mesh<Poly_id>("elephant.off");

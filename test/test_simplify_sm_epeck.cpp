@@ -29,6 +29,7 @@ TEST_CASE("simplify SM/Epeck: a torus keeps its genus down to the smallest Delau
   tm.collect_garbage();
   const auto st = dmt::simplify_and_check(tm, 4, "SM/Epeck torus 24x12");
   CHECK(st.stop == CGAL::Delaunay_mesh::Simplification_stop::NO_REMOVABLE_VERTEX); // a torus needs >= 7 vertices
+  CHECK(dmt::removable_half_edge_collapses(tm) == 0);
   CHECK(dmt::topology(tm).euler() == 0);
 }
 

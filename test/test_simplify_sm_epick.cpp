@@ -94,6 +94,45 @@ TEST_CASE("simplify SM/Epick: a torus keeps its genus", "[simplify][hand-built][
   (void)st;
 }
 
+TEST_CASE("simplify SM/Epick: it stops short of the target only where no vertex is removable",
+          "[simplify][stuck][sm][epick]")
+{
+  // man at 350 vertices: with the caps on the candidates tried per vertex (4 moved targets, type
+  // II on 2 edges), the optimal placement stopped at 370 vertices, and the half-edge one at 493,
+  // with removals left. Once stuck, every candidate of every vertex is tried (type II with flips
+  // beyond the hole too).
+  const Mesh refined = dmt::refined_mesh<Mesh>("man.off");
+  {
+    Mesh tm = refined;
+    const auto st = DM::simplify_delaunay_mesh(
+        tm, DMP::target_number_of_vertices(350).placement(DM::Placement::OPTIMAL));
+    tm.collect_garbage();
+    CHECK(st.stop == DM::Simplification_stop::TARGET_REACHED);
+    CHECK(tm.number_of_vertices() == 350);
+    CHECK(CGAL::is_valid_polygon_mesh(tm));
+    const dmt::Exact_report rep = dmt::exact_delaunay_report(tm);
+    CHECK(rep.interior_nld == 0);
+    CHECK(rep.degenerate_faces == 0);
+    CHECK(dmt::topology(tm).euler() == dmt::topology(refined).euler());
+  }
+  {
+    Mesh tm = refined;
+    DM::Simplification_sequence seq;
+    const auto st = dmt::simplify_and_check(tm, 350, "man, half-edge placement", DMP::default_values(), &seq);
+    if(st.stop == DM::Simplification_stop::NO_REMOVABLE_VERTEX)
+      CHECK(dmt::removable_half_edge_collapses(tm) == 0);
+    else
+      CHECK(st.stop == DM::Simplification_stop::TARGET_REACHED);
+    // the removals of the last passes (type II beyond the hole among them) replay exactly
+    Mesh replayed = refined;
+    DM::replay_simplification(replayed, seq, st.output_vertices);
+    replayed.collect_garbage();
+    std::string why;
+    CHECK(dmt::same_geometry(replayed, tm, &why));
+    INFO(why);
+  }
+}
+
 TEST_CASE("simplify SM/Epick: constrained vertices and edges are kept", "[simplify][constraints][sm][epick]")
 {
   Mesh tm = dmt::load_mesh<Mesh>("elephant.off");

@@ -20,7 +20,8 @@ namespace Delaunay_mesh {
 enum class Removal_type
 {
   TYPE_I = 1, ///< a half-edge collapse that leaves every edge locally Delaunay (Definition 5)
-  TYPE_II = 2 ///< a collapse followed by edge flips in the hole, which make it Delaunay (Definition 6)
+  TYPE_II = 2 ///< a collapse followed by edge flips in the hole, which make it Delaunay (Definition 6);
+              ///< once the simplification is stuck, the flips may also reach beyond the hole
 };
 
 /// \ingroup PkgDelaunayMeshRef

@@ -21,8 +21,10 @@ enum class Simplification_stop
 {
   TARGET_REACHED,        ///< the mesh has the requested number of vertices
   ERROR_BOUND,           ///< the next removal would exceed the error bound
-  NO_REMOVABLE_VERTEX    ///< no vertex can be removed while keeping the mesh Delaunay (a mesh with
-                         ///< b boundary cycles keeps at least 3 b vertices, whatever the geometry)
+  NO_REMOVABLE_VERTEX    ///< no vertex can be removed while keeping the mesh Delaunay: after a last
+                         ///< pass over every candidate of every vertex, no collapse is a type-I or
+                         ///< type-II removal (a mesh with b boundary cycles keeps at least 3 b
+                         ///< vertices, whatever the geometry)
 };
 
 /// \ingroup PkgDelaunayMeshRef

@@ -355,13 +355,23 @@ bool is_type_I_collapse(typename boost::graph_traits<TriangleMesh>::halfedge_des
 /// is taken only if its two new triangles are proper and turn the same way as the two it replaces,
 /// and its new edge does not exist elsewhere. On success `flips` holds the diagonals to flip after
 /// the collapse, in order (w stands for the kept vertex), and `squared_hausdorff` the squared
-/// distance d_H^2 of eq. (3) between the centroids of the fan and the flipped triangulation.
+/// distance d_H^2 of eq. (3) between the centroids of the old triangles and the flipped ones.
+///
+/// With `max_absorbed` > 0, the flips may go beyond the hole (an extension of the paper's type II,
+/// for where the simplification is stuck without it): when the hole is Delaunay inside but a side
+/// of it is not, the triangle outside that side joins the region (if its third vertex is not in the
+/// region already and the side is neither a boundary nor a feature edge), the side becomes a
+/// diagonal, and the flips go on; at most `max_absorbed` triangles join. Every test below then
+/// applies to the whole region: its old triangles are the fan and the triangles that joined.
+/// The `max_absorbed` of is_type_II_collapse() once the simplification is stuck without it.
+constexpr int stuck_max_absorbed_triangles = 16;
+
 template <class TriangleMesh, class VertexPointMap, class Traits, class IsFixed, class IsFeature>
 bool is_type_II_collapse(
     typename boost::graph_traits<TriangleMesh>::halfedge_descriptor g, const TriangleMesh& tm,
     const VertexPointMap& vpm, const Traits& traits, const IsFixed& is_fixed, const IsFeature& is_feature,
     std::vector<std::array<typename boost::graph_traits<TriangleMesh>::vertex_descriptor, 2> >& flips,
-    double& squared_hausdorff)
+    double& squared_hausdorff, int max_absorbed = 0)
 {
   typedef boost::graph_traits<TriangleMesh> GT;
   typedef typename GT::vertex_descriptor vertex_descriptor;
@@ -376,26 +386,37 @@ bool is_type_II_collapse(
   if(!collapse_is_allowed(g, tm, is_fixed, is_feature) || !CGAL::Euler::does_satisfy_link_condition(edge(g, tm), tm))
     return false;
 
-  // The ring of v, counter-clockwise from w = ring[0], and the halfedge of each hole side
-  // ring[i] -> ring[i+1] inside the star of v (its opposite lies outside the hole).
-  std::vector<vertex_descriptor> ring;
-  std::vector<halfedge_descriptor> side;
+  // The region's vertices: first the ring of v, counter-clockwise from w = pts[0], then the third
+  // vertices of the triangles that join. Its sides (a, b), directed as the region's triangle on
+  // them turns, each with the halfedge a -> b inside the region (its opposite lies outside) and
+  // the old triangle on that side, (a, b, old): v for the sides of the hole.
+  std::vector<vertex_descriptor> pts;
+  struct Side
+  {
+    int a, b;
+    halfedge_descriptor h;
+    vertex_descriptor old;
+  };
+  std::vector<Side> sides;
   halfedge_descriptor h = g;
   do {
-    ring.push_back(target(h, tm));
-    side.push_back(next(h, tm));
+    pts.push_back(target(h, tm));
     h = opposite(prev(h, tm), tm);
-  } while(h != g && ring.size() <= 64);
+  } while(h != g && pts.size() <= 64);
   if(h != g)
     return false; // degree too high for a local re-triangulation
-  const int k = int(ring.size());
+  const int k = int(pts.size());
   if(k < 4)
     return false; // nothing to flip: type I or nothing
+  h = g;
+  for(int i = 0; i < k; ++i, h = opposite(prev(h, tm), tm))
+    sides.push_back(Side{i, (i + 1) % k, next(h, tm), v});
 
-  const auto P = [&](int i) -> decltype(get(vpm, v)) { return get(vpm, ring[i]); };
+  const auto P = [&](int i) -> decltype(get(vpm, v)) { return get(vpm, pts[i]); };
   const auto collinear = traits.collinear_3_object();
   const auto agree = traits.normal_agreement_3_object();
   const auto cot_sum = traits.cotangent_sum_sign_3_object();
+  const auto cot = traits.cotangent_sign_3_object();
 
   // The fan from w after the collapse must itself be proper and unfolded.
   std::vector<Tri> tris;
@@ -404,7 +425,7 @@ bool is_type_II_collapse(
       return false;
     tris.push_back(Tri{{0, i, i + 1}});
   }
-  const std::vector<Tri> fan = tris;
+  std::vector<Tri> old_tris = tris; // the fan, then the triangles that join
 
   // The triangle of `tris` with the directed side (a, b), and its third corner.
   const auto find = [&tris](int a, int b, int& third) -> int {
@@ -416,9 +437,23 @@ bool is_type_II_collapse(
         }
     return -1;
   };
-  const auto is_side = [k](int a, int b) { return (a + 1) % k == b || (b + 1) % k == a; };
+  const auto side_of = [&sides](int a, int b) -> int {
+    for(std::size_t i = 0; i < sides.size(); ++i)
+      if(sides[i].a == a && sides[i].b == b)
+        return int(i);
+    return -1;
+  };
+  const auto is_side = [&](int a, int b) { return side_of(a, b) >= 0 || side_of(b, a) >= 0; };
+  // The side as the region's triangle (a, b, r) meets it: locally Delaunay against the outside?
+  const auto side_is_delaunay = [&](const Side& sd, int r) {
+    const halfedge_descriptor out = opposite(sd.h, tm);
+    return (is_border(out, tm) ? cot(P(sd.a), P(sd.b), P(r))
+                               : cot_sum(P(sd.a), P(sd.b), P(r), get(vpm, target(next(out, tm), tm)))) !=
+           CGAL::NEGATIVE;
+  };
 
-  const int max_flips = 4 * k * k + 16;
+  int absorbed = 0;
+  const int max_flips = 4 * k * k + 16 + 8 * max_absorbed * (k + max_absorbed);
   for(int n_flips = 0;; ++n_flips) {
     bool flipped = false;
     for(std::size_t t = 0; t < tris.size() && !flipped; ++t) {
@@ -432,53 +467,78 @@ bool is_type_II_collapse(
           continue;
         // Flip (i, j) to (r, s): triangles (i, s, r) and (s, j, r) replace (i, j, r) and (j, i, s).
         int dummy;
-        if(find(r, s_, dummy) >= 0 || find(s_, r, dummy) >= 0 || halfedge(ring[r], ring[s_], tm).second)
+        if(find(r, s_, dummy) >= 0 || find(s_, r, dummy) >= 0 || halfedge(pts[r], pts[s_], tm).second)
           continue;
         if(!is_flip_valid(P(i), P(j), P(r), P(s_), traits))
           continue;
         if(n_flips >= max_flips)
           return false;
-        flips.push_back({{ring[i], ring[j]}});
+        flips.push_back({{pts[i], pts[j]}});
         tris[t] = Tri{{i, s_, r}};
         tris[u] = Tri{{s_, j, r}};
         flipped = true;
       }
     }
-    if(!flipped)
+    if(flipped)
+      continue;
+    if(absorbed >= max_absorbed)
+      break;
+    // Delaunay inside: the triangle outside the first side that is not locally Delaunay joins.
+    bool grown = false;
+    for(std::size_t t = 0; t < tris.size() && !grown; ++t) {
+      for(int c = 0; c < 3 && !grown; ++c) {
+        const int i = tris[t][c], j = tris[t][(c + 1) % 3], r = tris[t][(c + 2) % 3];
+        const int si = side_of(i, j);
+        if(si < 0 || side_is_delaunay(sides[si], r))
+          continue;
+        const halfedge_descriptor in = sides[si].h, out = opposite(in, tm);
+        if(is_border(out, tm) || is_feature(edge(in, tm)))
+          return false; // a side that cannot be flipped stays not locally Delaunay
+        const vertex_descriptor o = target(next(out, tm), tm); // the triangle (j, i, o) outside
+        if(std::find(pts.begin(), pts.end(), o) != pts.end())
+          return false; // the region would not stay a disk
+        pts.push_back(o);
+        const int io = int(pts.size()) - 1;
+        tris.push_back(Tri{{j, i, io}});
+        old_tris.push_back(Tri{{j, i, io}});
+        const halfedge_descriptor io_h = next(out, tm), oj_h = next(io_h, tm); // i -> o, o -> j
+        sides.erase(sides.begin() + si);
+        sides.push_back(Side{i, io, io_h, pts[j]});
+        sides.push_back(Side{io, j, oj_h, pts[i]});
+        ++absorbed;
+        grown = true;
+      }
+    }
+    if(!grown)
       break;
   }
   if(flips.empty())
     return false; // no flip needed or possible: then it is type I or not removable
 
-  // Every diagonal and every side of the hole must now be locally Delaunay, and the hole must not
-  // fold the surface (conditions (a) and (b) at the top of this file).
-  const auto cot = traits.cotangent_sign_3_object();
-  const auto& pv = get(vpm, v);
+  // Every diagonal and every side of the region must now be locally Delaunay, and the region must
+  // not fold the surface (conditions (a) and (b) at the top of this file).
   for(const Tri& t : tris) {
     for(int c = 0; c < 3; ++c) {
       const int i = t[c], j = t[(c + 1) % 3], r = t[(c + 2) % 3];
-      if(is_side(i, j)) {
-        // the side ring[i] -> ring[i+1] (the triangles turn as the ring, so i is its first end);
-        // its outer triangle is across side[i]
-        CGAL_assertion((i + 1) % k == j);
-        const halfedge_descriptor out = opposite(side[i], tm);
-        const bool border = is_border(out, tm);
-        const CGAL::Sign sg = border ? cot(P(i), P(j), P(r))
-                                     : cot_sum(P(i), P(j), P(r), get(vpm, target(next(out, tm), tm)));
-        if(sg == CGAL::NEGATIVE)
+      const int si = side_of(i, j);
+      if(si >= 0) {
+        const Side& sd = sides[si];
+        if(!side_is_delaunay(sd, r))
           return false;
-        // (a) the new triangle agrees with the old one (v, ring[i], ring[i+1]) on this side
-        if(agree(pv, P(r), P(i), P(j)) != CGAL::POSITIVE)
+        // (a) the new triangle agrees with the old one (i, j, old) on this side
+        const auto& p_old = get(vpm, sd.old);
+        if(agree(p_old, P(r), P(i), P(j)) != CGAL::POSITIVE)
           return false;
         // (b) the side against the triangle outside: folded only if it was before
-        if(!border) {
+        const halfedge_descriptor out = opposite(sd.h, tm);
+        if(!is_border(out, tm)) {
           const auto& po = get(vpm, target(next(out, tm), tm));
-          if(is_folded(P(i), P(j), P(r), po, traits) && !is_folded(P(i), P(j), pv, po, traits))
+          if(is_folded(P(i), P(j), P(r), po, traits) && !is_folded(P(i), P(j), p_old, po, traits))
             return false;
         }
       } else {
         int s_ = -1;
-        if(find(j, i, s_) < 0 || cot_sum(P(i), P(j), P(r), P(s_)) == CGAL::NEGATIVE)
+        if(side_of(j, i) >= 0 || find(j, i, s_) < 0 || cot_sum(P(i), P(j), P(r), P(s_)) == CGAL::NEGATIVE)
           return false;
         // (b) a diagonal is a new edge: never folded (tested from one of its two triangles)
         if(i < j && is_folded(P(i), P(j), P(r), P(s_), traits))
@@ -487,14 +547,14 @@ bool is_type_II_collapse(
     }
   }
 
-  // d_H^2 (eq. 3): the centroids of the fan against the flipped triangles.
+  // d_H^2 (eq. 3): the centroids of the old triangles against the flipped triangles.
   typedef CGAL::Simple_cartesian<double> DK;
   const auto dp = [&](int i) {
     const auto& p = P(i);
     return DK::Point_3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
   };
   squared_hausdorff = 0.;
-  for(const Tri& f : fan) {
+  for(const Tri& f : old_tris) {
     const DK::Point_3 b = CGAL::centroid(dp(f[0]), dp(f[1]), dp(f[2]));
     double best = std::numeric_limits<double>::infinity();
     for(const Tri& t : tris)

@@ -16,6 +16,11 @@
 // Every collapse is verified by exact predicates just before it is made, so each intermediate mesh
 // is a Delaunay mesh, with no more folded edges than the input (removability.h).
 //
+// When the queue runs dry above the target, the caps on the candidates tested per vertex (moved
+// targets, type-II edges) are lifted, type II may flip beyond the hole, and every vertex is
+// evaluated again; again whenever it runs dry after a removal. Only a pass that finds nothing
+// ends with NO_REMOVABLE_VERTEX (loop()).
+//
 // Placement::OPTIMAL widens the type-I candidates of each edge (v, v') to the quadric optimum of
 // Q_v + Q_v' (when well conditioned), the midpoint of that optimum and v' (a second point, for
 // where the optimum fails the Delaunay tests) and the best point of the segment, besides v'
@@ -134,6 +139,8 @@ private:
   void initialize()
   {
     stats_ = Simplification_statistics();
+    exhaustive_ = false;
+    live_at_collect_ = 0;
     stats_.input_vertices = number_of_vertices_with_faces(tm_);
     live_ = stats_.input_vertices;
     std::size_t n = 0;
@@ -193,6 +200,18 @@ private:
     stats_.stop = Simplification_stop::TARGET_REACHED;
     while(live_ > target_vertices) {
       if(queue_.empty()) {
+        // Stuck with the caps of evaluate() (a few moved targets, type II on two edges): test
+        // every candidate of every vertex once more, without them, and go on from there with
+        // none. A removal re-evaluates only the stars it changed, not the vertices next to them
+        // whose tests look across a changed edge: so whenever the queue runs dry after a removal,
+        // every vertex is evaluated again. Only when that finds no removal is none removable.
+        if(!exhaustive_ || live_ < live_at_collect_) {
+          exhaustive_ = true;
+          live_at_collect_ = live_;
+          collect();
+          if(!queue_.empty())
+            continue;
+        }
         stats_.stop = Simplification_stop::NO_REMOVABLE_VERTEX;
         break;
       }
@@ -241,7 +260,8 @@ private:
     const Point new_point = r.moved ? Point(r.pos[0], r.pos[1], r.pos[2]) : Point();
     return (r.type == Removal_type::TYPE_I)
                ? is_type_I_collapse(r.e, tm_, vpm_, traits_, is_fixed(), is_feature(), r.moved ? &new_point : nullptr)
-               : is_type_II_collapse(r.e, tm_, vpm_, traits_, is_fixed(), is_feature(), r.flips, d2);
+               : is_type_II_collapse(r.e, tm_, vpm_, traits_, is_fixed(), is_feature(), r.flips, d2,
+                                     max_absorbed());
   }
 
   /// Contracts e_v = (v, w): w (or the vertex standing for it) takes Q_v + Q_w, lambda_v + lambda_w
@@ -461,7 +481,8 @@ private:
       if(c.kind == 0 && r.half_edges_tried < type_II_candidates()) {
         ++r.half_edges_tried;
         if(r.ii_eps == std::numeric_limits<double>::infinity() &&
-           is_type_II_collapse(c.g, tm_, vpm_, traits_, is_fixed(), is_feature(), r.flips, d2)) {
+           is_type_II_collapse(c.g, tm_, vpm_, traits_, is_fixed(), is_feature(), r.flips, d2,
+                               max_absorbed())) {
           r.ii_eps = c.error + (r.lambda + record(target(c.g, tm_)).lambda) * d2;
           r.ii_e = c.g;
         }
@@ -502,12 +523,19 @@ private:
   Simplification_statistics stats_;
   // Placement::OPTIMAL: moved targets tested per evaluation, the least errors first (the others
   // rarely pass where these fail, and each test is twice the work of a half-edge one)
-  static constexpr std::size_t max_moved_tests() { return 4; }
+  // (none once the simplification got stuck with them: `exhaustive_`)
+  std::size_t max_moved_tests() const { return exhaustive_ ? std::numeric_limits<std::size_t>::max() : 4; }
   // Type II on the two half-edge collapses of least quadric error. With Placement::HALF_EDGE only
   // where no type-I collapse exists (the paper's rule); with Placement::OPTIMAL it competes with
   // type I on the error with the flips' term (measured against the paper's rule and against
   // trying every neighbour: the user manual, section "Measurements behind the design choices").
-  static constexpr std::size_t type_II_candidates() { return 2; }
+  // Once stuck, on every half-edge collapse (`exhaustive_`).
+  std::size_t type_II_candidates() const { return exhaustive_ ? std::numeric_limits<std::size_t>::max() : 2; }
+  bool exhaustive_ = false; // the caps above are lifted (loop())
+  std::size_t live_at_collect_ = 0; // |V| at the last evaluation of every vertex (loop())
+  // Type II with flips beyond the hole (is_type_II_collapse()), at most this many triangles
+  // outside it joining the region: only once stuck (`exhaustive_`), the paper's type II before.
+  int max_absorbed() const { return exhaustive_ ? stuck_max_absorbed_triangles : 0; }
   /// The weight of the boundary planes in Q_v (Quadric::of_boundary_edge()): that of the
   /// discontinuity planes of CGAL's Garland-Heckbert policies (their default multiplier), whose
   /// face planes have unit normals as ours do.
