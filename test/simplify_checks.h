@@ -22,6 +22,7 @@
 
 #include <CGAL/Delaunay_mesh/simplify_delaunay_mesh.h>
 #include <CGAL/Polygon_mesh_processing/bbox.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/boost/graph/copy_face_graph.h>
 
 #include <algorithm>
@@ -289,8 +290,9 @@ void check_simplification(const Mesh& tm, const Simplification_input& in, const 
 }
 
 /// The half-edge collapses of `tm` (no vertex constrained, no feature edge) that are type-I or
-/// type-II removals, type II also with flips beyond the hole as the simplification tries them
-/// once stuck: none may be left when it stops with Simplification_stop::NO_REMOVABLE_VERTEX.
+/// type-II removals, type II also with flips beyond the hole and from a triangulation cut by ears,
+/// as the simplification tries them once stuck: none may be left when it stops with
+/// Simplification_stop::NO_REMOVABLE_VERTEX.
 template <class Mesh>
 std::size_t removable_half_edge_collapses(const Mesh& tm)
 {
@@ -308,10 +310,102 @@ std::size_t removable_half_edge_collapses(const Mesh& tm)
     double d2 = 0.;
     if(DM::internal::is_type_I_collapse(g, tm, vpm, traits, no_fixed, no_feature) ||
        DM::internal::is_type_II_collapse(g, tm, vpm, traits, no_fixed, no_feature, flips, d2,
-                                         DM::internal::stuck_max_absorbed_triangles))
+                                         DM::internal::stuck_max_absorbed_triangles, true))
       ++n;
   }
   return n;
+}
+
+/// A vertex no fan of whose hole is proper: v at the centre of a star of 5 tips (radius 3) and 5
+/// inner corners (radius 1), turned by `rotation` (x, y, z Euler angles, in general position when
+/// they are not 0), the star's sides on the boundary. No half-edge collapse of v is type I, nor
+/// type II from the fan of the kept vertex; with a triangulation cut by ears every one is, and the
+/// collapse and flips it records, applied to the mesh, give 8 triangles turned as before (along the
+/// star's axis), every edge locally Delaunay (exact checker), the boundary and the area kept.
+template <class Mesh>
+void check_star_hole_removal(const std::array<double, 3>& rotation, const std::string& tag)
+{
+  typedef typename boost::graph_traits<Mesh>::vertex_descriptor vertex_descriptor;
+  typedef typename boost::graph_traits<Mesh>::edge_descriptor edge_descriptor;
+  typedef typename boost::graph_traits<Mesh>::halfedge_descriptor halfedge_descriptor;
+  typedef typename CGAL::Kernel_traits<typename boost::property_traits<
+      typename boost::property_map<Mesh, CGAL::vertex_point_t>::const_type>::value_type>::Kernel Kernel;
+  INFO(tag << ": star hole, rotation " << rotation[0] << " " << rotation[1] << " " << rotation[2]);
+  const double pi = 3.14159265358979323846;
+  const auto turn = [&rotation](std::array<double, 3> p) {
+    for(int axis = 0; axis < 3; ++axis) {
+      const double c = std::cos(rotation[axis]), s = std::sin(rotation[axis]);
+      const int i = (axis + 1) % 3, j = (axis + 2) % 3;
+      const double pi_ = c * p[i] - s * p[j], pj = s * p[i] + c * p[j];
+      p[i] = pi_;
+      p[j] = pj;
+    }
+    return p;
+  };
+  Soup soup;
+  const std::array<double, 3> c = turn({{0., 0., 0.}});
+  soup.add(c[0], c[1], c[2]);
+  for(int j = 0; j < 10; ++j) {
+    const double r = (j % 2 == 0) ? 3. : 1., a = pi * j / 5.;
+    const std::array<double, 3> p = turn({{r * std::cos(a), r * std::sin(a), 0.}});
+    soup.add(p[0], p[1], p[2]);
+  }
+  for(std::size_t j = 0; j < 10; ++j)
+    soup.faces.push_back({0, 1 + j, 1 + (j + 1) % 10});
+  Mesh tm = build_mesh<Mesh>(soup);
+  const std::array<double, 3> axis = turn({{0., 0., 1.}});
+  const auto vpm = get(CGAL::vertex_point, tm);
+  vertex_descriptor v = boost::graph_traits<Mesh>::null_vertex();
+  for(const vertex_descriptor x : vertices(tm))
+    if(!CGAL::is_border(x, tm))
+      v = x;
+  REQUIRE(v != boost::graph_traits<Mesh>::null_vertex());
+  const DM::Delaunay_mesh_traits_3<Kernel> traits;
+  const auto no_fixed = [](vertex_descriptor) { return false; };
+  const auto no_feature = [](edge_descriptor) { return false; };
+  std::vector<std::array<vertex_descriptor, 2> > flips;
+  halfedge_descriptor chosen = boost::graph_traits<Mesh>::null_halfedge();
+  std::vector<std::array<vertex_descriptor, 2> > chosen_flips;
+  for(const halfedge_descriptor g : CGAL::halfedges_around_source(v, tm)) {
+    double d2 = 0.;
+    CHECK(!DM::internal::is_type_I_collapse(g, tm, vpm, traits, no_fixed, no_feature));
+    CHECK(!DM::internal::is_type_II_collapse(g, tm, vpm, traits, no_fixed, no_feature, flips, d2, 0, false));
+    const bool ok = DM::internal::is_type_II_collapse(g, tm, vpm, traits, no_fixed, no_feature, flips, d2, 0, true);
+    CHECK(ok);
+    CHECK(d2 <= 1e-20); // a planar hole: the old centroids lie on the new triangles
+    if(ok && chosen == boost::graph_traits<Mesh>::null_halfedge()) {
+      chosen = g;
+      chosen_flips = flips;
+    }
+  }
+  REQUIRE(chosen != boost::graph_traits<Mesh>::null_halfedge());
+  const double area_before = CGAL::to_double(CGAL::Polygon_mesh_processing::area(tm));
+  const vertex_descriptor w = target(chosen, tm);
+  const auto pw = get(vpm, w);
+  const vertex_descriptor kept = CGAL::Euler::collapse_edge(edge(chosen, tm), tm); // may be v's descriptor
+  put(vpm, kept, pw);
+  for(const auto& f : chosen_flips) {
+    const vertex_descriptor a = (f[0] == w) ? kept : f[0], b = (f[1] == w) ? kept : f[1];
+    const auto h = halfedge(a, b, tm);
+    REQUIRE(h.second);
+    CGAL::Euler::flip_edge(h.first, tm);
+  }
+  collect_garbage_if_any(tm);
+  CHECK(CGAL::is_valid_polygon_mesh(tm));
+  CHECK(faces(tm).size() == 8);
+  CHECK(live_vertices(tm) == 10);
+  CHECK(count_boundary_cycles(tm) == 1);
+  const Exact_report rep = exact_delaunay_report(tm);
+  CHECK(rep.interior_nld == 0);
+  CHECK(rep.boundary_nld == 0);
+  CHECK(rep.degenerate_faces == 0);
+  for(const auto f : faces(tm)) {
+    const auto h = halfedge(f, tm);
+    const auto n = CGAL::normal(get(vpm, source(h, tm)), get(vpm, target(h, tm)), get(vpm, target(next(h, tm), tm)));
+    CHECK(CGAL::to_double(n.x()) * axis[0] + CGAL::to_double(n.y()) * axis[1] + CGAL::to_double(n.z()) * axis[2] > 0.);
+  }
+  CHECK(std::abs(CGAL::to_double(CGAL::Polygon_mesh_processing::area(tm)) - area_before) <
+        1e-12 * area_before);
 }
 
 /// Simplifies `tm` (a Delaunay mesh) to `target` vertices with `base_np` plus a recording visitor,

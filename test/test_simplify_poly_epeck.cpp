@@ -19,6 +19,13 @@ TEST_CASE("simplify Polyhedron/Epeck: real meshes at 50 % and 10 %", "[simplify]
   DYNAMIC_SECTION(file) { dmt::refine_and_simplify_fractions<Mesh>(file, {0.5, 0.1}, "Polyhedron/Epeck"); }
 }
 
+TEST_CASE("simplify Polyhedron/Epeck: a vertex removed where no fan of its hole is proper",
+          "[simplify][stuck][poly][epeck]")
+{
+  dmt::check_star_hole_removal<Mesh>({{0., 0., 0.}}, "Polyhedron/Epeck");
+  dmt::check_star_hole_removal<Mesh>({{0.7, -1.3, 2.9}}, "Polyhedron/Epeck");
+}
+
 TEST_CASE("simplify Polyhedron/Epeck: optimal placement, with levels, replay, constraints and maximum_error",
           "[simplify][placement][polyhedron][epeck]")
 {

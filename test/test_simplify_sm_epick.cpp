@@ -133,6 +133,12 @@ TEST_CASE("simplify SM/Epick: it stops short of the target only where no vertex 
   }
 }
 
+TEST_CASE("simplify SM/Epick: a vertex removed where no fan of its hole is proper", "[simplify][stuck][sm][epick]")
+{
+  dmt::check_star_hole_removal<Mesh>({{0., 0., 0.}}, "SM/Epick");
+  dmt::check_star_hole_removal<Mesh>({{0.7, -1.3, 2.9}}, "SM/Epick");
+}
+
 TEST_CASE("simplify SM/Epick: constrained vertices and edges are kept", "[simplify][constraints][sm][epick]")
 {
   Mesh tm = dmt::load_mesh<Mesh>("elephant.off");

@@ -45,6 +45,7 @@
 #ifndef CGAL_DELAUNAY_MESH_INTERNAL_REMOVABILITY_H
 #define CGAL_DELAUNAY_MESH_INTERNAL_REMOVABILITY_H
 
+#include <CGAL/Delaunay_mesh/internal/double_coordinates.h>
 #include <CGAL/Delaunay_mesh/internal/local_delaunay.h>
 
 #include <CGAL/boost/graph/Euler_operations.h>
@@ -59,6 +60,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <limits>
 #include <vector>
 
@@ -363,6 +365,119 @@ bool is_type_I_collapse(typename boost::graph_traits<TriangleMesh>::halfedge_des
 /// region already and the side is neither a boundary nor a feature edge), the side becomes a
 /// diagonal, and the flips go on; at most `max_absorbed` triangles join. Every test below then
 /// applies to the whole region: its old triangles are the fan and the triangles that joined.
+/// A triangulation of the hole of a removed vertex at `c` with the ring `ring` (counter-clockwise
+/// seen from the normal of its star), for where no fan from a ring vertex is proper: the ring is
+/// projected onto the plane orthogonal to the star's summed normal, and ears are cut there, each
+/// time the convex ear with no other ring point in it of largest smallest angle. This is only a
+/// proposal, in doubles: is_type_II_collapse() then decides everything by exact predicates.
+/// Returns false where the projected ring is not a simple polygon turning counter-clockwise, or
+/// where no ear is left.
+inline bool ear_clipped_hole(const std::array<double, 3>& c, const std::vector<std::array<double, 3> >& ring,
+                             std::vector<std::array<int, 3> >& tris)
+{
+  tris.clear();
+  const int k = int(ring.size());
+  const auto sub = [](const std::array<double, 3>& a, const std::array<double, 3>& b) {
+    return std::array<double, 3>{{a[0] - b[0], a[1] - b[1], a[2] - b[2]}};
+  };
+  const auto cross = [](const std::array<double, 3>& a, const std::array<double, 3>& b) {
+    return std::array<double, 3>{{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}};
+  };
+  const auto dot = [](const std::array<double, 3>& a, const std::array<double, 3>& b) {
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+  };
+  std::array<double, 3> n{{0., 0., 0.}};
+  for(int i = 0; i < k; ++i) {
+    const auto t = cross(sub(ring[i], c), sub(ring[(i + 1) % k], c));
+    for(int d = 0; d < 3; ++d)
+      n[d] += t[d];
+  }
+  const double ln = std::sqrt(dot(n, n));
+  if(!(ln > 0.))
+    return false;
+  for(double& x : n)
+    x /= ln;
+  // an orthonormal basis (e1, e2) of the plane orthogonal to n
+  std::array<double, 3> a{{1., 0., 0.}};
+  if(std::abs(n[0]) > 0.6)
+    a = {{0., 1., 0.}};
+  std::array<double, 3> e1 = cross(n, a);
+  const double l1 = std::sqrt(dot(e1, e1));
+  for(double& x : e1)
+    x /= l1;
+  const std::array<double, 3> e2 = cross(n, e1);
+  std::vector<std::array<double, 2> > q(k);
+  for(int i = 0; i < k; ++i) {
+    const auto d = sub(ring[i], c);
+    q[i] = {{dot(d, e1), dot(d, e2)}};
+  }
+  const auto orient = [&q](int i, int j, int l) {
+    return (q[j][0] - q[i][0]) * (q[l][1] - q[i][1]) - (q[j][1] - q[i][1]) * (q[l][0] - q[i][0]);
+  };
+  // a simple polygon turning counter-clockwise: positive area, and no two sides crossing
+  double area = 0.;
+  for(int i = 0; i < k; ++i)
+    area += q[i][0] * q[(i + 1) % k][1] - q[(i + 1) % k][0] * q[i][1];
+  if(!(area > 0.))
+    return false;
+  for(int i = 0; i < k; ++i)
+    for(int j = i + 2; j < k; ++j) {
+      const int i2 = (i + 1) % k, j2 = (j + 1) % k;
+      if(j2 == i)
+        continue;
+      const double o1 = orient(i, i2, j), o2 = orient(i, i2, j2), o3 = orient(j, j2, i), o4 = orient(j, j2, i2);
+      if(((o1 > 0.) != (o2 > 0.)) && ((o3 > 0.) != (o4 > 0.)))
+        return false;
+    }
+  const auto smallest_angle = [&q](int i, int j, int l) {
+    const int v[3] = {i, j, l};
+    double best = 4.;
+    for(int m = 0; m < 3; ++m) {
+      const auto& p0 = q[v[m]];
+      const auto& p1 = q[v[(m + 1) % 3]];
+      const auto& p2 = q[v[(m + 2) % 3]];
+      const double ux = p1[0] - p0[0], uy = p1[1] - p0[1], wx = p2[0] - p0[0], wy = p2[1] - p0[1];
+      best = (std::min)(best, std::atan2(std::abs(ux * wy - uy * wx), ux * wx + uy * wy));
+    }
+    return best;
+  };
+  std::vector<int> left(k);
+  for(int i = 0; i < k; ++i)
+    left[i] = i;
+  while(left.size() > 3) {
+    const int m = int(left.size());
+    int best = -1;
+    double best_angle = -1.;
+    for(int p = 0; p < m; ++p) {
+      const int i = left[(p + m - 1) % m], j = left[p], l = left[(p + 1) % m];
+      if(!(orient(i, j, l) > 0.))
+        continue;
+      bool empty = true;
+      for(int r = 0; r < m && empty; ++r) {
+        const int x = left[r];
+        if(x == i || x == j || x == l)
+          continue;
+        empty = !(orient(i, j, x) >= 0. && orient(j, l, x) >= 0. && orient(l, i, x) >= 0.);
+      }
+      if(!empty)
+        continue;
+      const double angle = smallest_angle(i, j, l);
+      if(angle > best_angle) {
+        best_angle = angle;
+        best = p;
+      }
+    }
+    if(best < 0)
+      return false;
+    tris.push_back({{left[(best + m - 1) % m], left[best], left[(best + 1) % m]}});
+    left.erase(left.begin() + best);
+  }
+  if(!(orient(left[0], left[1], left[2]) > 0.))
+    return false;
+  tris.push_back({{left[0], left[1], left[2]}});
+  return true;
+}
+
 /// The `max_absorbed` of is_type_II_collapse() once the simplification is stuck without it.
 constexpr int stuck_max_absorbed_triangles = 16;
 
@@ -371,7 +486,7 @@ bool is_type_II_collapse(
     typename boost::graph_traits<TriangleMesh>::halfedge_descriptor g, const TriangleMesh& tm,
     const VertexPointMap& vpm, const Traits& traits, const IsFixed& is_fixed, const IsFeature& is_feature,
     std::vector<std::array<typename boost::graph_traits<TriangleMesh>::vertex_descriptor, 2> >& flips,
-    double& squared_hausdorff, int max_absorbed = 0)
+    double& squared_hausdorff, int max_absorbed = 0, bool retriangulate = false)
 {
   typedef boost::graph_traits<TriangleMesh> GT;
   typedef typename GT::vertex_descriptor vertex_descriptor;
@@ -418,14 +533,39 @@ bool is_type_II_collapse(
   const auto cot_sum = traits.cotangent_sum_sign_3_object();
   const auto cot = traits.cotangent_sign_3_object();
 
-  // The fan from w after the collapse must itself be proper and unfolded.
+  // The fan from w after the collapse must itself be proper and unfolded; with `retriangulate`,
+  // where it is not, the flips start from a triangulation of the hole proposed by
+  // ear_clipped_hole() instead (a vertex removal: the flips recorded then lead from the fan to the
+  // final triangulation combinatorially, through improper intermediate triangles, and only the
+  // final one counts), and no triangle outside joins.
+  typedef CGAL::Simple_cartesian<double> DK;
+  const auto dp = [&](const vertex_descriptor x) {
+    const auto& p = get(vpm, x);
+    return DK::Point_3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+  };
   std::vector<Tri> tris;
-  for(int i = 1; i + 1 < k; ++i) {
+  bool fan_is_proper = true;
+  for(int i = 1; i + 1 < k && fan_is_proper; ++i) {
     if(collinear(P(0), P(i), P(i + 1)) || agree(get(vpm, v), P(0), P(i), P(i + 1)) != CGAL::POSITIVE)
-      return false;
+      fan_is_proper = false;
     tris.push_back(Tri{{0, i, i + 1}});
   }
-  std::vector<Tri> old_tris = tris; // the fan, then the triangles that join
+  std::vector<DK::Triangle_3> old_tris; // the fan, then the triangles that join (or v's star)
+  if(fan_is_proper) {
+    for(const Tri& t : tris)
+      old_tris.push_back(DK::Triangle_3(dp(pts[t[0]]), dp(pts[t[1]]), dp(pts[t[2]])));
+  } else {
+    if(!retriangulate)
+      return false;
+    std::vector<std::array<double, 3> > ring_xyz;
+    for(const vertex_descriptor x : pts)
+      ring_xyz.push_back(double_coordinates(get(vpm, x)));
+    if(!ear_clipped_hole(double_coordinates(get(vpm, v)), ring_xyz, tris))
+      return false;
+    for(int i = 0; i < k; ++i)
+      old_tris.push_back(DK::Triangle_3(dp(v), dp(pts[i]), dp(pts[(i + 1) % k])));
+    max_absorbed = 0;
+  }
 
   // The triangle of `tris` with the directed side (a, b), and its third corner.
   const auto find = [&tris](int a, int b, int& third) -> int {
@@ -500,7 +640,7 @@ bool is_type_II_collapse(
         pts.push_back(o);
         const int io = int(pts.size()) - 1;
         tris.push_back(Tri{{j, i, io}});
-        old_tris.push_back(Tri{{j, i, io}});
+        old_tris.push_back(DK::Triangle_3(dp(pts[j]), dp(pts[i]), dp(o)));
         const halfedge_descriptor io_h = next(out, tm), oj_h = next(io_h, tm); // i -> o, o -> j
         sides.erase(sides.begin() + si);
         sides.push_back(Side{i, io, io_h, pts[j]});
@@ -512,7 +652,7 @@ bool is_type_II_collapse(
     if(!grown)
       break;
   }
-  if(flips.empty())
+  if(fan_is_proper && flips.empty())
     return false; // no flip needed or possible: then it is type I or not removable
 
   // Every diagonal and every side of the region must now be locally Delaunay, and the region must
@@ -547,18 +687,53 @@ bool is_type_II_collapse(
     }
   }
 
+  if(!fan_is_proper) {
+    // The flips from the fan of w to `tris`: the reverse of those from `tris` to the fan, each of
+    // which flips the far side (a, b) of a triangle (0, a, b) to (0, x). Every edge they make
+    // must be new.
+    std::vector<std::array<int, 3> > to_fan; // (x, a, b): (a, b) flipped to (0, x)
+    for(bool done = false; !done;) {
+      done = true;
+      for(std::size_t t = 0; t < tris.size() && done; ++t) {
+        for(int c = 0; c < 3 && done; ++c) {
+          if(tris[t][c] != 0)
+            continue;
+          const int a = tris[t][(c + 1) % 3], b = tris[t][(c + 2) % 3];
+          int x = -1;
+          const int u = is_side(a, b) ? -1 : find(b, a, x);
+          if(u < 0)
+            continue;
+          tris[t] = Tri{{0, a, x}};
+          tris[u] = Tri{{0, x, b}};
+          to_fan.push_back({{x, a, b}});
+          done = false;
+        }
+      }
+    }
+    flips.clear();
+    for(auto it = to_fan.rbegin(); it != to_fan.rend(); ++it) {
+      if(halfedge(pts[(*it)[1]], pts[(*it)[2]], tm).second)
+        return false;
+      flips.push_back({{pts[0], pts[(*it)[0]]}});
+    }
+    // `tris` is the fan now; replay the flips on it to get the final triangulation back
+    for(auto it = to_fan.rbegin(); it != to_fan.rend(); ++it) {
+      const int x = (*it)[0], a = (*it)[1], b = (*it)[2];
+      int third = -1;
+      const int t = find(0, x, third), u = find(x, 0, third);
+      CGAL_assertion(t >= 0 && u >= 0);
+      tris[t] = Tri{{a, b, 0}};
+      tris[u] = Tri{{b, a, x}};
+    }
+  }
+
   // d_H^2 (eq. 3): the centroids of the old triangles against the flipped triangles.
-  typedef CGAL::Simple_cartesian<double> DK;
-  const auto dp = [&](int i) {
-    const auto& p = P(i);
-    return DK::Point_3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
-  };
   squared_hausdorff = 0.;
-  for(const Tri& f : old_tris) {
-    const DK::Point_3 b = CGAL::centroid(dp(f[0]), dp(f[1]), dp(f[2]));
+  for(const DK::Triangle_3& f : old_tris) {
+    const DK::Point_3 b = CGAL::centroid(f[0], f[1], f[2]);
     double best = std::numeric_limits<double>::infinity();
     for(const Tri& t : tris)
-      best = (std::min)(best, CGAL::squared_distance(b, DK::Triangle_3(dp(t[0]), dp(t[1]), dp(t[2]))));
+      best = (std::min)(best, CGAL::squared_distance(b, DK::Triangle_3(dp(pts[t[0]]), dp(pts[t[1]]), dp(pts[t[2]]))));
     squared_hausdorff = (std::max)(squared_hausdorff, best);
   }
   return true;

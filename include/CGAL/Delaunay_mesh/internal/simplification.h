@@ -261,7 +261,7 @@ private:
     return (r.type == Removal_type::TYPE_I)
                ? is_type_I_collapse(r.e, tm_, vpm_, traits_, is_fixed(), is_feature(), r.moved ? &new_point : nullptr)
                : is_type_II_collapse(r.e, tm_, vpm_, traits_, is_fixed(), is_feature(), r.flips, d2,
-                                     max_absorbed());
+                                     max_absorbed(), retriangulate());
   }
 
   /// Contracts e_v = (v, w): w (or the vertex standing for it) takes Q_v + Q_w, lambda_v + lambda_w
@@ -482,7 +482,7 @@ private:
         ++r.half_edges_tried;
         if(r.ii_eps == std::numeric_limits<double>::infinity() &&
            is_type_II_collapse(c.g, tm_, vpm_, traits_, is_fixed(), is_feature(), r.flips, d2,
-                               max_absorbed())) {
+                               max_absorbed(), retriangulate())) {
           r.ii_eps = c.error + (r.lambda + record(target(c.g, tm_)).lambda) * d2;
           r.ii_e = c.g;
         }
@@ -536,6 +536,9 @@ private:
   // Type II with flips beyond the hole (is_type_II_collapse()), at most this many triangles
   // outside it joining the region: only once stuck (`exhaustive_`), the paper's type II before.
   int max_absorbed() const { return exhaustive_ ? stuck_max_absorbed_triangles : 0; }
+  // Type II where no fan of the hole is proper, from a triangulation of it cut by ears
+  // (is_type_II_collapse()): only once stuck.
+  bool retriangulate() const { return exhaustive_; }
   /// The weight of the boundary planes in Q_v (Quadric::of_boundary_edge()): that of the
   /// discontinuity planes of CGAL's Garland-Heckbert policies (their default multiplier), whose
   /// face planes have unit normals as ours do.
