@@ -550,10 +550,11 @@ bool is_type_II_collapse(
       fan_is_proper = false;
     tris.push_back(Tri{{0, i, i + 1}});
   }
-  std::vector<DK::Triangle_3> old_tris; // the fan, then the triangles that join (or v's star)
+  // The old triangles, for d_H at the end: the fan, then the triangles that join (or v's star;
+  // index -1 stands for v).
+  std::vector<Tri> old_tris;
   if(fan_is_proper) {
-    for(const Tri& t : tris)
-      old_tris.push_back(DK::Triangle_3(dp(pts[t[0]]), dp(pts[t[1]]), dp(pts[t[2]])));
+    old_tris = tris;
   } else {
     if(!retriangulate)
       return false;
@@ -563,7 +564,7 @@ bool is_type_II_collapse(
     if(!ear_clipped_hole(double_coordinates(get(vpm, v)), ring_xyz, tris))
       return false;
     for(int i = 0; i < k; ++i)
-      old_tris.push_back(DK::Triangle_3(dp(v), dp(pts[i]), dp(pts[(i + 1) % k])));
+      old_tris.push_back(Tri{{-1, i, (i + 1) % k}});
     max_absorbed = 0;
   }
 
@@ -577,7 +578,10 @@ bool is_type_II_collapse(
         }
     return -1;
   };
-  const auto side_of = [&sides](int a, int b) -> int {
+  int absorbed = 0; // triangles outside the hole that joined the region
+  const auto side_of = [&sides, &absorbed, k](int a, int b) -> int {
+    if(absorbed == 0) // the sides of the hole, sides[i] = (i, i + 1)
+      return (a < k && b < k && (a + 1) % k == b) ? a : -1;
     for(std::size_t i = 0; i < sides.size(); ++i)
       if(sides[i].a == a && sides[i].b == b)
         return int(i);
@@ -592,7 +596,6 @@ bool is_type_II_collapse(
            CGAL::NEGATIVE;
   };
 
-  int absorbed = 0;
   const int max_flips = 4 * k * k + 16 + 8 * max_absorbed * (k + max_absorbed);
   for(int n_flips = 0;; ++n_flips) {
     bool flipped = false;
@@ -640,7 +643,7 @@ bool is_type_II_collapse(
         pts.push_back(o);
         const int io = int(pts.size()) - 1;
         tris.push_back(Tri{{j, i, io}});
-        old_tris.push_back(DK::Triangle_3(dp(pts[j]), dp(pts[i]), dp(o)));
+        old_tris.push_back(Tri{{j, i, io}});
         const halfedge_descriptor io_h = next(out, tm), oj_h = next(io_h, tm); // i -> o, o -> j
         sides.erase(sides.begin() + si);
         sides.push_back(Side{i, io, io_h, pts[j]});
@@ -729,8 +732,9 @@ bool is_type_II_collapse(
 
   // d_H^2 (eq. 3): the centroids of the old triangles against the flipped triangles.
   squared_hausdorff = 0.;
-  for(const DK::Triangle_3& f : old_tris) {
-    const DK::Point_3 b = CGAL::centroid(f[0], f[1], f[2]);
+  const auto dq = [&](int i) { return dp(i < 0 ? v : pts[i]); };
+  for(const Tri& f : old_tris) {
+    const DK::Point_3 b = CGAL::centroid(dq(f[0]), dq(f[1]), dq(f[2]));
     double best = std::numeric_limits<double>::infinity();
     for(const Tri& t : tris)
       best = (std::min)(best, CGAL::squared_distance(b, DK::Triangle_3(dp(pts[t[0]]), dp(pts[t[1]]), dp(pts[t[2]]))));
