@@ -17,9 +17,9 @@
 // is a Delaunay mesh, with no more folded edges than the input (removability.h).
 //
 // When the queue runs dry above the target, the caps on the candidates tested per vertex (moved
-// targets, type-II edges) are lifted, type II may flip beyond the hole, and every vertex is
-// evaluated again; again whenever it runs dry after a removal. Only a pass that finds nothing
-// ends with NO_REMOVABLE_VERTEX (loop()).
+// targets, type-II edges) are lifted, type II may flip beyond the hole or start from ears, and
+// every vertex is evaluated again; whenever it runs dry again, the vertices around the triangles
+// changed since. Only when that finds nothing does it end with NO_REMOVABLE_VERTEX (loop()).
 //
 // Placement::OPTIMAL widens the type-I candidates of each edge (v, v') to the quadric optimum of
 // Q_v + Q_v' (when well conditioned), the midpoint of that optimum and v' (a second point, for
@@ -140,13 +140,14 @@ private:
   {
     stats_ = Simplification_statistics();
     exhaustive_ = false;
-    live_at_collect_ = 0;
+    touched_.clear();
     stats_.input_vertices = number_of_vertices_with_faces(tm_);
     live_ = stats_.input_vertices;
     std::size_t n = 0;
     for(const vertex_descriptor v : vertices(tm_))
       put(id_, v, n++);
     records_.assign(n, Vertex_record());
+    dead_.assign(n, false);
     by_id_.assign(n, vertex_descriptor());
     for(const vertex_descriptor v : vertices(tm_)) {
       record(v).fixed = get(vcm_, v);
@@ -203,15 +204,17 @@ private:
         // Stuck with the caps of evaluate() (a few moved targets, type II on two edges): test
         // every candidate of every vertex once more, without them, and go on from there with
         // none. A removal re-evaluates only the stars it changed, not the vertices next to them
-        // whose tests look across a changed edge: so whenever the queue runs dry after a removal,
-        // every vertex is evaluated again. Only when that finds no removal is none removable.
-        if(!exhaustive_ || live_ < live_at_collect_) {
+        // whose tests look across a changed edge: so whenever the queue runs dry after removals,
+        // those vertices are evaluated again. Only when that finds no removal is none removable.
+        if(!exhaustive_) {
           exhaustive_ = true;
-          live_at_collect_ = live_;
+          touched_.clear();
           collect();
-          if(!queue_.empty())
-            continue;
+        } else {
+          bound_around_touched();
         }
+        if(!queue_.empty())
+          continue;
         stats_.stop = Simplification_stop::NO_REMOVABLE_VERTEX;
         break;
       }
@@ -271,6 +274,7 @@ private:
   {
     Vertex_record& r = record(v);
     const halfedge_descriptor g = r.e;
+    const std::size_t id_v = get(id_, v), id_w = get(id_, w);
     const Point pw = r.moved ? Point(r.pos[0], r.pos[1], r.pos[2]) : Point(get(vpm_, w));
     const Quadric Q = r.Q + record(w).Q;
     const bool w_fixed = record(w).fixed;
@@ -305,9 +309,14 @@ private:
       const vertex_descriptor a = (f[0] == w) ? kept : f[0], b = (f[1] == w) ? kept : f[1];
       const auto hb = halfedge(a, b, tm_);
       CGAL_assertion(hb.second);
+      if(exhaustive_) // the four corners of the flip's triangles (outside the ring with flips beyond the hole)
+        for(const halfedge_descriptor x : {hb.first, next(hb.first, tm_), opposite(hb.first, tm_),
+                                           next(opposite(hb.first, tm_), tm_)})
+          touched_.push_back(get(id_, target(x, tm_)));
       CGAL::Euler::flip_edge(hb.first, tm_);
       removal.flips.push_back({{record(a).input_index, record(b).input_index}});
     }
+    dead_[(kept == v) ? id_w : id_v] = true;
     --live_;
     if(removal.moved)
       ++stats_.relocations;
@@ -336,6 +345,31 @@ private:
         push(u); // inserts, or changes the key
       else
         queue_.erase(get(id_, u));
+      if(exhaustive_)
+        touched_.push_back(get(id_, u));
+    }
+  }
+
+  /// After the queue ran dry once stuck: the vertices whose tests look across a triangle changed
+  /// since (the corners of the changed triangles, `touched_`, and their neighbours) get new bounds.
+  void bound_around_touched()
+  {
+    std::vector<std::size_t> around; // ids
+    for(const std::size_t id : touched_) {
+      if(dead_[id])
+        continue;
+      around.push_back(id);
+      for(const vertex_descriptor u : CGAL::vertices_around_target(by_id_[id], tm_))
+        around.push_back(get(id_, u));
+    }
+    touched_.clear();
+    std::sort(around.begin(), around.end());
+    around.erase(std::unique(around.begin(), around.end()), around.end());
+    for(const std::size_t id : around) {
+      const vertex_descriptor u = by_id_[id];
+      bound(u);
+      if(record(u).eps < std::numeric_limits<double>::infinity())
+        push(u);
     }
   }
 
@@ -532,7 +566,8 @@ private:
   // Once stuck, on every half-edge collapse (`exhaustive_`).
   std::size_t type_II_candidates() const { return exhaustive_ ? std::numeric_limits<std::size_t>::max() : 2; }
   bool exhaustive_ = false; // the caps above are lifted (loop())
-  std::size_t live_at_collect_ = 0; // |V| at the last evaluation of every vertex (loop())
+  std::vector<std::size_t> touched_; // once stuck: ids of corners of changed triangles (loop())
+  std::vector<bool> dead_;           // by id: removed
   // Type II with flips beyond the hole (is_type_II_collapse()), at most this many triangles
   // outside it joining the region: only once stuck (`exhaustive_`), the paper's type II before.
   int max_absorbed() const { return exhaustive_ ? stuck_max_absorbed_triangles : 0; }
