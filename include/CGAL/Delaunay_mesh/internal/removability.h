@@ -350,21 +350,6 @@ bool is_type_I_collapse(typename boost::graph_traits<TriangleMesh>::halfedge_des
   return CGAL::Euler::does_satisfy_link_condition(edge(g, tm), tm);
 }
 
-/// Type-II removable vertices (Liu et al. 2015, Definition 6, Figures 10-11): the collapse of `g`
-/// (v -> w, v interior and on no feature edge) leaves a hole, the polygon of v's ring, fanned from
-/// w; Lawson flips of the diagonals inside the hole (never of its sides, the edges opposite to v)
-/// make it Delaunay. The flips are simulated on the ring's points with the exact predicates; a flip
-/// is taken only if its two new triangles are proper and turn the same way as the two it replaces,
-/// and its new edge does not exist elsewhere. On success `flips` holds the diagonals to flip after
-/// the collapse, in order (w stands for the kept vertex), and `squared_hausdorff` the squared
-/// distance d_H^2 of eq. (3) between the centroids of the old triangles and the flipped ones.
-///
-/// With `max_absorbed` > 0, the flips may go beyond the hole (an extension of the paper's type II,
-/// for where the simplification is stuck without it): when the hole is Delaunay inside but a side
-/// of it is not, the triangle outside that side joins the region (if its third vertex is not in the
-/// region already and the side is neither a boundary nor a feature edge), the side becomes a
-/// diagonal, and the flips go on; at most `max_absorbed` triangles join. Every test below then
-/// applies to the whole region: its old triangles are the fan and the triangles that joined.
 /// A triangulation of the hole of a removed vertex at `c` with the ring `ring` (counter-clockwise
 /// seen from the normal of its star), for where no fan from a ring vertex is proper: the ring is
 /// projected onto the plane orthogonal to the star's summed normal, and ears are cut there, each
@@ -481,6 +466,26 @@ inline bool ear_clipped_hole(const std::array<double, 3>& c, const std::vector<s
 /// The `max_absorbed` of is_type_II_collapse() once the simplification is stuck without it.
 constexpr int stuck_max_absorbed_triangles = 16;
 
+/// Type-II removable vertices (Liu et al. 2015, Definition 6, Figures 10-11): the collapse of `g`
+/// (v -> w, v interior and on no feature edge) leaves a hole, the polygon of v's ring, fanned from
+/// w; Lawson flips of the diagonals inside the hole (never of its sides, the edges opposite to v)
+/// make it Delaunay. The flips are simulated on the ring's points with the exact predicates; a flip
+/// is taken only if its two new triangles are proper and turn the same way as the two it replaces,
+/// and its new edge does not exist elsewhere. On success `flips` holds the diagonals to flip after
+/// the collapse, in order (w stands for the kept vertex), and `squared_hausdorff` the squared
+/// distance d_H^2 of eq. (3) between the centroids of the old triangles and the flipped ones.
+///
+/// With `max_absorbed` > 0, the flips may go beyond the hole (an extension of the paper's type II,
+/// for where the simplification is stuck without it): when the hole is Delaunay inside but a side
+/// of it is not, the triangle outside that side joins the region (if its third vertex is not in the
+/// region already and the side is neither a boundary nor a feature edge), the side becomes a
+/// diagonal, and the flips go on; at most `max_absorbed` triangles join. Every test below then
+/// applies to the whole region: its old triangles are the fan and the triangles that joined.
+///
+/// With `retriangulate`, where the fan of w is not proper, the flips start from the triangulation
+/// of ear_clipped_hole() instead (then no triangle joins): `flips` then holds the combinatorial
+/// flips from the fan to the final triangulation (through improper intermediate triangles; every
+/// edge they make must be new), and d_H^2 compares the centroids of v's star with it.
 template <class TriangleMesh, class VertexPointMap, class Traits, class IsFixed, class IsFeature>
 bool is_type_II_collapse(
     typename boost::graph_traits<TriangleMesh>::halfedge_descriptor g, const TriangleMesh& tm,
