@@ -362,39 +362,23 @@ inline bool ear_clipped_hole(const std::array<double, 3>& c, const std::vector<s
 {
   tris.clear();
   const int k = int(ring.size());
-  const auto sub = [](const std::array<double, 3>& a, const std::array<double, 3>& b) {
-    return std::array<double, 3>{{a[0] - b[0], a[1] - b[1], a[2] - b[2]}};
-  };
-  const auto cross = [](const std::array<double, 3>& a, const std::array<double, 3>& b) {
-    return std::array<double, 3>{{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}};
-  };
-  const auto dot = [](const std::array<double, 3>& a, const std::array<double, 3>& b) {
-    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-  };
-  std::array<double, 3> n{{0., 0., 0.}};
-  for(int i = 0; i < k; ++i) {
-    const auto t = cross(sub(ring[i], c), sub(ring[(i + 1) % k], c));
-    for(int d = 0; d < 3; ++d)
-      n[d] += t[d];
-  }
-  const double ln = std::sqrt(dot(n, n));
-  if(!(ln > 0.))
+  typedef CGAL::Simple_cartesian<double> DK;
+  const auto point = [](const std::array<double, 3>& a) { return DK::Point_3(a[0], a[1], a[2]); };
+  const DK::Point_3 pc = point(c);
+  DK::Vector_3 n = CGAL::NULL_VECTOR;
+  for(int i = 0; i < k; ++i)
+    n = n + CGAL::cross_product(point(ring[i]) - pc, point(ring[(i + 1) % k]) - pc);
+  if(!(n.squared_length() > 0.))
     return false;
-  for(double& x : n)
-    x /= ln;
   // an orthonormal basis (e1, e2) of the plane orthogonal to n
-  std::array<double, 3> a{{1., 0., 0.}};
-  if(std::abs(n[0]) > 0.6)
-    a = {{0., 1., 0.}};
-  std::array<double, 3> e1 = cross(n, a);
-  const double l1 = std::sqrt(dot(e1, e1));
-  for(double& x : e1)
-    x /= l1;
-  const std::array<double, 3> e2 = cross(n, e1);
+  n = n / std::sqrt(n.squared_length());
+  DK::Vector_3 e1 = CGAL::cross_product(n, std::abs(n.x()) > 0.6 ? DK::Vector_3(0., 1., 0.) : DK::Vector_3(1., 0., 0.));
+  e1 = e1 / std::sqrt(e1.squared_length());
+  const DK::Vector_3 e2 = CGAL::cross_product(n, e1);
   std::vector<std::array<double, 2> > q(k);
   for(int i = 0; i < k; ++i) {
-    const auto d = sub(ring[i], c);
-    q[i] = {{dot(d, e1), dot(d, e2)}};
+    const DK::Vector_3 d = point(ring[i]) - pc;
+    q[i] = {{d * e1, d * e2}};
   }
   const auto orient = [&q](int i, int j, int l) {
     return (q[j][0] - q[i][0]) * (q[l][1] - q[i][1]) - (q[j][1] - q[i][1]) * (q[l][0] - q[i][0]);
@@ -699,6 +683,7 @@ bool is_type_II_collapse(
     // The flips from the fan of w to `tris`: the reverse of those from `tris` to the fan, each of
     // which flips the far side (a, b) of a triangle (0, a, b) to (0, x). Every edge they make
     // must be new.
+    const std::vector<Tri> final_tris = tris;
     std::vector<std::array<int, 3> > to_fan; // (x, a, b): (a, b) flipped to (0, x)
     for(bool done = false; !done;) {
       done = true;
@@ -724,15 +709,7 @@ bool is_type_II_collapse(
         return false;
       flips.push_back({{pts[0], pts[(*it)[0]]}});
     }
-    // `tris` is the fan now; replay the flips on it to get the final triangulation back
-    for(auto it = to_fan.rbegin(); it != to_fan.rend(); ++it) {
-      const int x = (*it)[0], a = (*it)[1], b = (*it)[2];
-      int third = -1;
-      const int t = find(0, x, third), u = find(x, 0, third);
-      CGAL_assertion(t >= 0 && u >= 0);
-      tris[t] = Tri{{a, b, 0}};
-      tris[u] = Tri{{b, a, x}};
-    }
+    tris = final_tris; // `tris` became the fan on the way
   }
 
   // d_H^2 (eq. 3): the centroids of the old triangles against the flipped triangles.
