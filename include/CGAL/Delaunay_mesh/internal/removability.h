@@ -151,6 +151,77 @@ bool is_folded_edge(typename boost::graph_traits<TriangleMesh>::vertex_descripto
   return h.second && is_folded_edge(h.first, tm, vpm, traits);
 }
 
+/// Which exact test of the new star decided that is_type_I_collapse() fails, when it was one on a
+/// side of the hole or on a spoke: the vertices it was made on, so that the same collapse (of the
+/// same edge to the same point) can later be shown to fail again by that one test, as long as the
+/// two triangles it involves are still there (type_I_collapse_fails_again()).
+///   SIDE:  the new triangle (w, b, a) from the face (a, center, b) is degenerate or turned against
+///          it (condition (a));
+///   SPOKE: the new spoke (w, a) between the new triangles (w, a, b), from the face (b, center, a),
+///          and (w, c, a), from the face (a, other_center, c), is not locally Delaunay.
+/// `center_is_v` and `other_center_is_v` tell which of v and w each face is around.
+template <class VertexDescriptor>
+struct Type_I_failure
+{
+  enum Kind { NONE, SIDE, SPOKE } kind = NONE;
+  VertexDescriptor a, b, c;
+  bool center_is_v = false, other_center_is_v = false;
+};
+
+/// Whether the face (a, center, b) exists, as the triangle of the half-edge a -> center.
+template <class TriangleMesh>
+bool has_face(typename boost::graph_traits<TriangleMesh>::vertex_descriptor a,
+              typename boost::graph_traits<TriangleMesh>::vertex_descriptor center,
+              typename boost::graph_traits<TriangleMesh>::vertex_descriptor b, const TriangleMesh& tm)
+{
+  const auto h = halfedge(a, center, tm);
+  return h.second && !is_border(h.first, tm) && target(next(h.first, tm), tm) == b;
+}
+
+/// Whether the collapse of the edge of `g` (to `*new_point`, or a half-edge collapse) fails for the
+/// reason `why` recorded by an earlier is_type_I_collapse() of the same edge and point, in the mesh
+/// as it is now: its faces are still there (so the new star still has the triangles that test is
+/// made on, and makes it) and the exact test, made again on the current points, fails again. Then
+/// is_type_I_collapse() would return false; when this returns false, nothing is known.
+template <class TriangleMesh, class VertexPointMap, class Traits>
+bool type_I_collapse_fails_again(
+    typename boost::graph_traits<TriangleMesh>::halfedge_descriptor g, const TriangleMesh& tm,
+    const VertexPointMap& vpm, const Traits& traits,
+    const Type_I_failure<typename boost::graph_traits<TriangleMesh>::vertex_descriptor>& why,
+    const typename boost::property_traits<VertexPointMap>::value_type* new_point = nullptr)
+{
+  typedef Type_I_failure<typename boost::graph_traits<TriangleMesh>::vertex_descriptor> Failure;
+  const auto v = source(g, tm), w = target(g, tm);
+  const bool moved = (new_point != nullptr);
+  for(const auto x : {why.a, why.b, why.c})
+    if((why.kind == Failure::SPOKE || x != why.c) && (x == v || x == w))
+      return false; // not a vertex of the ring any more
+  const auto& pw = moved ? *new_point : get(vpm, w);
+  const auto center = why.center_is_v ? v : w;
+  if(why.kind == Failure::SIDE) {
+    if(!(moved || why.center_is_v) || !has_face(why.a, center, why.b, tm))
+      return false;
+    const auto& pa = get(vpm, why.a);
+    const auto& pb = get(vpm, why.b);
+    return traits.collinear_3_object()(pw, pb, pa) ||
+           traits.normal_agreement_3_object()(get(vpm, center), pw, pb, pa) != CGAL::POSITIVE;
+  }
+  if(why.kind == Failure::SPOKE) {
+    const auto other_center = why.other_center_is_v ? v : w;
+    if(!has_face(why.b, center, why.a, tm) || !has_face(why.a, other_center, why.c, tm))
+      return false;
+    // the spoke is tested when its triangles change: w moves, one of them comes from v's star, or
+    // it is the spoke to an apex of the collapsed edge
+    const bool apex = (!is_border(g, tm) && target(next(g, tm), tm) == why.a) ||
+                      (!is_border(opposite(g, tm), tm) && target(next(opposite(g, tm), tm), tm) == why.a);
+    if(!(moved || why.center_is_v || why.other_center_is_v || apex))
+      return false;
+    return traits.cotangent_sum_sign_3_object()(pw, get(vpm, why.a), get(vpm, why.b), get(vpm, why.c)) ==
+           CGAL::NEGATIVE;
+  }
+  return false;
+}
+
 /// Whether the half-edge collapse of `g` (its source v removed, its target w kept where it is) keeps
 /// the mesh a Delaunay mesh, manifold, of the same topology, without degenerate triangles and
 /// without a new fold-over (conditions (a) and (b) at the top of this file).
@@ -169,11 +240,15 @@ template <class TriangleMesh, class VertexPointMap, class Traits, class IsFixed,
 bool is_type_I_collapse(typename boost::graph_traits<TriangleMesh>::halfedge_descriptor g,
                         const TriangleMesh& tm, const VertexPointMap& vpm, const Traits& traits,
                         const IsFixed& is_fixed, const IsFeature& is_feature,
-                        const typename boost::property_traits<VertexPointMap>::value_type* new_point = nullptr)
+                        const typename boost::property_traits<VertexPointMap>::value_type* new_point = nullptr,
+                        Type_I_failure<typename boost::graph_traits<TriangleMesh>::vertex_descriptor>* why = nullptr)
 {
   typedef boost::graph_traits<TriangleMesh> GT;
   typedef typename GT::vertex_descriptor vertex_descriptor;
   typedef typename GT::halfedge_descriptor halfedge_descriptor;
+  typedef Type_I_failure<vertex_descriptor> Failure;
+  if(why != nullptr)
+    why->kind = Failure::NONE;
 
   if(!collapse_is_allowed(g, tm, is_fixed, is_feature))
     return false;
@@ -233,8 +308,15 @@ bool is_type_I_collapse(typename boost::graph_traits<TriangleMesh>::halfedge_des
       continue;
     const auto& py = get(vpm, t.p);
     const auto& px = get(vpm, t.q);
-    if(collinear(pw, py, px) || agree(get(vpm, t.center), pw, py, px) != CGAL::POSITIVE)
+    if(collinear(pw, py, px) || agree(get(vpm, t.center), pw, py, px) != CGAL::POSITIVE) {
+      if(why != nullptr) { // the face (x, center, y)
+        why->kind = Failure::SIDE;
+        why->a = t.q;
+        why->b = t.p;
+        why->center_is_v = t.from_v;
+      }
       return false;
+    }
   }
 
   // The apices of the two triangles of (v, w): their spokes lose that triangle (and become boundary
@@ -283,8 +365,17 @@ bool is_type_I_collapse(typename boost::graph_traits<TriangleMesh>::halfedge_des
       }
       if(tr == nullptr || ts == nullptr)
         return false; // two triangles turned the same way at x: not a manifold fan
-      if(cot_sum(pw, px, get(vpm, tr->q), get(vpm, ts->p)) == CGAL::NEGATIVE)
+      if(cot_sum(pw, px, get(vpm, tr->q), get(vpm, ts->p)) == CGAL::NEGATIVE) {
+        if(why != nullptr) { // the faces (r, center, x) and (x, other center, s)
+          why->kind = Failure::SPOKE;
+          why->a = x;
+          why->b = tr->q;
+          why->c = ts->p;
+          why->center_is_v = tr->from_v;
+          why->other_center_is_v = ts->from_v;
+        }
         return false;
+      }
       spokes.push_back(Spoke{x, tr->q, ts->p});
     }
   }
@@ -494,14 +585,17 @@ bool is_type_II_collapse(
   // vertices of the triangles that join. Its sides (a, b), directed as the region's triangle on
   // them turns, each with the halfedge a -> b inside the region (its opposite lies outside) and
   // the old triangle on that side, (a, b, old): v for the sides of the hole.
-  std::vector<vertex_descriptor> pts;
+  // (the buffers are reused: this test runs very often)
+  static thread_local std::vector<vertex_descriptor> pts;
+  pts.clear();
   struct Side
   {
     int a, b;
     halfedge_descriptor h;
     vertex_descriptor old;
   };
-  std::vector<Side> sides;
+  static thread_local std::vector<Side> sides;
+  sides.clear();
   halfedge_descriptor h = g;
   do {
     pts.push_back(target(h, tm));
@@ -532,7 +626,8 @@ bool is_type_II_collapse(
     const auto& p = get(vpm, x);
     return DK::Point_3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
   };
-  std::vector<Tri> tris;
+  static thread_local std::vector<Tri> tris;
+  tris.clear();
   bool fan_is_proper = true;
   for(int i = 1; i + 1 < k && fan_is_proper; ++i) {
     if(collinear(P(0), P(i), P(i + 1)) || agree(get(vpm, v), P(0), P(i), P(i + 1)) != CGAL::POSITIVE)
@@ -541,7 +636,8 @@ bool is_type_II_collapse(
   }
   // The old triangles, for d_H at the end: the fan, then the triangles that join (or v's star;
   // index -1 stands for v).
-  std::vector<Tri> old_tris;
+  static thread_local std::vector<Tri> old_tris;
+  old_tris.clear();
   if(fan_is_proper) {
     old_tris = tris;
   } else {
@@ -558,7 +654,7 @@ bool is_type_II_collapse(
   }
 
   // The triangle of `tris` with the directed side (a, b), and its third corner.
-  const auto find = [&tris](int a, int b, int& third) -> int {
+  const auto find = [](int a, int b, int& third) -> int {
     for(std::size_t t = 0; t < tris.size(); ++t)
       for(int c = 0; c < 3; ++c)
         if(tris[t][c] == a && tris[t][(c + 1) % 3] == b) {
@@ -568,7 +664,7 @@ bool is_type_II_collapse(
     return -1;
   };
   int absorbed = 0; // triangles outside the hole that joined the region
-  const auto side_of = [&sides, &absorbed, k](int a, int b) -> int {
+  const auto side_of = [&absorbed, k](int a, int b) -> int {
     if(absorbed == 0) // the sides of the hole, sides[i] = (i, i + 1)
       return (a < k && b < k && (a + 1) % k == b) ? a : -1;
     for(std::size_t i = 0; i < sides.size(); ++i)
@@ -585,6 +681,29 @@ bool is_type_II_collapse(
            CGAL::NEGATIVE;
   };
 
+  // cot_sum() of the diagonal (i, j) with apexes r and s, remembered: the flip loop below scans
+  // every diagonal again after each flip, and most of them are unchanged (an exact predicate: its
+  // sign depends only on the four points, in whichever order of the two pairs)
+  struct Known_sign
+  {
+    int i, j, r, s;
+    CGAL::Sign sign;
+  };
+  static thread_local std::vector<Known_sign> known;
+  known.clear();
+  const auto diagonal_sign = [&](int i, int j, int r, int s) {
+    if(j < i)
+      std::swap(i, j);
+    if(s < r)
+      std::swap(r, s);
+    for(const Known_sign& e : known)
+      if(e.i == i && e.j == j && e.r == r && e.s == s)
+        return e.sign;
+    const CGAL::Sign sg = cot_sum(P(i), P(j), P(r), P(s));
+    known.push_back(Known_sign{i, j, r, s, sg});
+    return sg;
+  };
+
   const int max_flips = 4 * k * k + 16 + 8 * max_absorbed * (k + max_absorbed);
   for(int n_flips = 0;; ++n_flips) {
     bool flipped = false;
@@ -595,7 +714,7 @@ bool is_type_II_collapse(
           continue;
         int s_ = -1;
         const int u = find(j, i, s_);
-        if(u < 0 || cot_sum(P(i), P(j), P(r), P(s_)) != CGAL::NEGATIVE)
+        if(u < 0 || diagonal_sign(i, j, r, s_) != CGAL::NEGATIVE)
           continue;
         // Flip (i, j) to (r, s): triangles (i, s, r) and (s, j, r) replace (i, j, r) and (j, i, s).
         int dummy;
@@ -670,7 +789,7 @@ bool is_type_II_collapse(
         }
       } else {
         int s_ = -1;
-        if(side_of(j, i) >= 0 || find(j, i, s_) < 0 || cot_sum(P(i), P(j), P(r), P(s_)) == CGAL::NEGATIVE)
+        if(side_of(j, i) >= 0 || find(j, i, s_) < 0 || diagonal_sign(i, j, r, s_) == CGAL::NEGATIVE)
           return false;
         // (b) a diagonal is a new edge: never folded (tested from one of its two triangles)
         if(i < j && is_folded(P(i), P(j), P(r), P(s_), traits))

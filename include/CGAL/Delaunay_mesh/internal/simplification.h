@@ -52,6 +52,7 @@
 #include <algorithm>
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <vector>
 
@@ -71,6 +72,7 @@ class Delaunay_simplification
   typedef typename GT::face_descriptor face_descriptor;
   typedef typename boost::property_traits<VertexPointMap>::value_type Point;
   typedef std::array<double, 3> Xyz;
+  typedef Type_I_failure<vertex_descriptor> Failure;
 
   // A type-I target of a collapse: the kept vertex stays (kind 0), or moves to `pos`: the best
   // point of the edge (kind 1), the quadric optimum (kind 2) or the midpoint of the optimum and
@@ -81,7 +83,27 @@ class Delaunay_simplification
     halfedge_descriptor g;
     int kind;
     Xyz pos;
+    int order; // its place in type_I_candidates()' list: the last tie-break
+    std::size_t w_id;         // the id of the kept vertex w = target(g), and its record's
+    std::uint32_t w_version;  // version then (see Vertex_record::version)
+    // why its last test failed (Type_I_failure, with ids for the vertices), kept with it by
+    // type_I_candidates(): a test that failed on one side or spoke that is still there is first
+    // made again alone (type_I_collapse_fails_again())
+    int failure = Failure::NONE;
+    std::array<std::size_t, 3> failure_ids{{0, 0, 0}};
+    bool failure_center_is_v = false, failure_other_center_is_v = false;
   };
+  /// Whether `b` is tested before `a`: least error first, on ties the half-edge collapse (kind 0),
+  /// then the order of type_I_candidates(). A total order, so the sequence of tests does not
+  /// depend on how the candidates are kept.
+  static inline bool is_tested_after(const Candidate& a, const Candidate& b)
+  {
+    if(a.error != b.error)
+      return b.error < a.error;
+    if(a.kind != b.kind)
+      return b.kind < a.kind;
+    return b.order < a.order;
+  }
 
   struct Vertex_record // the quadruple (e_v, Q_v, eps_v) of the paper, plus bookkeeping
   {
@@ -101,6 +123,12 @@ class Delaunay_simplification
     std::size_t next = 0;          // the first untested candidate
     std::size_t moved_tests = 0;   // moved candidates tested
     std::size_t half_edges_tried = 0; // half-edge candidates that failed type I (type II tried on them)
+    // What the candidates of v derive from: Q_v, the point of v and whether v is fixed, Q_w and
+    // the point of each neighbour w, and (where the mesh has lines) the lines around them; the
+    // version changes with the first three (a collapse that keeps the vertex), and `candidates`
+    // were made at `candidates_version`.
+    std::uint32_t version = 0;
+    std::uint32_t candidates_version = 0;
     double ii_eps = std::numeric_limits<double>::infinity(); // the type-II collapse found: error,
     halfedge_descriptor ii_e;                                 // edge (flips in `flips`)
   };
@@ -154,6 +182,12 @@ private:
       record(v).input_index = get(id_, v);
       by_id_[get(id_, v)] = v;
     }
+    lines_ = false;
+    for(const halfedge_descriptor h : halfedges(tm_))
+      if(is_border(h, tm_) || get(ecm_, edge(h, tm_))) {
+        lines_ = true;
+        break;
+      }
     for(const face_descriptor f : faces(tm_)) {
       const halfedge_descriptor h = halfedge(f, tm_);
       const vertex_descriptor a = source(h, tm_), b = target(h, tm_), c = target(next(h, tm_), tm_);
@@ -301,6 +335,7 @@ private:
           return e != collapsed && bool(get(ecm_, e));
         }));
     put(vpm_, kept, pw);
+    ++record(kept).version; // new quadric, point and constraint: its candidates and its neighbours' change
     record(kept).Q = Q;
     record(kept).fixed = w_fixed;
     record(kept).input_index = removal.kept;
@@ -401,9 +436,10 @@ private:
     r.exact = false;
     restart(r);
     r.eps = std::numeric_limits<double>::infinity();
-    r.candidates.clear();
-    if(r.fixed)
+    if(r.fixed) {
+      r.candidates.clear();
       return;
+    }
     type_I_candidates(v, r.candidates);
     for(const Candidate& c : r.candidates)
       r.eps = (std::min)(r.eps, c.error);
@@ -411,45 +447,75 @@ private:
 
   /// The type-I candidates of v (every target of every edge of v along which v may be removed),
   /// unsorted.
+  ///
+  /// `out` holds the candidates of v's last call; on a mesh without lines, those of an edge
+  /// (v, w) are taken again, unchanged (with the reasons of their last failures), where neither
+  /// v's nor w's record changed since (a removal changes the quadric and the point of one vertex,
+  /// and the edges of its ring: the other edges of a ring vertex keep their candidates).
   void type_I_candidates(vertex_descriptor v, std::vector<Candidate>& out)
   {
+    Vertex_record& r = record(v);
+    std::vector<Candidate>& before = scratch_candidates_;
+    before.swap(out);
     out.clear();
-    const Vertex_record& r = record(v);
-    const auto on_line = [this](halfedge_descriptor h) { return is_border_edge(h, tm_) || bool(get(ecm_, edge(h, tm_))); };
+    const bool reuse = !lines_ && r.candidates_version == r.version;
+    r.candidates_version = r.version;
+    const auto on_line = [this](halfedge_descriptor h) {
+      return lines_ && (is_border_edge(h, tm_) || bool(get(ecm_, edge(h, tm_))));
+    };
     bool v_on_line = false; // then v is removed only along its line (collapse_is_allowed())
-    for(const halfedge_descriptor h : CGAL::halfedges_around_target(v, tm_))
-      if(on_line(h)) {
-        v_on_line = true;
-        break;
-      }
+    if(lines_)
+      for(const halfedge_descriptor h : CGAL::halfedges_around_target(v, tm_))
+        if(on_line(h)) {
+          v_on_line = true;
+          break;
+        }
     const Xyz pv = xyz(v);
     for(const halfedge_descriptor g : CGAL::halfedges_around_source(v, tm_)) {
       if(v_on_line && !on_line(g))
         continue; // never allowed: not a candidate
       const vertex_descriptor w = target(g, tm_);
+      const std::size_t w_id = get(id_, w);
+      const std::uint32_t w_version = record(w).version;
+      if(reuse) {
+        const std::size_t first = out.size();
+        for(const Candidate& c : before)
+          if(c.w_id == w_id && c.w_version == w_version)
+            out.push_back(c);
+        if(out.size() > first) { // the half-edge candidate is always there
+          // in the order they were made (evaluate() moved them), on the edge's current half-edge
+          std::sort(out.begin() + first, out.end(), [](const Candidate& a, const Candidate& b) { return a.order < b.order; });
+          for(std::size_t i = first; i < out.size(); ++i) {
+            out[i].g = g;
+            out[i].order = int(i);
+          }
+          continue;
+        }
+      }
       const Quadric Q = r.Q + record(w).Q;
       const Xyz pw = xyz(w);
-      out.push_back(Candidate{Q.error(pw), g, 0, pw});
+      out.push_back(Candidate{Q.error(pw), g, 0, pw, int(out.size()), w_id, w_version});
       if(placement_ != Placement::OPTIMAL)
         continue;
       // may_move(g): w not fixed and on no line the edge does not follow; anywhere if the edge is on
       // no line (then v is on none either, see above), else along the edge
       const bool anywhere = !on_line(g);
-      if(!collapse_is_allowed(opposite(g, tm_), tm_, is_fixed(), is_feature()))
+      // (on no line, collapse_is_allowed() only asks whether w is fixed)
+      if(lines_ ? !collapse_is_allowed(opposite(g, tm_), tm_, is_fixed(), is_feature()) : record(w).fixed)
         continue;
       Xyz x;
       if(anywhere && Q.optimum(x) && x != pw && x != pv) {
-        out.push_back(Candidate{Q.error(x), g, 2, x});
+        out.push_back(Candidate{Q.error(x), g, 2, x, int(out.size()), w_id, w_version});
         // a second point where the optimum fails the Delaunay tests: halfway back to w
         const Xyz m{{0.5 * (x[0] + pw[0]), 0.5 * (x[1] + pw[1]), 0.5 * (x[2] + pw[2])}};
         if(m != pw && m != pv && m != x)
-          out.push_back(Candidate{Q.error(m), g, 3, m});
+          out.push_back(Candidate{Q.error(m), g, 3, m, int(out.size()), w_id, w_version});
       }
       const double t = Q.segment_optimum(pw, pv);
       if(t > 0. && t < 1.) {
         const Xyz s{{pw[0] + t * (pv[0] - pw[0]), pw[1] + t * (pv[1] - pw[1]), pw[2] + t * (pv[2] - pw[2])}};
         if(s != pw && s != pv)
-          out.push_back(Candidate{Q.error(s), g, 1, s});
+          out.push_back(Candidate{Q.error(s), g, 1, s, int(out.size()), w_id, w_version});
       }
     }
   }
@@ -476,20 +542,37 @@ private:
       r.eps = std::numeric_limits<double>::infinity();
       return;
     }
+    // The candidates before `next` were tested; the next one to test, the first of the others in
+    // the order of is_tested_after(), is brought to `next` (a selection: most evaluations test
+    // one or two candidates, so a full sort would mostly be wasted).
     std::vector<Candidate>& candidates = r.candidates;
-    if(r.next == 0) // least error first; on ties, the half-edge collapse (kind 0) first
-      std::stable_sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
-        return a.error < b.error || (a.error == b.error && a.kind < b.kind);
-      });
-    const auto is_valid = [this](const Candidate& c) {
-      if(c.kind == 0)
-        return is_type_I_collapse(c.g, tm_, vpm_, traits_, is_fixed(), is_feature());
+    const auto select_next = [&r, &candidates] {
+      std::size_t best = r.next;
+      for(std::size_t i = r.next + 1; i < candidates.size(); ++i)
+        if(is_tested_after(candidates[best], candidates[i]))
+          best = i;
+      if(best != r.next)
+        std::swap(candidates[best], candidates[r.next]);
+    };
+    const auto is_valid = [this](Candidate& c) {
       const Point p(c.pos[0], c.pos[1], c.pos[2]); // the coordinates that would be stored
-      return is_type_I_collapse(c.g, tm_, vpm_, traits_, is_fixed(), is_feature(), &p);
+      const Point* new_point = (c.kind == 0) ? nullptr : &p;
+      if(fails_again(c, new_point))
+        return false;
+      Failure why;
+      const bool ok = is_type_I_collapse(c.g, tm_, vpm_, traits_, is_fixed(), is_feature(), new_point, &why);
+      c.failure = why.kind;
+      if(why.kind != Failure::NONE) {
+        c.failure_ids = {{get(id_, why.a), get(id_, why.b), why.kind == Failure::SPOKE ? get(id_, why.c) : 0}};
+        c.failure_center_is_v = why.center_is_v;
+        c.failure_other_center_is_v = why.other_center_is_v;
+      }
+      return ok;
     };
     double d2 = 0.;
     for(; r.next < candidates.size(); ++r.next) {
-      const Candidate& c = candidates[r.next];
+      select_next();
+      Candidate& c = candidates[r.next];
       if(rank_type_II() && r.ii_eps <= c.error)
         break; // the type-II collapse found beats every type-I one left
       const double key = (std::min)(c.error, r.ii_eps); // with HALF_EDGE, the type-II one is a fallback
@@ -530,6 +613,25 @@ private:
     }
   }
 
+  /// Whether the last failure recorded with `c` (by `is_valid` in evaluate()) shows that its
+  /// test fails again (type_I_collapse_fails_again()).
+  bool fails_again(const Candidate& c, const Point* new_point) const
+  {
+    if(c.failure == Failure::NONE)
+      return false;
+    for(int i = 0; i < 3; ++i)
+      if((i != 2 || c.failure == Failure::SPOKE) && dead_[c.failure_ids[i]])
+        return false;
+    Failure why;
+    why.kind = static_cast<typename Failure::Kind>(c.failure);
+    why.a = by_id_[c.failure_ids[0]];
+    why.b = by_id_[c.failure_ids[1]];
+    why.c = (c.failure == Failure::SPOKE) ? by_id_[c.failure_ids[2]] : vertex_descriptor();
+    why.center_is_v = c.failure_center_is_v;
+    why.other_center_is_v = c.failure_other_center_is_v;
+    return type_I_collapse_fails_again(c.g, tm_, vpm_, traits_, why, new_point);
+  }
+
   /// Forgets how far the candidates of `r` were tested.
   static void restart(Vertex_record& r)
   {
@@ -566,6 +668,10 @@ private:
   // Once stuck, on every half-edge collapse (`exhaustive_`).
   std::size_t type_II_candidates() const { return exhaustive_ ? std::numeric_limits<std::size_t>::max() : 2; }
   bool exhaustive_ = false; // the caps above are lifted (loop())
+  // Whether the mesh has a boundary or feature edge (initialize()); collapses and the flips of
+  // type II (never of a feature edge) make none, so where there is none, no vertex is on a line.
+  bool lines_ = true;
+  std::vector<Candidate> scratch_candidates_; // type_I_candidates()' previous list of a vertex
   std::vector<std::size_t> touched_; // once stuck: ids of corners of changed triangles (loop())
   std::vector<bool> dead_;           // by id: removed
   // Type II with flips beyond the hole (is_type_II_collapse()), at most this many triangles
