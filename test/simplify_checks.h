@@ -23,7 +23,9 @@
 #include <CGAL/Delaunay_mesh/simplify_delaunay_mesh.h>
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/Random.h>
 #include <CGAL/boost/graph/copy_face_graph.h>
+#include <CGAL/boost/graph/helpers.h>
 
 #include <algorithm>
 #include <chrono>
@@ -653,6 +655,104 @@ void boundary_planes_keep_the_boundary(const std::string& tag)
     std::cout << "  " << what << ": boundary deviation " << 100. * deviation << " % of the diagonal" << std::endl;
     CHECK(deviation < 1e-3);
   }
+}
+
+/// The reasons recorded by a failed is_type_I_collapse() (Type_I_failure) are sound: on the refined
+/// `name`, every half-edge collapse and every collapse to the rounded midpoint of its edge is
+/// tested with its reason recorded; type_I_collapse_fails_again() must confirm every recorded
+/// failure on the unchanged mesh. Then the mesh is changed around them (every 7th interior edge
+/// whose flip makes no edge twice is flipped, every 5th vertex moved by a few percent of an edge
+/// length), and wherever type_I_collapse_fails_again() still claims a failure, the full test must
+/// fail too. Some claims must survive the changes and some must be withdrawn, so both branches run.
+template <class Mesh>
+void check_type_I_failure_reasons(const std::string& name, const std::string& tag)
+{
+  typedef typename boost::graph_traits<Mesh>::vertex_descriptor vertex_descriptor;
+  typedef typename boost::graph_traits<Mesh>::edge_descriptor edge_descriptor;
+  typedef typename boost::property_traits<typename boost::property_map<Mesh, CGAL::vertex_point_t>::type>::value_type Point;
+  typedef typename CGAL::Kernel_traits<Point>::Kernel Kernel;
+  typedef DM::internal::Type_I_failure<vertex_descriptor> Failure;
+  INFO(tag << " " << name);
+  Mesh tm = refined_mesh<Mesh>(name);
+  const DM::Delaunay_mesh_traits_3<Kernel> traits;
+  auto vpm = get(CGAL::vertex_point, tm);
+  const auto no_fixed = [](vertex_descriptor) { return false; };
+  const auto no_feature = [](edge_descriptor) { return false; };
+  struct Recorded
+  {
+    vertex_descriptor v, w;
+    bool moved;
+    Point p;
+    Failure why;
+  };
+  const auto midpoint = [&](vertex_descriptor v, vertex_descriptor w) {
+    const auto a = get(vpm, v), b = get(vpm, w);
+    return Point(0.5 * (CGAL::to_double(a.x()) + CGAL::to_double(b.x())), 0.5 * (CGAL::to_double(a.y()) + CGAL::to_double(b.y())),
+                 0.5 * (CGAL::to_double(a.z()) + CGAL::to_double(b.z())));
+  };
+  std::vector<Recorded> failures;
+  std::size_t spokes = 0, sides = 0;
+  for(const auto g : halfedges(tm)) {
+    for(const bool moved : {false, true}) {
+      Recorded r{source(g, tm), target(g, tm), moved, midpoint(source(g, tm), target(g, tm)), Failure()};
+      if(DM::internal::is_type_I_collapse(g, tm, vpm, traits, no_fixed, no_feature, moved ? &r.p : nullptr, &r.why))
+        continue;
+      if(r.why.kind == Failure::NONE)
+        continue;
+      REQUIRE(DM::internal::type_I_collapse_fails_again(g, tm, vpm, traits, r.why, moved ? &r.p : nullptr));
+      (r.why.kind == Failure::SPOKE ? spokes : sides) += 1;
+      failures.push_back(r);
+    }
+  }
+  std::cout << "  " << tag << " " << name << ": " << failures.size() << " failed collapses with a reason (" << spokes
+            << " spokes, " << sides << " sides)" << std::endl;
+  REQUIRE(spokes > 0);
+  REQUIRE(sides > 0);
+
+  // change the mesh around them
+  std::size_t k = 0;
+  std::vector<edge_descriptor> to_flip;
+  for(const auto e : edges(tm))
+    if(++k % 7 == 0 && !is_border_edge(halfedge(e, tm), tm))
+      to_flip.push_back(e);
+  for(const auto e : to_flip) {
+    const auto h = halfedge(e, tm);
+    const auto c = target(next(h, tm), tm), d = target(next(opposite(h, tm), tm), tm);
+    if(c != d && !halfedge(c, d, tm).second && degree(source(h, tm), tm) > 3 && degree(target(h, tm), tm) > 3)
+      CGAL::Euler::flip_edge(h, tm);
+  }
+  CGAL::Random random(17);
+  k = 0;
+  for(const auto v : vertices(tm)) {
+    if(++k % 5 != 0)
+      continue;
+    const auto p = get(vpm, v);
+    const auto q = get(vpm, target(next(halfedge(v, tm), tm), tm));
+    const double l = std::sqrt(CGAL::to_double(CGAL::squared_distance(p, q)));
+    put(vpm, v, Point(CGAL::to_double(p.x()) + random.get_double(-0.05, 0.05) * l,
+                      CGAL::to_double(p.y()) + random.get_double(-0.05, 0.05) * l,
+                      CGAL::to_double(p.z()) + random.get_double(-0.05, 0.05) * l));
+  }
+  REQUIRE(CGAL::is_valid_polygon_mesh(tm));
+
+  std::size_t kept = 0, withdrawn = 0, contradicted = 0;
+  for(const Recorded& r : failures) {
+    const auto h = halfedge(r.v, r.w, tm);
+    if(!h.second)
+      continue; // the edge was flipped away
+    if(DM::internal::type_I_collapse_fails_again(h.first, tm, vpm, traits, r.why, r.moved ? &r.p : nullptr)) {
+      ++kept;
+      if(DM::internal::is_type_I_collapse(h.first, tm, vpm, traits, no_fixed, no_feature, r.moved ? &r.p : nullptr))
+        ++contradicted;
+    } else {
+      ++withdrawn;
+    }
+  }
+  std::cout << "  after the changes: " << kept << " failures confirmed, " << withdrawn << " withdrawn, " << contradicted
+            << " contradicted by the full test" << std::endl;
+  CHECK(contradicted == 0);
+  CHECK(kept > 0);
+  CHECK(withdrawn > 0);
 }
 
 } // namespace dmt

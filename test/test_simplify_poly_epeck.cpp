@@ -26,6 +26,12 @@ TEST_CASE("simplify Polyhedron/Epeck: a vertex removed where no fan of its hole 
   dmt::check_star_hole_removal<Mesh>({{0.7, -1.3, 2.9}}, "Polyhedron/Epeck");
 }
 
+TEST_CASE("simplify Polyhedron/Epeck: the recorded reasons of failed type-I tests are sound",
+          "[simplify][reasons][poly][epeck]")
+{
+  dmt::check_type_I_failure_reasons<Mesh>("elephant.off", "Polyhedron/Epeck");
+}
+
 TEST_CASE("simplify Polyhedron/Epeck: optimal placement, with levels, replay, constraints and maximum_error",
           "[simplify][placement][polyhedron][epeck]")
 {

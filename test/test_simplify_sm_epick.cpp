@@ -139,6 +139,11 @@ TEST_CASE("simplify SM/Epick: a vertex removed where no fan of its hole is prope
   dmt::check_star_hole_removal<Mesh>({{0.7, -1.3, 2.9}}, "SM/Epick");
 }
 
+TEST_CASE("simplify SM/Epick: the recorded reasons of failed type-I tests are sound", "[simplify][reasons][sm][epick]")
+{
+  dmt::check_type_I_failure_reasons<Mesh>("cow.off", "SM/Epick");
+}
+
 TEST_CASE("simplify SM/Epick: constrained vertices and edges are kept", "[simplify][constraints][sm][epick]")
 {
   Mesh tm = dmt::load_mesh<Mesh>("elephant.off");

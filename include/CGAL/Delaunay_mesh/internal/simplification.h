@@ -21,6 +21,11 @@
 // every vertex is evaluated again; whenever it runs dry again, the vertices around the triangles
 // changed since. Only when that finds nothing does it end with NO_REMOVABLE_VERTEX (loop()).
 //
+// Work is not repeated where nothing it depends on changed (the user manual, "Work that is not
+// repeated"): the candidates of an edge whose two vertices kept their records (versions), the
+// exact test that made a candidate fail (Type_I_failure), made again alone first, and the check of
+// an exact entry before its removal, skipped when no triangle around its edge changed since.
+//
 // Placement::OPTIMAL widens the type-I candidates of each edge (v, v') to the quadric optimum of
 // Q_v + Q_v' (when well conditioned), the midpoint of that optimum and v' (a second point, for
 // where the optimum fails the Delaunay tests) and the best point of the segment, besides v'
@@ -77,21 +82,30 @@ class Delaunay_simplification
   // A type-I target of a collapse: the kept vertex stays (kind 0), or moves to `pos`: the best
   // point of the edge (kind 1), the quadric optimum (kind 2) or the midpoint of the optimum and
   // the kept vertex's point (kind 3).
+  // (Compact: a vertex keeps one per target of each of its edges. Ids fit 32 bits, as in the
+  // queue.)
   struct Candidate
   {
     double error;
-    halfedge_descriptor g;
-    int kind;
     Xyz pos;
-    int order; // its place in type_I_candidates()' list: the last tie-break
-    std::size_t w_id;         // the id of the kept vertex w = target(g), and its record's
+    halfedge_descriptor g;
+    std::uint32_t w_id;       // the id of the kept vertex w = target(g), and its record's
     std::uint32_t w_version;  // version then (see Vertex_record::version)
     // why its last test failed (Type_I_failure, with ids for the vertices), kept with it by
     // type_I_candidates(): a test that failed on one side or spoke that is still there is first
     // made again alone (type_I_collapse_fails_again())
-    int failure = Failure::NONE;
-    std::array<std::size_t, 3> failure_ids{{0, 0, 0}};
-    bool failure_center_is_v = false, failure_other_center_is_v = false;
+    std::array<std::uint32_t, 3> failure_ids;
+    std::int32_t order;       // its place in type_I_candidates()' list: the last tie-break
+    std::int8_t kind;
+    std::int8_t failure;
+    bool failure_center_is_v, failure_other_center_is_v;
+    bool tested;              // by evaluate(), since the last bound()
+
+    Candidate(double e, halfedge_descriptor h, int k, const Xyz& p, std::size_t o, std::size_t w, std::uint32_t wv)
+      : error(e), pos(p), g(h), w_id(std::uint32_t(w)), w_version(wv), failure_ids{{0, 0, 0}}, order(std::int32_t(o)),
+        kind(std::int8_t(k)), failure(std::int8_t(Failure::NONE)), failure_center_is_v(false),
+        failure_other_center_is_v(false), tested(false)
+    {}
   };
   /// Whether `b` is tested before `a`: least error first, on ties the half-edge collapse (kind 0),
   /// then the order of type_I_candidates(). A total order, so the sequence of tests does not
@@ -117,10 +131,11 @@ class Delaunay_simplification
     bool moved = false;        // type I: the kept vertex moves to pos
     Xyz pos{{0., 0., 0.}};
     bool exact = false;        // eps is the error of e_v (true) or only a lower bound of it (false)
+    std::size_t exact_at = 0;  // when exact: the number of removals made when e_v was tested (`removals_`)
     std::vector<std::array<vertex_descriptor, 2> > flips; // type II: diagonals to flip after the collapse
     // evaluate()'s progress through the sorted candidates (reset by restart())
     std::vector<Candidate> candidates; // of the last bound(), sorted by evaluate()
-    std::size_t next = 0;          // the first untested candidate
+    std::size_t next = 0;          // candidates tested (Candidate::tested)
     std::size_t moved_tests = 0;   // moved candidates tested
     std::size_t half_edges_tried = 0; // half-edge candidates that failed type I (type II tried on them)
     // What the candidates of v derive from: Q_v, the point of v and whether v is fixed, Q_w and
@@ -130,7 +145,8 @@ class Delaunay_simplification
     std::uint32_t version = 0;
     std::uint32_t candidates_version = 0;
     double ii_eps = std::numeric_limits<double>::infinity(); // the type-II collapse found: error,
-    halfedge_descriptor ii_e;                                 // edge (flips in `flips`)
+    halfedge_descriptor ii_e;                                 // edge (flips in `flips`),
+    std::size_t ii_at = 0;                                    // and when it was tested (`removals_`)
   };
   typedef typename boost::property_map<TriangleMesh, CGAL::dynamic_vertex_property_t<std::size_t> >::type Id_map;
 
@@ -176,6 +192,8 @@ private:
       put(id_, v, n++);
     records_.assign(n, Vertex_record());
     dead_.assign(n, false);
+    changed_at_.assign(n, 0);
+    removals_ = 0;
     by_id_.assign(n, vertex_descriptor());
     for(const vertex_descriptor v : vertices(tm_)) {
       record(v).fixed = get(vcm_, v);
@@ -264,7 +282,7 @@ private:
         requeue(v);
         continue;
       }
-      if(!is_still_valid(v)) {
+      if(!is_unchanged_since_evaluated(v) && !is_still_valid(v)) {
         bound(v); // its candidates again, from the start
         evaluate(v, limit);
         requeue(v);
@@ -280,6 +298,30 @@ private:
   }
 
   void push(vertex_descriptor v) { queue_.push(get(id_, v), record(v).eps); }
+
+  /// Whether no removal since e_v was found changed a triangle that its test looks at: every
+  /// triangle of the stars of v and w and every one across a side of them has a corner in
+  /// {v, w} and their rings, and a removal marks (`changed_at_`) every corner of a triangle it
+  /// removes or makes, and the vertex it moves. Then e_v is still valid (the same exact tests on
+  /// the same points), and is_still_valid() need not run. Once stuck, a type-II test may look
+  /// beyond the rings (flips beyond the hole): then only if no removal came at all.
+  bool is_unchanged_since_evaluated(vertex_descriptor v) const
+  {
+    const Vertex_record& r = record(v);
+    const std::size_t t = r.exact_at;
+    if(t == removals_)
+      return true;
+    if(exhaustive_)
+      return false;
+    const vertex_descriptor w = target(r.e, tm_);
+    if(changed_at_[get(id_, v)] > t || changed_at_[get(id_, w)] > t)
+      return false;
+    for(const vertex_descriptor c : {v, w})
+      for(const vertex_descriptor u : CGAL::vertices_around_target(c, tm_))
+        if(changed_at_[get(id_, u)] > t)
+          return false;
+    return true;
+  }
 
   /// Back in the queue if it has a removal left.
   void requeue(vertex_descriptor v)
@@ -344,15 +386,19 @@ private:
       const vertex_descriptor a = (f[0] == w) ? kept : f[0], b = (f[1] == w) ? kept : f[1];
       const auto hb = halfedge(a, b, tm_);
       CGAL_assertion(hb.second);
-      if(exhaustive_) // the four corners of the flip's triangles (outside the ring with flips beyond the hole)
-        for(const halfedge_descriptor x : {hb.first, next(hb.first, tm_), opposite(hb.first, tm_),
-                                           next(opposite(hb.first, tm_), tm_)})
+      // the four corners of the flip's triangles (outside the ring with flips beyond the hole)
+      for(const halfedge_descriptor x : {hb.first, next(hb.first, tm_), opposite(hb.first, tm_),
+                                         next(opposite(hb.first, tm_), tm_)}) {
+        changed_at_[get(id_, target(x, tm_))] = removals_ + 1; // (this removal's number)
+        if(exhaustive_)
           touched_.push_back(get(id_, target(x, tm_)));
+      }
       CGAL::Euler::flip_edge(hb.first, tm_);
       removal.flips.push_back({{record(a).input_index, record(b).input_index}});
     }
     dead_[(kept == v) ? id_w : id_v] = true;
     --live_;
+    ++removals_;
     if(removal.moved)
       ++stats_.relocations;
     if(removal.type == Removal_type::TYPE_I)
@@ -375,6 +421,7 @@ private:
       if(u != w && u != kept && std::find(ring.begin(), ring.end(), u) == ring.end())
         ring.push_back(u);
     for(const vertex_descriptor u : ring) {
+      changed_at_[get(id_, u)] = removals_;
       bound(u);
       if(record(u).eps < std::numeric_limits<double>::infinity())
         push(u); // inserts, or changes the key
@@ -460,6 +507,7 @@ private:
     out.clear();
     const bool reuse = !lines_ && r.candidates_version == r.version;
     r.candidates_version = r.version;
+    std::size_t cursor = 0; // in `before`
     const auto on_line = [this](halfedge_descriptor h) {
       return lines_ && (is_border_edge(h, tm_) || bool(get(ecm_, edge(h, tm_))));
     };
@@ -475,26 +523,33 @@ private:
       if(v_on_line && !on_line(g))
         continue; // never allowed: not a candidate
       const vertex_descriptor w = target(g, tm_);
-      const std::size_t w_id = get(id_, w);
+      const std::uint32_t w_id = std::uint32_t(get(id_, w));
       const std::uint32_t w_version = record(w).version;
       if(reuse) {
-        const std::size_t first = out.size();
-        for(const Candidate& c : before)
-          if(c.w_id == w_id && c.w_version == w_version)
-            out.push_back(c);
-        if(out.size() > first) { // the half-edge candidate is always there
-          // in the order they were made (evaluate() moved them), on the edge's current half-edge
-          std::sort(out.begin() + first, out.end(), [](const Candidate& a, const Candidate& b) { return a.order < b.order; });
-          for(std::size_t i = first; i < out.size(); ++i) {
-            out[i].g = g;
-            out[i].order = int(i);
+        // the edge's candidates, if kept, are consecutive in `before`, mostly where the last
+        // edge's ended (the ring is walked in the same cyclic order)
+        const std::size_t n = before.size(), first = out.size();
+        for(std::size_t k = 0; k < n; ++k) {
+          const std::size_t i = (cursor + k) % n;
+          if(before[i].w_id != w_id || before[i].w_version != w_version)
+            continue;
+          std::size_t j = i;
+          while(j < n && before[j].w_id == w_id) {
+            out.push_back(before[j]);
+            out.back().g = g; // on the edge's current half-edge
+            out.back().order = int(out.size() - 1);
+            out.back().tested = false;
+            ++j;
           }
-          continue;
+          cursor = j % n;
+          break;
         }
+        if(out.size() > first) // (the half-edge candidate is always there)
+          continue;
       }
       const Quadric Q = r.Q + record(w).Q;
       const Xyz pw = xyz(w);
-      out.push_back(Candidate{Q.error(pw), g, 0, pw, int(out.size()), w_id, w_version});
+      out.push_back(Candidate(Q.error(pw), g, 0, pw, out.size(), w_id, w_version));
       if(placement_ != Placement::OPTIMAL)
         continue;
       // may_move(g): w not fixed and on no line the edge does not follow; anywhere if the edge is on
@@ -505,17 +560,17 @@ private:
         continue;
       Xyz x;
       if(anywhere && Q.optimum(x) && x != pw && x != pv) {
-        out.push_back(Candidate{Q.error(x), g, 2, x, int(out.size()), w_id, w_version});
+        out.push_back(Candidate(Q.error(x), g, 2, x, out.size(), w_id, w_version));
         // a second point where the optimum fails the Delaunay tests: halfway back to w
         const Xyz m{{0.5 * (x[0] + pw[0]), 0.5 * (x[1] + pw[1]), 0.5 * (x[2] + pw[2])}};
         if(m != pw && m != pv && m != x)
-          out.push_back(Candidate{Q.error(m), g, 3, m, int(out.size()), w_id, w_version});
+          out.push_back(Candidate(Q.error(m), g, 3, m, out.size(), w_id, w_version));
       }
       const double t = Q.segment_optimum(pw, pv);
       if(t > 0. && t < 1.) {
         const Xyz s{{pw[0] + t * (pv[0] - pw[0]), pw[1] + t * (pv[1] - pw[1]), pw[2] + t * (pv[2] - pw[2])}};
         if(s != pw && s != pv)
-          out.push_back(Candidate{Q.error(s), g, 1, s, int(out.size()), w_id, w_version});
+          out.push_back(Candidate(Q.error(s), g, 1, s, out.size(), w_id, w_version));
       }
     }
   }
@@ -542,17 +597,16 @@ private:
       r.eps = std::numeric_limits<double>::infinity();
       return;
     }
-    // The candidates before `next` were tested; the next one to test, the first of the others in
-    // the order of is_tested_after(), is brought to `next` (a selection: most evaluations test
-    // one or two candidates, so a full sort would mostly be wasted).
+    // `next` candidates were tested; the next one to test is the first of the others in the order
+    // of is_tested_after() (a selection: most evaluations test one or two candidates, so a full
+    // sort would mostly be wasted; the list keeps the order type_I_candidates() made it in).
     std::vector<Candidate>& candidates = r.candidates;
-    const auto select_next = [&r, &candidates] {
-      std::size_t best = r.next;
-      for(std::size_t i = r.next + 1; i < candidates.size(); ++i)
-        if(is_tested_after(candidates[best], candidates[i]))
+    const auto select_next = [&candidates]() -> Candidate& {
+      std::size_t best = candidates.size();
+      for(std::size_t i = 0; i < candidates.size(); ++i)
+        if(!candidates[i].tested && (best == candidates.size() || is_tested_after(candidates[best], candidates[i])))
           best = i;
-      if(best != r.next)
-        std::swap(candidates[best], candidates[r.next]);
+      return candidates[best];
     };
     const auto is_valid = [this](Candidate& c) {
       const Point p(c.pos[0], c.pos[1], c.pos[2]); // the coordinates that would be stored
@@ -561,9 +615,10 @@ private:
         return false;
       Failure why;
       const bool ok = is_type_I_collapse(c.g, tm_, vpm_, traits_, is_fixed(), is_feature(), new_point, &why);
-      c.failure = why.kind;
+      c.failure = std::int8_t(why.kind);
       if(why.kind != Failure::NONE) {
-        c.failure_ids = {{get(id_, why.a), get(id_, why.b), why.kind == Failure::SPOKE ? get(id_, why.c) : 0}};
+        c.failure_ids = {{std::uint32_t(get(id_, why.a)), std::uint32_t(get(id_, why.b)),
+                          why.kind == Failure::SPOKE ? std::uint32_t(get(id_, why.c)) : 0u}};
         c.failure_center_is_v = why.center_is_v;
         c.failure_other_center_is_v = why.other_center_is_v;
       }
@@ -571,8 +626,7 @@ private:
     };
     double d2 = 0.;
     for(; r.next < candidates.size(); ++r.next) {
-      select_next();
-      Candidate& c = candidates[r.next];
+      Candidate& c = select_next();
       if(rank_type_II() && r.ii_eps <= c.error)
         break; // the type-II collapse found beats every type-I one left
       const double key = (std::min)(c.error, r.ii_eps); // with HALF_EDGE, the type-II one is a fallback
@@ -580,10 +634,12 @@ private:
         r.eps = key;
         return;
       }
+      c.tested = true;
       if(c.kind != 0 && ++r.moved_tests > max_moved_tests())
         continue;
       if(is_valid(c)) {
         r.exact = true;
+        r.exact_at = removals_;
         r.eps = c.error;
         r.e = c.g;
         r.moved = (c.kind != 0);
@@ -602,10 +658,12 @@ private:
                                max_absorbed(), retriangulate())) {
           r.ii_eps = c.error + (r.lambda + record(target(c.g, tm_)).lambda) * d2;
           r.ii_e = c.g;
+          r.ii_at = removals_; // (evaluate() may finish later, after removals elsewhere)
         }
       }
     }
     r.exact = true;
+    r.exact_at = r.ii_at; // when the type-II test was made (meaningless if none was found)
     r.eps = r.ii_eps;
     if(r.ii_eps < std::numeric_limits<double>::infinity()) {
       r.e = r.ii_e;
@@ -654,6 +712,9 @@ private:
   std::vector<vertex_descriptor> by_id_; // the vertex of each id
   Vertex_queue queue_{std::size_t(0)};   // the vertices by eps_v (or a lower bound of it)
   std::size_t live_ = 0;                 // |V|
+  std::size_t removals_ = 0;             // made so far
+  std::vector<std::size_t> changed_at_;  // by id: the number of the last removal that changed a
+                                         // triangle around the vertex, or moved it (0: none)
   std::vector<std::size_t> levels_;      // for visitor.on_level(), in decreasing order
   std::size_t next_level_ = 0;           // the first level not reached yet
   Simplification_statistics stats_;
