@@ -168,6 +168,23 @@ struct Type_I_failure
   bool center_is_v = false, other_center_is_v = false;
 };
 
+/// Condition (a) on a side (y, x) of the hole: the new triangle (w, y, x), w at `pw`, is
+/// degenerate or not turned as the old triangle (center, y, x) it comes from.
+template <class Traits, class Point>
+bool side_turns_over(const Point& pw, const Point& py, const Point& px, const Point& pcenter, const Traits& traits)
+{
+  return traits.collinear_3_object()(pw, py, px) ||
+         traits.normal_agreement_3_object()(pcenter, pw, py, px) != CGAL::POSITIVE;
+}
+
+/// The new spoke (w, x), w at `pw`, between the new triangles (w, x, r) and (w, s, x): not locally
+/// Delaunay.
+template <class Traits, class Point>
+bool spoke_is_not_delaunay(const Point& pw, const Point& px, const Point& pr, const Point& ps, const Traits& traits)
+{
+  return traits.cotangent_sum_sign_3_object()(pw, px, pr, ps) == CGAL::NEGATIVE;
+}
+
 /// Whether the face (a, center, b) exists, as the triangle of the half-edge a -> center.
 template <class TriangleMesh>
 bool has_face(typename boost::graph_traits<TriangleMesh>::vertex_descriptor a,
@@ -193,18 +210,15 @@ bool type_I_collapse_fails_again(
   typedef Type_I_failure<typename boost::graph_traits<TriangleMesh>::vertex_descriptor> Failure;
   const auto v = source(g, tm), w = target(g, tm);
   const bool moved = (new_point != nullptr);
-  for(const auto x : {why.a, why.b, why.c})
-    if((why.kind == Failure::SPOKE || x != why.c) && (x == v || x == w))
-      return false; // not a vertex of the ring any more
+  const auto in_ring = [&](typename boost::graph_traits<TriangleMesh>::vertex_descriptor x) { return x != v && x != w; };
+  if(!in_ring(why.a) || !in_ring(why.b) || (why.kind == Failure::SPOKE && !in_ring(why.c)))
+    return false; // not a vertex of the new star's ring any more
   const auto& pw = moved ? *new_point : get(vpm, w);
   const auto center = why.center_is_v ? v : w;
   if(why.kind == Failure::SIDE) {
     if(!(moved || why.center_is_v) || !has_face(why.a, center, why.b, tm))
       return false;
-    const auto& pa = get(vpm, why.a);
-    const auto& pb = get(vpm, why.b);
-    return traits.collinear_3_object()(pw, pb, pa) ||
-           traits.normal_agreement_3_object()(get(vpm, center), pw, pb, pa) != CGAL::POSITIVE;
+    return side_turns_over(pw, get(vpm, why.b), get(vpm, why.a), get(vpm, center), traits);
   }
   if(why.kind == Failure::SPOKE) {
     const auto other_center = why.other_center_is_v ? v : w;
@@ -216,8 +230,7 @@ bool type_I_collapse_fails_again(
                       (!is_border(opposite(g, tm), tm) && target(next(opposite(g, tm), tm), tm) == why.a);
     if(!(moved || why.center_is_v || why.other_center_is_v || apex))
       return false;
-    return traits.cotangent_sum_sign_3_object()(pw, get(vpm, why.a), get(vpm, why.b), get(vpm, why.c)) ==
-           CGAL::NEGATIVE;
+    return spoke_is_not_delaunay(pw, get(vpm, why.a), get(vpm, why.b), get(vpm, why.c), traits);
   }
   return false;
 }
@@ -254,7 +267,6 @@ bool is_type_I_collapse(typename boost::graph_traits<TriangleMesh>::halfedge_des
     return false;
   const vertex_descriptor v = source(g, tm), w = target(g, tm);
 
-  const auto collinear = traits.collinear_3_object();
   const auto agree = traits.normal_agreement_3_object();
   const auto cot_sum = traits.cotangent_sum_sign_3_object();
   const auto cot = traits.cotangent_sign_3_object();
@@ -308,7 +320,7 @@ bool is_type_I_collapse(typename boost::graph_traits<TriangleMesh>::halfedge_des
       continue;
     const auto& py = get(vpm, t.p);
     const auto& px = get(vpm, t.q);
-    if(collinear(pw, py, px) || agree(get(vpm, t.center), pw, py, px) != CGAL::POSITIVE) {
+    if(side_turns_over(pw, py, px, get(vpm, t.center), traits)) {
       if(why != nullptr) { // the face (x, center, y)
         why->kind = Failure::SIDE;
         why->a = t.q;
@@ -365,7 +377,7 @@ bool is_type_I_collapse(typename boost::graph_traits<TriangleMesh>::halfedge_des
       }
       if(tr == nullptr || ts == nullptr)
         return false; // two triangles turned the same way at x: not a manifold fan
-      if(cot_sum(pw, px, get(vpm, tr->q), get(vpm, ts->p)) == CGAL::NEGATIVE) {
+      if(spoke_is_not_delaunay(pw, px, get(vpm, tr->q), get(vpm, ts->p), traits)) {
         if(why != nullptr) { // the faces (r, center, x) and (x, other center, s)
           why->kind = Failure::SPOKE;
           why->a = x;

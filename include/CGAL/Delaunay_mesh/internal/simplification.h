@@ -366,6 +366,7 @@ private:
     const std::vector<std::array<vertex_descriptor, 2> > flips =
         (r.type == Removal_type::TYPE_II) ? r.flips : std::vector<std::array<vertex_descriptor, 2> >();
     stats_.final_error = r.eps;
+    ++removals_; // (the number of this removal, for changed_at_)
     queue_.erase(get(id_, w));
     // Euler::collapse_edge keeps the target of halfedge(e), which may be v: then v takes w's
     // point and w's record, so the survivor is w in all but its descriptor.
@@ -389,7 +390,7 @@ private:
       // the four corners of the flip's triangles (outside the ring with flips beyond the hole)
       for(const halfedge_descriptor x : {hb.first, next(hb.first, tm_), opposite(hb.first, tm_),
                                          next(opposite(hb.first, tm_), tm_)}) {
-        changed_at_[get(id_, target(x, tm_))] = removals_ + 1; // (this removal's number)
+        changed_at_[get(id_, target(x, tm_))] = removals_;
         if(exhaustive_)
           touched_.push_back(get(id_, target(x, tm_)));
       }
@@ -398,7 +399,6 @@ private:
     }
     dead_[(kept == v) ? id_w : id_v] = true;
     --live_;
-    ++removals_;
     if(removal.moved)
       ++stats_.relocations;
     if(removal.type == Removal_type::TYPE_I)
