@@ -71,6 +71,7 @@ namespace DMP = CGAL::Delaunay_mesh::parameters;
 namespace PMP = CGAL::Polygon_mesh_processing;
 
 DM::Split_rule bench_rule = DM::Split_rule::ADAPTIVE; // --rule
+bool bench_round = false;                              // --round-split-points (with --kernel epeck)
 bool bench_epeck = false;                              // --kernel epeck
 
 const char* const reproduce_command =
@@ -185,7 +186,8 @@ Result measure(Shape shape, int tau, std::size_t target, std::size_t k, const st
     if(!write_dir.empty())
       CGAL::IO::write_polygon_mesh(write_dir + "/" + shape_names[shape] + "_tau" + std::to_string(tau) + ".off", tm,
                                    CGAL::parameters::stream_precision(17));
-    const auto np = DMP::maximum_number_of_splits(k * r.vertices + 1000, DMP::split_rule(bench_rule));
+    const auto np =
+        DMP::maximum_number_of_splits(k * r.vertices + 1000, DMP::split_rule(bench_rule)).round_split_points(bench_round);
     DM::Refinement_statistics s;
     if(bench_epeck) { // the same mesh, refined with exact constructions
       EMesh em;
@@ -284,7 +286,10 @@ void write_report(std::ostream& out, const Result (&results)[NUM_SHAPES][NUM_TAU
          "√τ times fewer vertices. *cylinder*: radius 1, height 6π, open (two boundary circles), τ exact; "
          "*torus*: radii 3 and 1, closed, τ measured on the circle of radius 3 (×4/3 on the outer equator, ×2/3 "
          "on the inner one). No perturbation: the curvature alone makes the squashed triangles' edges non-flippable. "
-         "Refinement with the default parameters (the rule of --rule, adaptive by default, stack order, Surface_mesh<Epick>, or a copy in Surface_mesh<Epeck> with --kernel epeck), each in a "
+         "Refinement with the default parameters (the rule of --rule, adaptive by default, with its default order; "
+         "Surface_mesh<Epick>, or a copy in Surface_mesh<Epeck> with --kernel epeck, whose split points are exact "
+         "points of their input edges unless --round-split-points gives `round_split_points(true)`: "
+      << (bench_round ? "given" : "not given") << " in this run), each in a "
          "forked child (time-out "
       << timeout << " s, split limit " << k << " × V + 1000); every output checked with `is_delaunay_mesh()`.\n\n";
   if(!png_path.empty())
@@ -370,6 +375,9 @@ int main(int argc, char** argv)
       "kernel", po::value<std::string>(&kernel_name)->value_name("K"),
       "epick (default) or epeck (the same meshes, exact constructions)")(
       "rule", po::value<std::string>(&rule_name)->value_name("NAME"), "adaptive (default), geometry, dyer or midpoint")(
+      "round-split-points", po::bool_switch(&bench_round),
+      "with --kernel epeck: round_split_points(true), every split point stored as the nearest doubles (as the "
+      "command-line tool's --kernel epeck does), which lets the right-angle points of the adaptive rule apply")(
       "write-meshes", po::value<std::string>(&write_dir)->value_name("DIR"),
       "also write every input and its Delaunay mesh as OFF files into DIR");
   command.parse(argc, argv);
@@ -381,6 +389,10 @@ int main(int argc, char** argv)
                : rule_name == "dyer"     ? DM::Split_rule::DYER
                : rule_name == "midpoint" ? DM::Split_rule::MIDPOINT
                                          : DM::Split_rule::ADAPTIVE;
+  if(bench_round && !bench_epeck) {
+    std::cerr << "--round-split-points needs --kernel epeck (Epick stores doubles anyway)\n";
+    return 1;
+  }
   if(target < 100) {
     std::cerr << "--vertices must be at least 100\n";
     return 1;

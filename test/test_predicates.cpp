@@ -303,6 +303,64 @@ TEST_CASE("random and nearly degenerate inputs: Epick, Epeck and exact rationals
   CHECK(semantic == 0);
 }
 
+// With Epeck, the traits decide on the doubles (by Epick's predicates) only where every point holds
+// doubles exactly; constructed split points, whose exact values are not doubles, keep the lazy
+// kernel's own predicates. Both paths against the independent checker, on points of both kinds.
+TEST_CASE("Epeck traits: the shortcut through doubles is taken only on double points, and agrees", "[predicates]")
+{
+  const DM::Delaunay_mesh_traits_3<Epeck> tr;
+  const auto on_segment = tr.construct_point_on_segment_3_object();
+  const Epeck::Point_3 o = P<Epeck>({{0, 0, 0}}), x = P<Epeck>({{3, 0, 0}});
+  CHECK(DM::internal::holds_doubles(o));
+  CHECK(!DM::internal::holds_doubles(on_segment(o, x, 1. / 3.))); // 3 (1/3 rounded) is not a double
+  CHECK(DM::internal::holds_doubles(on_segment(o, P<Epeck>({{2, 4, 6}}), 0.5))); // (1, 2, 3)
+
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> U(-1., 1.), T(0.05, 0.95);
+  auto rnd = [&]() { return P<Epeck>({{U(rng), U(rng), U(rng)}}); };
+  std::size_t bad = 0, lazy = 0, doubles = 0;
+  std::string first;
+  const auto check = [&](const Epeck::Point_3& p, const Epeck::Point_3& q, const Epeck::Point_3& r,
+                         const Epeck::Point_3& s) {
+    const dmt::EPoint ep = dmt::to_exact(p), eq = dmt::to_exact(q), er = dmt::to_exact(r), es = dmt::to_exact(s);
+    if(dmt::exact_degenerate(ep, eq, er) || dmt::exact_degenerate(eq, ep, es))
+      return;
+    const bool all_doubles =
+        DM::internal::holds_doubles(p) && DM::internal::holds_doubles(q) && DM::internal::holds_doubles(r) && DM::internal::holds_doubles(s);
+    ++(all_doubles ? doubles : lazy);
+    const CGAL::Sign sum = tr.cotangent_sum_sign_3_object()(p, q, r, s), cot = tr.cotangent_sign_3_object()(p, q, r);
+    const CGAL::Sign along = tr.orientation_along_normal_3_object()(p, q, r, q, p, s);
+    const CGAL::Sign agree = tr.normal_agreement_3_object()(p, s, q, r);
+    if(sum != dmt::exact_interior_delaunay_sign(ep, eq, er, es) || cot != dmt::exact_boundary_delaunay_sign(ep, eq, er) ||
+       along != CGAL::sign(CGAL::determinant(eq - ep, er - ep, CGAL::cross_product(ep - eq, es - eq))) ||
+       agree != CGAL::sign(CGAL::cross_product(eq - ep, er - ep) * CGAL::cross_product(eq - es, er - es)) ||
+       tr.collinear_3_object()(p, q, r) != CGAL::collinear(ep, eq, er) ||
+       tr.coplanar_3_object()(p, q, r, s) != CGAL::coplanar(ep, eq, er, es))
+      if(bad++ == 0)
+        first = "sum " + std::to_string(int(sum)) + ", cot " + std::to_string(int(cot)) + ", all doubles " +
+                std::to_string(int(all_doubles));
+  };
+  for(int k = 0; k < 3000; ++k) {
+    const Epeck::Point_3 a = rnd(), b = rnd(), c = rnd(), d = rnd();
+    // split points of the edges ab and cd, at parameters that are not dyadic
+    const Epeck::Point_3 sab = on_segment(a, b, T(rng)), scd = on_segment(c, d, T(rng));
+    check(a, b, c, d);     // doubles only
+    check(a, sab, c, d);   // a constructed end of the edge
+    check(a, b, scd, d);   // a constructed apex
+    check(sab, b, scd, c); // both
+    // a right angle at the constructed apex: the foot of c on ab, seen from the edge (c, foot)
+    const dmt::EPoint ea = dmt::to_exact(a), eb = dmt::to_exact(b), ec = dmt::to_exact(c);
+    const dmt::ET t = ((ec - ea) * (eb - ea)) / ((eb - ea) * (eb - ea));
+    const Epeck::Point_3 foot = a + Epeck::FT(CGAL::to_double(t)) * (b - a);
+    check(c, a, foot, b);
+    check(c, b, foot, a);
+  }
+  INFO(first);
+  CHECK(bad == 0);
+  CHECK(lazy > 5000);
+  CHECK(doubles > 1000);
+}
+
 TEST_CASE("construct_point_on_segment_3: a + t (b - a), exactly on the segment with Epeck", "[predicates]")
 {
   std::mt19937_64 rng(7);

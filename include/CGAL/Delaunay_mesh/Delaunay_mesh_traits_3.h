@@ -28,6 +28,42 @@ struct Point_on_segment_3
     return k.construct_translated_point_3_object()(a, k.construct_scaled_vector_3_object()(ab, typename K::FT(t)));
   }
 };
+
+/// A predicate of a lazy exact kernel `K` (`Epeck`), decided by the `Epick` predicate `G` on the
+/// doubles where every point's coordinates are doubles exactly (their intervals are single doubles:
+/// input vertices, split points stored rounded, moved vertices of the simplification), else by the
+/// kernel's own `F`. Both are exact, so the answer is the same; `Epick`'s static filter and its
+/// exact fallback on floating-point expansions avoid the lazy kernel's interval arithmetic and
+/// rational numbers, the costly part of `Epeck` on degenerate configurations (right angles,
+/// cocircular and coplanar points).
+template <class F, class G>
+struct Double_points_first
+{
+  F f;
+  G g;
+
+  Double_points_first() = default;
+  Double_points_first(const F& own) : f(own) {}
+
+  template <class P>
+  static CGAL::Epick::Point_3 doubles(const P& p)
+  {
+    const auto& a = approx(p); // (found by argument-dependent lookup)
+    return CGAL::Epick::Point_3(a.x().inf(), a.y().inf(), a.z().inf());
+  }
+  template <class... P>
+  auto operator()(const P&... p) const -> decltype(f(p...))
+  {
+    if((internal::holds_doubles(p) && ...))
+      return g(doubles(p)...);
+    return f(p...);
+  }
+};
+
+/// `F` itself, or with a lazy exact kernel `K`, `F` behind `Double_points_first` with `G`.
+template <class K, class F, class G>
+using Double_points_first_if_lazy = std::conditional_t<Is_lazy_exact_kernel<K>::value, Double_points_first<F, G>, F>;
+
 } // namespace internal
 
 /// \ingroup PkgDelaunayMeshRef
@@ -41,6 +77,14 @@ struct Point_on_segment_3
 /// It is the traits used when the named parameter `geom_traits` is not given: `K` is then the
 /// kernel of the point type of the vertex point map. Pass another model of `DelaunayMeshTraits_3`
 /// to change how the package decides "locally Delaunay", "coplanar" or where a split point lies.
+///
+/// With a lazy exact kernel (`Exact_predicates_exact_constructions_kernel`), each predicate first
+/// checks whether all its points hold doubles exactly (the interval approximation of every
+/// coordinate is a single double: input vertices, split points stored with
+/// `round_split_points(true)`, the vertices of a simplification), and then decides with the
+/// predicate of `Exact_predicates_inexact_constructions_kernel` on those doubles: the same exact
+/// answer, without the lazy kernel's interval arithmetic and rational numbers. Predicates on
+/// constructed points (exact split points) are the kernel's own.
 ///
 /// With a kernel whose predicates round but whose coordinates are doubles or floats
 /// (`Simple_cartesian<double>`, the point type of many \cgal examples and converters), every
@@ -75,22 +119,32 @@ public:
 
   /// `CGAL::Sign operator()(p, q, r)`: the sign of the cotangent of the angle at `r` in the
   /// triangle (p, q, r); a boundary edge pq with apex r is locally Delaunay iff it is not NEGATIVE.
-  typedef internal::Filtered_if_possible<K, internal::Cotangent_sign_3_impl> Cotangent_sign_3;
+  typedef internal::Double_points_first_if_lazy<K, internal::Filtered_if_possible<K, internal::Cotangent_sign_3_impl>,
+                                                internal::Filtered_if_possible<CGAL::Epick, internal::Cotangent_sign_3_impl> >
+      Cotangent_sign_3;
   /// `CGAL::Sign operator()(p, q, r, s)`: the sign of cot(alpha) + cot(beta) where alpha is the
   /// angle at `r` in (p, q, r) and beta the angle at `s` in (q, p, s); an interior edge pq is
   /// locally Delaunay iff it is not NEGATIVE (cocircular, ZERO, counts as Delaunay).
-  typedef internal::Cotangent_sum_sign_3<K> Cotangent_sum_sign_3;
+  typedef internal::Double_points_first_if_lazy<K, internal::Cotangent_sum_sign_3<K>,
+                                                internal::Cotangent_sum_sign_3<CGAL::Epick> >
+      Cotangent_sum_sign_3;
   /// `CGAL::Sign operator()(a, b, c, q0, q1, q2)`: the orientation of the triangle (a, b, c) seen
   /// along the normal of the triangle (q0, q1, q2): the sign of
   /// det(b - a, c - a, (q1 - q0) x (q2 - q0)).
-  typedef internal::Filtered_if_possible<K, internal::Orientation_along_normal_3_impl> Orientation_along_normal_3;
+  typedef internal::Double_points_first_if_lazy<
+      K, internal::Filtered_if_possible<K, internal::Orientation_along_normal_3_impl>,
+      internal::Filtered_if_possible<CGAL::Epick, internal::Orientation_along_normal_3_impl> >
+      Orientation_along_normal_3;
   /// `CGAL::Sign operator()(v, w, x, y)`: the sign of ((x - v) x (y - v)) . ((x - w) x (y - w)),
   /// POSITIVE iff moving the corner v of the triangle (v, x, y) to w keeps it oriented the same way.
-  typedef internal::Normal_agreement_3<K> Normal_agreement_3;
+  typedef internal::Double_points_first_if_lazy<K, internal::Normal_agreement_3<K>,
+                                                internal::Normal_agreement_3<CGAL::Epick> >
+      Normal_agreement_3;
   /// `bool operator()(p, q, r, s)`: whether the triangles (p, q, r) and (q, p, s) are folded at
   /// their common edge pq, i.e. their dihedral angle there is below 30 degrees: with
   /// n_r = (q - p) x (r - p) and n_s = (q - p) x (s - p), n_r . n_s > (sqrt(3) / 2) |n_r| |n_s|.
-  typedef internal::Is_folded_3<K> Is_folded_3;
+  typedef internal::Double_points_first_if_lazy<K, internal::Is_folded_3<K>, internal::Is_folded_3<CGAL::Epick> >
+      Is_folded_3;
   /// `bool operator()(a, b, c, d, e, f)`: whether the normals n1 = (b - a) x (c - a) and
   /// n2 = (e - d) x (f - d) of two triangles make an angle of at most acos(`cosine`), where
   /// `cosine` in (0, 1] is given to `normals_within_angle_3_object(cosine)`: n1 . n2 >= 0 and
@@ -98,11 +152,13 @@ public:
   /// `parameters::cosine_of_maximum_angle()`).
   typedef internal::Normals_within_angle_3<K> Normals_within_angle_3;
   /// `K::Coplanar_3`: whether four points are coplanar (planar regions, flippable edges).
-  typedef typename K::Coplanar_3 Coplanar_3;
+  typedef internal::Double_points_first_if_lazy<K, typename K::Coplanar_3, CGAL::Epick::Coplanar_3> Coplanar_3;
   /// `K::Coplanar_orientation_3`.
-  typedef typename K::Coplanar_orientation_3 Coplanar_orientation_3;
+  typedef internal::Double_points_first_if_lazy<K, typename K::Coplanar_orientation_3,
+                                                CGAL::Epick::Coplanar_orientation_3>
+      Coplanar_orientation_3;
   /// `K::Collinear_3`: whether three points are collinear (zero-area faces).
-  typedef typename K::Collinear_3 Collinear_3;
+  typedef internal::Double_points_first_if_lazy<K, typename K::Collinear_3, CGAL::Epick::Collinear_3> Collinear_3;
 
   /// `Point_3 operator()(a, b, t)`: the point `a + t (b - a)`. The result depends only on `a`, `b`
   /// and `t`, so a split point is always constructed from its input edge's end points (no chain of
@@ -136,11 +192,14 @@ public:
   /// returns a `Normals_within_angle_3` for the angle of cosine `cosine`
   Normals_within_angle_3 normals_within_angle_3_object(double cosine) const { return Normals_within_angle_3(cosine); }
   /// returns the kernel's `Coplanar_3`
-  Coplanar_3 coplanar_3_object() const { return kernel_.coplanar_3_object(); }
+  Coplanar_3 coplanar_3_object() const { return Coplanar_3(kernel_.coplanar_3_object()); }
   /// returns the kernel's `Coplanar_orientation_3`
-  Coplanar_orientation_3 coplanar_orientation_3_object() const { return kernel_.coplanar_orientation_3_object(); }
+  Coplanar_orientation_3 coplanar_orientation_3_object() const
+  {
+    return Coplanar_orientation_3(kernel_.coplanar_orientation_3_object());
+  }
   /// returns the kernel's `Collinear_3`
-  Collinear_3 collinear_3_object() const { return kernel_.collinear_3_object(); }
+  Collinear_3 collinear_3_object() const { return Collinear_3(kernel_.collinear_3_object()); }
   /// returns a `Construct_point_on_segment_3`
   Construct_point_on_segment_3 construct_point_on_segment_3_object() const { return Construct_point_on_segment_3(); }
 

@@ -10,6 +10,8 @@
 // give rounded signs, but their coordinates are doubles: the traits then evaluate every predicate
 // with Epick on those doubles (exactly). Any other kernel with rounding predicates (e.g.
 // Simple_cartesian<long double>) is rejected at compile time.
+// A lazy exact kernel (Epeck) is detected too: where all points of a predicate hold doubles
+// exactly, the traits decide it with Epick on those doubles (Delaunay_mesh_traits_3.h).
 
 #ifndef CGAL_DELAUNAY_MESH_INTERNAL_KERNEL_REQUIREMENTS_H
 #define CGAL_DELAUNAY_MESH_INTERNAL_KERNEL_REQUIREMENTS_H
@@ -17,6 +19,7 @@
 #include <CGAL/Algebraic_structure_traits.h>
 
 #include <type_traits>
+#include <utility>
 
 namespace CGAL {
 namespace Delaunay_mesh {
@@ -38,6 +41,29 @@ struct Has_double_coordinates_only
                                      (std::is_same<typename K::FT, double>::value ||
                                       std::is_same<typename K::FT, float>::value)>
 {};
+
+/// Whether `K` is a lazy exact kernel (`Exact_predicates_exact_constructions_kernel`): its points
+/// carry an interval approximation (`CGAL::approx()`), next to an exact value computed on demand.
+/// Where every coordinate's interval is a single double, the exact value is that double (the
+/// interval contains it), so a predicate on such points can be decided on the doubles.
+template <class K, class = void>
+struct Is_lazy_exact_kernel : std::false_type
+{};
+
+template <class K>
+struct Is_lazy_exact_kernel<
+    K, std::void_t<decltype(approx(std::declval<const typename K::Point_3&>()).x().inf())> >
+  : std::integral_constant<bool, bool(K::Has_filtered_predicates) && !Has_double_coordinates_only<K>::value>
+{};
+
+/// Whether every coordinate of the point `p` of a lazy exact kernel is a double exactly: its
+/// interval approximation is a single double (input vertices, points stored rounded).
+template <class P>
+bool holds_doubles(const P& p)
+{
+  const auto& a = approx(p); // CGAL::approx(), found by argument-dependent lookup
+  return a.x().inf() == a.x().sup() && a.y().inf() == a.y().sup() && a.z().inf() == a.z().sup();
+}
 
 /// Fails to compile, with the message below, for a kernel without exact predicates.
 template <class K>

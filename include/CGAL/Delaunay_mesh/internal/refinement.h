@@ -30,6 +30,7 @@
 #include <CGAL/Delaunay_mesh/internal/butterfly.h>
 #include <CGAL/Delaunay_mesh/internal/candidate_samples.h>
 #include <CGAL/Delaunay_mesh/internal/double_coordinates.h>
+#include <CGAL/Delaunay_mesh/internal/kernel_requirements.h>
 #include <CGAL/Delaunay_mesh/internal/lawson_flips.h>
 #include <CGAL/Delaunay_mesh/internal/local_delaunay.h>
 #include <CGAL/Delaunay_mesh/internal/mesh_operations.h>
@@ -334,6 +335,12 @@ private:
     if(!options_.round_split_points)
       return traits_.construct_point_on_segment_3_object()(a, b, t);
     if constexpr(exact_constructions) {
+      if constexpr(Is_lazy_exact_kernel<typename CGAL::Kernel_traits<Point_3>::Kernel>::value) {
+        if(holds_doubles(a) && holds_doubles(b)) { // the same nearest doubles, without the lazy kernel
+          const std::array<double, 3> x = nearest_double_point_on_segment(unscaled_xyz(ie.source), unscaled_xyz(ie.target), t);
+          return Point_3(x[0], x[1], x[2]);
+        }
+      }
       const Point_3 x = traits_.construct_point_on_segment_3_object()(a, b, t);
       return Point_3(nearest_double(x.x()), nearest_double(x.y()), nearest_double(x.z()));
     } else {
