@@ -8,6 +8,7 @@
 #include "test_utils.h"
 
 #include <CGAL/Delaunay_mesh/Delaunay_mesh_traits_3.h>
+#include <CGAL/Delaunay_mesh/internal/rounding.h>
 #include <CGAL/Delaunay_mesh/internal/vertex_queue.h>
 
 #include <map>
@@ -15,6 +16,7 @@
 
 #include <cmath>
 #include <random>
+#include <sstream>
 
 namespace DM = CGAL::Delaunay_mesh;
 using dmt::EK;
@@ -359,6 +361,68 @@ TEST_CASE("Epeck traits: the shortcut through doubles is taken only on double po
   CHECK(bad == 0);
   CHECK(lazy > 5000);
   CHECK(doubles > 1000);
+}
+
+// The nearest double to a + t (b - a): the error-free transformations decide almost every case
+// away from the subnormals, and where they decide, they give the double that exact rational
+// rounding gives (ties, exact points, cancellation in b - a and in a + t (b - a), powers of two,
+// large and tiny coordinates).
+TEST_CASE("nearest double on a segment: error-free transformations agree with exact rounding", "[predicates]")
+{
+  typedef CGAL::Exact_rational ET;
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> U(-1., 1.), T(0., 1.);
+  std::uniform_int_distribution<int> E(-60, 60), K(0, 7);
+  std::size_t decided = 0, wrong = 0, cases = 0; // (decided and cases: above the subnormal range)
+  std::string first;
+  const auto check = [&](double a, double b, double t) {
+    const bool normal_range = (std::min)(std::abs(a), std::abs(b)) > 1e-200;
+    cases += normal_range;
+    const ET x = ET(a) + ET(t) * (ET(b) - ET(a)); // a value, not an expression template
+    const double exact = DM::internal::nearest_double(x);
+    double r = 0.;
+    if(DM::internal::nearest_double_on_segment_by_doubles(a, b, t, r)) {
+      decided += normal_range;
+      if(r != exact && wrong++ == 0) {
+        std::ostringstream os;
+        os.precision(17);
+        os << "a " << a << " b " << b << " t " << t << ": " << r << " instead of " << exact;
+        first = os.str();
+      }
+    }
+  };
+  for(int k = 0; k < 200000; ++k) {
+    const double scale = std::ldexp(1., E(rng));
+    double a = U(rng) * scale, b = U(rng) * scale, t = T(rng);
+    switch(K(rng)) {
+    case 0: b = a + std::ldexp(U(rng), E(rng) - 60); break;       // nearly equal ends
+    case 1: t = 0.5; break;                                       // midpoints, often exact
+    case 2: t = std::ldexp(double(k % 1024), -10); break;         // dyadic parameters
+    case 3: a = std::ldexp(1., E(rng)); b = -a; break;            // powers of two, across 0
+    case 4: b = std::nextafter(a, HUGE_VAL); break;               // adjacent doubles: ties at t = 0.5
+    case 5: a = std::ldexp(U(rng), 900); b = std::ldexp(U(rng), 900); break; // large
+    case 6: a = std::ldexp(U(rng), -900); b = std::ldexp(U(rng), -900); break; // small
+    default: break;
+    }
+    check(a, b, t);
+  }
+  INFO(first);
+  CHECK(wrong == 0);
+  CHECK(decided > cases * 19 / 20); // all but near-ties, exact zeros and such
+  // the three coordinates at once, as the refinement calls it
+  std::size_t wrong_points = 0;
+  for(int k = 0; k < 20000; ++k) {
+    const std::array<double, 3> a{{U(rng), U(rng), U(rng)}}, b{{U(rng), U(rng), U(rng)}};
+    const double t = T(rng);
+    const std::array<double, 3> p = DM::internal::nearest_double_point_on_segment(a, b, t);
+    for(int i = 0; i < 3; ++i)
+    {
+      const ET x = ET(a[i]) + ET(t) * (ET(b[i]) - ET(a[i]));
+      if(p[i] != DM::internal::nearest_double(x))
+        ++wrong_points;
+    }
+  }
+  CHECK(wrong_points == 0);
 }
 
 TEST_CASE("construct_point_on_segment_3: a + t (b - a), exactly on the segment with Epeck", "[predicates]")

@@ -7,6 +7,8 @@
 #ifndef CGAL_DELAUNAY_MESH_INTERNAL_DOUBLE_COORDINATES_H
 #define CGAL_DELAUNAY_MESH_INTERNAL_DOUBLE_COORDINATES_H
 
+#include <CGAL/Delaunay_mesh/internal/kernel_requirements.h>
+
 #include <CGAL/number_utils.h>
 
 #include <array>
@@ -19,6 +21,12 @@ namespace internal {
 template <class Point_3>
 std::array<double, 3> double_coordinates(const Point_3& p)
 {
+  if constexpr(Has_interval_approximation<Point_3>::value) {
+    if(holds_doubles(p)) { // a lazy exact point holding doubles: those, without a lazy number per coordinate
+      const auto& a = approx(p);
+      return {{a.x().inf(), a.y().inf(), a.z().inf()}};
+    }
+  }
   return {{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}};
 }
 

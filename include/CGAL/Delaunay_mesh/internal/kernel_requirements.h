@@ -46,6 +46,15 @@ struct Has_double_coordinates_only
 /// carry an interval approximation (`CGAL::approx()`), next to an exact value computed on demand.
 /// Where every coordinate's interval is a single double, the exact value is that double (the
 /// interval contains it), so a predicate on such points can be decided on the doubles.
+template <class P, class = void>
+struct Has_interval_approximation : std::false_type
+{};
+
+template <class P>
+struct Has_interval_approximation<P, std::void_t<decltype(approx(std::declval<const P&>()).x().inf())> >
+  : std::true_type
+{};
+
 template <class K, class = void>
 struct Is_lazy_exact_kernel : std::false_type
 {};

@@ -21,6 +21,7 @@
 #include <CGAL/Exact_rational.h>
 #include <CGAL/number_utils.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -65,21 +66,6 @@ double nearest_double(const FT& x)
   return std::fmod(m, 2.) == 0. ? lo : hi; // ties to the even significand
 }
 
-/// The nearest double point to a + t (b - a), computed exactly from double coordinates.
-inline std::array<double, 3> nearest_double_point_on_segment(const std::array<double, 3>& a,
-                                                             const std::array<double, 3>& b, double t)
-{
-  typedef CGAL::Exact_rational ET;
-  const ET et(t);
-  std::array<double, 3> p;
-  for(int i = 0; i < 3; ++i)
-  {
-    const ET x = ET(a[i]) + et * (ET(b[i]) - ET(a[i])); // a value, not an expression template
-    p[i] = nearest_double(x);
-  }
-  return p;
-}
-
 /// s + err == a + b exactly (Knuth's TwoSum).
 inline void two_sum(double a, double b, double& s, double& err)
 {
@@ -88,11 +74,86 @@ inline void two_sum(double a, double b, double& s, double& err)
   err = (a - (s - bb)) + (b - bb);
 }
 
-/// p + err == a * b exactly.
+/// p + err == a * b exactly (unless the product underflows).
 inline void two_product(double a, double b, double& p, double& err)
 {
   p = a * b;
   err = std::fma(a, b, -p);
+}
+
+/// The double nearest to x = a + t (b - a) in `r`, where error-free transformations decide it:
+/// x = r0 + s_err + m_err + n + n_err exactly (b - a = d + d_err, t d = m + m_err,
+/// t d_err = n + n_err, a + m = r0 + s_err); the four small terms are summed in double, within
+/// 4 u times the sum of their magnitudes, and TwoSum of r0 and that sum gives r and x - r up to
+/// that error. r is the nearest double if that distance, widened by the error, stays below half
+/// the smaller gap from r to its neighbours; if it is certainly more than half the gap on its
+/// side, the neighbour there is tried in the same way. False (nothing decided) near a tie and for
+/// magnitudes where a product could underflow or overflow; the caller then rounds exactly.
+inline bool nearest_double_on_segment_by_doubles(double a, double b, double t, double& r)
+{
+  const double big = 1e280, small = 1e-280;
+  for(const double v : {a, b, t})
+    if(!(std::abs(v) < big) || (v != 0. && std::abs(v) < small))
+      return false;
+  double d, d_err, m, m_err, n, n_err, r0, s_err;
+  two_sum(b, -a, d, d_err);
+  two_product(t, d, m, m_err);
+  two_product(t, d_err, n, n_err);
+  two_sum(a, m, r0, s_err);
+  for(const double v : {d_err, m_err, n, n_err, s_err})
+    if(v != 0. && !(std::abs(v) > small))
+      return false; // a product or a sum near the subnormals: not exact for sure
+  // x = r0 + rest, rest the small terms, summed in double within rest_err; then r + e = r0 + rest
+  // exactly, so x - r = e + (the error of rest)
+  const double u = std::ldexp(1., -std::numeric_limits<double>::digits);
+  const double rest = ((s_err + m_err) + n) + n_err;
+  if(rest == 0. && s_err == 0. && m_err == 0. && n == 0. && n_err == 0.) {
+    r = r0;
+    return std::abs(r) > small && std::abs(r) < big; // x == r0
+  }
+  // (plus what a product rounded in the subnormals could have lost, a few denorm_min at most)
+  double err = 4. * u * (std::abs(s_err) + std::abs(m_err) + std::abs(n) + std::abs(n_err)) +
+               8. * std::numeric_limits<double>::denorm_min();
+  double delta;
+  two_sum(r0, rest, r, delta);
+  if(!(std::abs(r) > small && std::abs(r) < big))
+    return false;
+  const double inf = std::numeric_limits<double>::infinity();
+  for(int step = 0; step < 3; ++step) {
+    // half the smaller of the two gaps around r (they differ at a power of two): x may lie on
+    // either side of r when |delta| <= err
+    const double up = std::nextafter(r, inf), down = std::nextafter(r, -inf);
+    const double half_gap = 0.5 * (std::min)(up - r, r - down);
+    if(std::abs(delta) + err < half_gap)
+      return true;
+    if(!(std::abs(delta) - err > 0.5 * (delta > 0. ? up - r : r - down)))
+      return false; // near a tie: undecided
+    // x is nearer to the neighbour on the side of delta: move there (the gap is a double, and
+    // delta - gap is rounded once more)
+    const double next = delta > 0. ? up : down;
+    delta -= next - r;
+    err += 2. * u * std::abs(delta);
+    r = next;
+    if(!(std::abs(r) > small && std::abs(r) < big))
+      return false;
+  }
+  return false;
+}
+
+/// The nearest double point to a + t (b - a), computed exactly from double coordinates (by
+/// error-free transformations where they decide it, else with rationals).
+inline std::array<double, 3> nearest_double_point_on_segment(const std::array<double, 3>& a,
+                                                             const std::array<double, 3>& b, double t)
+{
+  typedef CGAL::Exact_rational ET;
+  std::array<double, 3> p;
+  for(int i = 0; i < 3; ++i) {
+    if(nearest_double_on_segment_by_doubles(a[i], b[i], t, p[i]))
+      continue;
+    const ET x = ET(a[i]) + ET(t) * (ET(b[i]) - ET(a[i])); // a value, not an expression template
+    p[i] = nearest_double(x);
+  }
+  return p;
 }
 
 /// p_i - (a_i + t (b_i - a_i)) for one coordinate, to a relative accuracy of a few u even when the
