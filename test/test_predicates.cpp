@@ -317,6 +317,14 @@ TEST_CASE("Epeck traits: the shortcut through doubles is taken only on double po
   CHECK(!DM::internal::holds_doubles(on_segment(o, x, 1. / 3.))); // 3 (1/3 rounded) is not a double
   CHECK(DM::internal::holds_doubles(on_segment(o, P<Epeck>({{2, 4, 6}}), 0.5))); // (1, 2, 3)
 
+  // the normals of (a, b, c) and (d, e, f) within the angle of cosine k, exactly
+  const auto normals_within = [](const dmt::EPoint& a, const dmt::EPoint& b, const dmt::EPoint& c,
+                                 const dmt::EPoint& d, const dmt::EPoint& e, const dmt::EPoint& f, double k) {
+    const dmt::EVector n1 = CGAL::cross_product(b - a, c - a), n2 = CGAL::cross_product(e - d, f - d);
+    const dmt::ET dot = n1 * n2;
+    return !CGAL::is_negative(dot) && !CGAL::is_zero(n1 * n1) && !CGAL::is_zero(n2 * n2) &&
+           dot * dot >= dmt::ET(k) * dmt::ET(k) * (n1 * n1) * (n2 * n2);
+  };
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> U(-1., 1.), T(0.05, 0.95);
   auto rnd = [&]() { return P<Epeck>({{U(rng), U(rng), U(rng)}}); };
@@ -337,6 +345,7 @@ TEST_CASE("Epeck traits: the shortcut through doubles is taken only on double po
        along != CGAL::sign(CGAL::determinant(eq - ep, er - ep, CGAL::cross_product(ep - eq, es - eq))) ||
        agree != CGAL::sign(CGAL::cross_product(eq - ep, er - ep) * CGAL::cross_product(eq - es, er - es)) ||
        tr.collinear_3_object()(p, q, r) != CGAL::collinear(ep, eq, er) ||
+       tr.normals_within_angle_3_object(0.5)(p, q, r, q, p, s) != normals_within(ep, eq, er, eq, ep, es, 0.5) ||
        tr.coplanar_3_object()(p, q, r, s) != CGAL::coplanar(ep, eq, er, es))
       if(bad++ == 0)
         first = "sum " + std::to_string(int(sum)) + ", cot " + std::to_string(int(cot)) + ", all doubles " +

@@ -44,6 +44,7 @@ struct Double_points_first
 
   Double_points_first() = default;
   Double_points_first(const F& own) : f(own) {}
+  Double_points_first(const F& own, const G& on_doubles) : f(own), g(on_doubles) {}
 
   template <class P>
   static CGAL::Epick::Point_3 doubles(const P& p)
@@ -150,14 +151,18 @@ public:
   /// `cosine` in (0, 1] is given to `normals_within_angle_3_object(cosine)`: n1 . n2 >= 0 and
   /// (n1 . n2)^2 >= cosine^2 |n1|^2 |n2|^2, decided exactly (planar regions of
   /// `parameters::cosine_of_maximum_angle()`).
-  typedef internal::Normals_within_angle_3<K> Normals_within_angle_3;
-  /// `K::Coplanar_3`: whether four points are coplanar (planar regions, flippable edges).
+  typedef internal::Double_points_first_if_lazy<K, internal::Normals_within_angle_3<K>,
+                                                internal::Normals_within_angle_3<CGAL::Epick> >
+      Normals_within_angle_3;
+  /// `K::Coplanar_3`: whether four points are coplanar (planar regions, flippable edges); with a
+  /// lazy exact kernel, behind the shortcut through doubles described above (as every predicate here).
   typedef internal::Double_points_first_if_lazy<K, typename K::Coplanar_3, CGAL::Epick::Coplanar_3> Coplanar_3;
-  /// `K::Coplanar_orientation_3`.
+  /// `K::Coplanar_orientation_3` (with a lazy exact kernel, behind the same shortcut).
   typedef internal::Double_points_first_if_lazy<K, typename K::Coplanar_orientation_3,
                                                 CGAL::Epick::Coplanar_orientation_3>
       Coplanar_orientation_3;
-  /// `K::Collinear_3`: whether three points are collinear (zero-area faces).
+  /// `K::Collinear_3`: whether three points are collinear (zero-area faces; with a lazy exact
+  /// kernel, behind the same shortcut).
   typedef internal::Double_points_first_if_lazy<K, typename K::Collinear_3, CGAL::Epick::Collinear_3> Collinear_3;
 
   /// `Point_3 operator()(a, b, t)`: the point `a + t (b - a)`. The result depends only on `a`, `b`
@@ -190,15 +195,22 @@ public:
   /// returns an `Is_folded_3`
   Is_folded_3 is_folded_3_object() const { return Is_folded_3(); }
   /// returns a `Normals_within_angle_3` for the angle of cosine `cosine`
-  Normals_within_angle_3 normals_within_angle_3_object(double cosine) const { return Normals_within_angle_3(cosine); }
-  /// returns the kernel's `Coplanar_3`
+  Normals_within_angle_3 normals_within_angle_3_object(double cosine) const
+  {
+    if constexpr(internal::Is_lazy_exact_kernel<K>::value)
+      return Normals_within_angle_3(internal::Normals_within_angle_3<K>(cosine),
+                                    internal::Normals_within_angle_3<CGAL::Epick>(cosine));
+    else
+      return Normals_within_angle_3(cosine);
+  }
+  /// returns the kernel's `Coplanar_3` (with a lazy exact kernel, wrapped as above)
   Coplanar_3 coplanar_3_object() const { return Coplanar_3(kernel_.coplanar_3_object()); }
-  /// returns the kernel's `Coplanar_orientation_3`
+  /// returns the kernel's `Coplanar_orientation_3` (with a lazy exact kernel, wrapped as above)
   Coplanar_orientation_3 coplanar_orientation_3_object() const
   {
     return Coplanar_orientation_3(kernel_.coplanar_orientation_3_object());
   }
-  /// returns the kernel's `Collinear_3`
+  /// returns the kernel's `Collinear_3` (with a lazy exact kernel, wrapped as above)
   Collinear_3 collinear_3_object() const { return Collinear_3(kernel_.collinear_3_object()); }
   /// returns a `Construct_point_on_segment_3`
   Construct_point_on_segment_3 construct_point_on_segment_3_object() const { return Construct_point_on_segment_3(); }
