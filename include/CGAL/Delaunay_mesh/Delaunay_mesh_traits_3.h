@@ -49,8 +49,8 @@ struct Double_points_first
   template <class P>
   static CGAL::Epick::Point_3 doubles(const P& p)
   {
-    const auto& a = approx(p); // (found by argument-dependent lookup)
-    return CGAL::Epick::Point_3(a.x().inf(), a.y().inf(), a.z().inf());
+    const std::array<double, 3> x = internal::held_doubles(p);
+    return CGAL::Epick::Point_3(x[0], x[1], x[2]);
   }
   template <class... P>
   auto operator()(const P&... p) const -> decltype(f(p...))

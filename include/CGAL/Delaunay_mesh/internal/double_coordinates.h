@@ -21,12 +21,9 @@ namespace internal {
 template <class Point_3>
 std::array<double, 3> double_coordinates(const Point_3& p)
 {
-  if constexpr(Has_interval_approximation<Point_3>::value) {
-    if(holds_doubles(p)) { // a lazy exact point holding doubles: those, without a lazy number per coordinate
-      const auto& a = approx(p);
-      return {{a.x().inf(), a.y().inf(), a.z().inf()}};
-    }
-  }
+  if constexpr(Has_interval_approximation<Point_3>::value)
+    if(holds_doubles(p)) // a lazy exact point holding doubles: those, without a lazy number per coordinate
+      return held_doubles(p);
   return {{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}};
 }
 

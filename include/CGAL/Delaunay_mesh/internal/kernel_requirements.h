@@ -18,6 +18,7 @@
 
 #include <CGAL/Algebraic_structure_traits.h>
 
+#include <array>
 #include <type_traits>
 #include <utility>
 
@@ -42,10 +43,9 @@ struct Has_double_coordinates_only
                                       std::is_same<typename K::FT, float>::value)>
 {};
 
-/// Whether `K` is a lazy exact kernel (`Exact_predicates_exact_constructions_kernel`): its points
-/// carry an interval approximation (`CGAL::approx()`), next to an exact value computed on demand.
-/// Where every coordinate's interval is a single double, the exact value is that double (the
-/// interval contains it), so a predicate on such points can be decided on the doubles.
+/// Whether points of type `P` carry an interval approximation (`CGAL::approx()`, found by
+/// argument-dependent lookup) next to an exact value computed on demand: the points of a lazy
+/// exact kernel.
 template <class P, class = void>
 struct Has_interval_approximation : std::false_type
 {};
@@ -55,14 +55,13 @@ struct Has_interval_approximation<P, std::void_t<decltype(approx(std::declval<co
   : std::true_type
 {};
 
-template <class K, class = void>
-struct Is_lazy_exact_kernel : std::false_type
-{};
-
+/// Whether `K` is a lazy exact kernel (`Exact_predicates_exact_constructions_kernel`). Where every
+/// coordinate's interval is a single double, the exact value is that double (the interval
+/// contains it), so a predicate on such points can be decided on the doubles.
 template <class K>
-struct Is_lazy_exact_kernel<
-    K, std::void_t<decltype(approx(std::declval<const typename K::Point_3&>()).x().inf())> >
-  : std::integral_constant<bool, bool(K::Has_filtered_predicates) && !Has_double_coordinates_only<K>::value>
+struct Is_lazy_exact_kernel
+  : std::integral_constant<bool, Has_interval_approximation<typename K::Point_3>::value &&
+                                     bool(K::Has_filtered_predicates) && !Has_double_coordinates_only<K>::value>
 {};
 
 /// Whether every coordinate of the point `p` of a lazy exact kernel is a double exactly: its
@@ -70,8 +69,16 @@ struct Is_lazy_exact_kernel<
 template <class P>
 bool holds_doubles(const P& p)
 {
-  const auto& a = approx(p); // CGAL::approx(), found by argument-dependent lookup
+  const auto& a = approx(p);
   return a.x().inf() == a.x().sup() && a.y().inf() == a.y().sup() && a.z().inf() == a.z().sup();
+}
+
+/// The coordinates of a point `p` for which holds_doubles(p).
+template <class P>
+std::array<double, 3> held_doubles(const P& p)
+{
+  const auto& a = approx(p);
+  return {{a.x().inf(), a.y().inf(), a.z().inf()}};
 }
 
 /// Fails to compile, with the message below, for a kernel without exact predicates.

@@ -103,14 +103,14 @@ inline bool nearest_double_on_segment_by_doubles(double a, double b, double t, d
   for(const double v : {d_err, m_err, n, n_err, s_err})
     if(v != 0. && !(std::abs(v) > small))
       return false; // a product or a sum near the subnormals: not exact for sure
-  // x = r0 + rest, rest the small terms, summed in double within rest_err; then r + e = r0 + rest
-  // exactly, so x - r = e + (the error of rest)
-  const double u = std::ldexp(1., -std::numeric_limits<double>::digits);
-  const double rest = ((s_err + m_err) + n) + n_err;
-  if(rest == 0. && s_err == 0. && m_err == 0. && n == 0. && n_err == 0.) {
+  if(s_err == 0. && m_err == 0. && n == 0. && n_err == 0.) {
     r = r0;
     return std::abs(r) > small && std::abs(r) < big; // x == r0
   }
+  // x = r0 + rest exactly, rest being the small terms, summed in double within err; then
+  // r + delta = r0 + (their sum) exactly, so x - r = delta up to err
+  const double u = std::ldexp(1., -std::numeric_limits<double>::digits);
+  const double rest = ((s_err + m_err) + n) + n_err;
   // (plus what a product rounded in the subnormals could have lost, a few denorm_min at most)
   double err = 4. * u * (std::abs(s_err) + std::abs(m_err) + std::abs(n) + std::abs(n_err)) +
                8. * std::numeric_limits<double>::denorm_min();
