@@ -1,8 +1,9 @@
 // The named parameters of refine_to_delaunay_mesh(): split rule, processing order, a visitor, a
 // cap on the number of splits, the tolerance for nearly planar parts (cosine_of_maximum_angle),
-// and the moves that keep right angles under rounding (right_angle_points).
+// the moves that keep right angles under rounding (right_angle_points), and the removal of the
+// split vertices the result does not need (remove_redundant_splits, with a visitor told of it).
 //
-//   refine_with_named_parameters [IN.off]
+//   refine_with_named_parameters [IN.off [CAD.off [OTHER.off]]]
 
 #include <CGAL/Delaunay_mesh/Delaunay_mesh_traits_3.h>
 #include <CGAL/Delaunay_mesh/is_delaunay_mesh.h>
@@ -214,5 +215,34 @@ int main(int argc, char** argv)
             << on_edges.largest_split_point_deviation << ")\n";
   if(!DM::is_delaunay_mesh(rows) || !DM::is_delaunay_mesh(rows_on_edges) || on_edges.right_angle_splits != 0)
     return 1;
+
+  // 7. Redundant splits. Once the mesh is Delaunay, the adaptive rule removes again every inserted
+  //    vertex it does not need (an exact test; the surface does not change). A visitor is told of
+  //    each removal by on_removal(); one without it (Counting_visitor) keeps every vertex it saw.
+  //    remove_redundant_splits(false) keeps them all.
+  struct Removal_visitor : Restartable_visitor
+  {
+    std::shared_ptr<std::size_t> removals = std::make_shared<std::size_t>(0);
+    void on_removal(Mesh::Vertex_index) { ++*removals; } // called before the vertex goes
+  };
+  const std::string pig_path = argc > 3 ? argv[3] : DELAUNAY_MESH_DATA_DIR "/pig.off";
+  Mesh all_kept, watched;
+  if(CGAL::IO::read_polygon_mesh(pig_path, all_kept) && CGAL::is_triangle_mesh(all_kept)) {
+    watched = all_kept;
+    Mesh by_default = all_kept;
+    const DM::Refinement_statistics d = DM::refine_to_delaunay_mesh(by_default);
+    const DM::Refinement_statistics k = DM::refine_to_delaunay_mesh(all_kept, DMP::remove_redundant_splits(false));
+    Removal_visitor removal_visitor;
+    const DM::Refinement_statistics w = DM::refine_to_delaunay_mesh(watched, DMP::visitor(removal_visitor));
+    std::cout << "\n" << pig_path << ": " << d.splits << " new vertices, " << d.removed_splits
+              << " more made and removed again; " << k.splits << " with remove_redundant_splits(false)\n";
+    // The same runs, with or without the removal; a Surface_mesh under the default visitor has no
+    // removed elements left, one under a visitor with on_removal() keeps them until collect_garbage().
+    if(d.splits + d.removed_splits != k.splits || w.removed_splits != d.removed_splits ||
+       *removal_visitor.removals != w.removed_splits || by_default.has_garbage() ||
+       watched.number_of_vertices() != by_default.number_of_vertices() || !DM::is_delaunay_mesh(by_default) ||
+       !DM::is_delaunay_mesh(all_kept) || !DM::is_delaunay_mesh(watched))
+      return 1;
+  }
   return DM::is_delaunay_mesh(mesh) ? 0 : 1;
 }

@@ -11,14 +11,19 @@
 #include "test_utils.h"
 
 #include <CGAL/Delaunay_mesh/refine_to_delaunay_mesh.h>
+#include <CGAL/Delaunay_mesh/internal/split_vertex_removal.h>
+#include <CGAL/Surface_mesh.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <memory>
 #include <stdexcept>
+#include <type_traits>
 #include <chrono>
+#include <iomanip>
 #include <iostream>
+#include <sstream>
 
 namespace dmt {
 
@@ -51,6 +56,8 @@ struct One_run_recording_visitor : public DM::Default_refinement_visitor
     bool progress_monotone = true;
     std::vector<std::pair<VD, DM::Split_vertex_origin<VD> > > split_log;
     std::size_t restarts = 0; // on_restart() calls (Recording_visitor)
+    std::size_t removals = 0; // on_removal() calls (Recording_visitor)
+    std::size_t unknown_removals = 0; // of vertices on_split() did not report
   };
   Log* log = nullptr;
   explicit One_run_recording_visitor(Log* l) : log(l) {}
@@ -85,6 +92,18 @@ struct Recording_visitor : public One_run_recording_visitor<VD>
     const std::size_t restarts = this->log->restarts + 1;
     *this->log = Log();
     this->log->restarts = restarts;
+  }
+  /// A split vertex reported by on_split() goes again (Refinement_statistics::removed_splits).
+  template <class V>
+  void on_removal(V v)
+  {
+    ++this->log->removals;
+    auto& sl = this->log->split_log;
+    const auto it = std::find_if(sl.begin(), sl.end(), [v](const auto& entry) { return entry.first == v; });
+    if(it != sl.end())
+      sl.erase(it);
+    else
+      ++this->log->unknown_removals;
   }
 };
 
@@ -232,7 +251,7 @@ void check_refinement(const Mesh& tm, const Snapshot<Mesh>& s, const DM::Refinem
   CHECK(st.nld_before.boundary == s.report.boundary_nld);
   CHECK(st.nld_after == 0);
   CHECK(st.boundary_splits <= st.splits);
-  CHECK(st.candidate_misses <= st.splits);
+  CHECK(st.candidate_misses <= st.splits + st.removed_splits);
   CHECK(st.seconds >= 0.);
   const Topology after = topology(tm);
   const std::size_t nv = after.vertices;
@@ -248,7 +267,9 @@ void check_refinement(const Mesh& tm, const Snapshot<Mesh>& s, const DM::Refinem
 
   // visitor
   CHECK(log.flips == st.flips);
-  CHECK(log.splits == st.splits);
+  CHECK(log.splits == st.splits + st.removed_splits); // every split made, the removed ones too
+  CHECK(log.removals == st.removed_splits);           // a visitor without on_removal(): none removed
+  CHECK(log.unknown_removals == 0);
   CHECK(log.split_log.size() == st.splits);
   CHECK(log.progress_monotone);
 
@@ -426,7 +447,7 @@ void refine_all_variants(const Mesh& tm, const std::string& what)
       Mesh copy = tm;
       const std::string name = what + rule.second + order.second;
       const auto st = refine_and_check(copy, name, DMP::split_rule(rule.first, DMP::processing_order(order.first)));
-      splits[k] = st.splits;
+      splits[k] = st.splits + st.removed_splits; // the orders compare the splits made
       if(order.first == (rule.first == DM::Split_rule::ADAPTIVE ? DM::Processing_order::BEST_OF_PRIORITY_AND_STACK
                                                                 : DM::Processing_order::STACK)) {
         Mesh again = tm;
@@ -891,9 +912,169 @@ void hand_built_torus(const std::string& tag)
   refine_and_check(thin, tag + " torus 40x4");
 }
 
+/// The removal of redundant split vertices (split_vertex_removal.h) on hand-built Delaunay meshes
+/// with one split vertex s at the middle of an input edge ab: s goes exactly when the mesh without
+/// it is still Delaunay, and the surface stays (area, exact planes with exact kernels).
+template <class Mesh>
+void hand_built_redundant_split(const std::string& tag)
+{
+  typedef Mesh_types<Mesh> MT;
+  typedef typename MT::VD VD;
+  struct Case
+  {
+    const char* name;
+    Soup soup;
+    std::size_t split;   // the index of s
+    bool removable;
+  };
+  std::vector<Case> cases;
+  { // one triangle (a, b, c) with its boundary edge ab split: the angle at c is right, then obtuse
+    for(const double h : {1., 0.9}) {
+      Soup so;
+      const std::size_t a = so.add(0, 0, 0), b = so.add(2, 0, 0), c = so.add(1, h, 0), sv = so.add(1, 0, 0);
+      so.tri(a, sv, c);
+      so.tri(sv, b, c);
+      cases.push_back({h == 1. ? "boundary, right angle at c" : "boundary, obtuse at c", so, sv, h == 1.});
+    }
+  }
+  { // two triangles (a, b, c), (b, a, d) in two planes, ab split: acute, then obtuse at c and d
+    for(const double h : {1., 0.5}) {
+      Soup so;
+      const std::size_t a = so.add(0, 0, 0), b = so.add(2, 0, 0), c = so.add(1, h, 0.3 * h),
+                        d = so.add(1, -h, 0.3 * h), sv = so.add(1, 0, 0);
+      so.tri(a, sv, c);
+      so.tri(sv, b, c);
+      so.tri(sv, a, d);
+      so.tri(b, sv, d);
+      cases.push_back({h == 1. ? "interior, acute" : "interior, obtuse", so, sv, h == 1.});
+    }
+  }
+  for(const Case& k : cases) {
+    INFO(tag << " " << k.name);
+    Mesh tm = build_mesh<Mesh>(k.soup);
+    const auto vpm = default_vpm(tm);
+    REQUIRE(exact_delaunay_report(tm, vpm).nld() == 0);
+    std::vector<VD> vs(vertices(tm).begin(), vertices(tm).end());
+    const VD sv = vs[k.split];
+    const Snapshot<Mesh> before = take_snapshot(tm);
+    const auto is_split = [sv](VD v) { return v == sv; };
+    // the sub-edges of ab are the edges from s to a and b: on ab; the spokes to c and d are not
+    const auto sub_edge = [&](typename boost::graph_traits<Mesh>::edge_descriptor e) {
+      const VD x = source(halfedge(e, tm), tm), y = target(halfedge(e, tm), tm);
+      if(x != sv && y != sv)
+        return true; // an input edge
+      const VD other = (x == sv) ? y : x;
+      return other == vs[0] || other == vs[1];
+    };
+    std::size_t told = 0;
+    const std::size_t removed = DM::internal::remove_redundant_split_vertices(
+        tm, vpm, typename MT::Traits(), is_split, sub_edge, [&](VD v, bool) {
+          CHECK(v == sv);
+          ++told;
+        });
+    CHECK(removed == (k.removable ? 1u : 0u));
+    CHECK(told == removed);
+    CHECK(exact_delaunay_report(tm, vpm).nld() == 0);
+    const Topology t = topology(tm);
+    CHECK(t.vertices == before.topo.vertices - removed);
+    CHECK(t.faces == before.topo.faces - removed * (k.soup.faces.size() / 2));
+    CHECK(t.euler() == before.topo.euler());
+    CHECK(close_rel(CGAL::to_double(CGAL::Polygon_mesh_processing::area(tm)), before.area, 1e-12));
+    if(before.exact)
+      CHECK(exact_plane_areas(tm) == before.planes);
+    for(std::size_t i = 0; i < vs.size(); ++i) // the others keep their descriptors and points
+      if(vs[i] != sv)
+        CHECK(identical_points(get(vpm, vs[i]), before.points[i]));
+  }
+}
+
+/// `parameters::remove_redundant_splits()` on a real mesh (issue 9): the default removes inserted
+/// vertices again (the same runs as without the removal, minus those vertices); under the default
+/// visitor a Surface_mesh comes out without removed elements and the origin map follows the
+/// renumbered vertices (its output equals, point for point, the one under a visitor with
+/// on_removal(), which refine_and_check() checks in full); the output is exactly Delaunay, on the
+/// input surface.
+template <class Mesh>
+void redundant_splits_removed(const std::string& file, const std::string& tag)
+{
+  typedef Mesh_types<Mesh> MT;
+  const std::string what = tag + " " + file + " redundant splits";
+  INFO(what);
+  const Mesh input = load_mesh<Mesh>(file);
+
+  Mesh kept = input;
+  const DM::Refinement_statistics sk = DM::refine_to_delaunay_mesh(kept, DMP::remove_redundant_splits(false));
+  CHECK(sk.removed_splits == 0);
+  CHECK(DM::is_delaunay_mesh(kept));
+
+  Mesh by_default = input;
+  const Snapshot<Mesh> snap = take_snapshot(by_default);
+  auto omap = get(CGAL::dynamic_vertex_property_t<typename MT::Origin>(), by_default);
+  const DM::Refinement_statistics sd = DM::refine_to_delaunay_mesh(by_default, DMP::vertex_origin_map(omap));
+  INFO("splits " << sd.splits << ", removed " << sd.removed_splits << "; without the removal " << sk.splits);
+  CHECK(sd.removed_splits > 0);
+  CHECK(sd.splits + sd.removed_splits == sk.splits);
+  CHECK(topology(by_default).vertices == snap.topo.vertices + sd.splits);
+  CHECK(topology(kept).vertices == topology(by_default).vertices + sd.removed_splits);
+  if constexpr(std::is_same<Mesh, CGAL::Surface_mesh<typename MT::Point> >::value) {
+    CHECK(!by_default.has_garbage());
+    CHECK(std::size_t(num_vertices(by_default)) == snap.topo.vertices + sd.splits);
+  }
+  check_surface_kept(by_default, snap, what);
+  CHECK(exact_delaunay_report(by_default, default_vpm(by_default)).nld() == 0);
+
+  Mesh watched = input;
+  const DM::Refinement_statistics sw = refine_and_check(watched, what + ", visitor with on_removal()");
+  CHECK(sw.removed_splits == sd.removed_splits);
+  CHECK(sw.splits == sd.splits);
+  // the same vertices, with the same points and origins, whatever their descriptors (each new
+  // vertex as its point, the points of its input edge's ends and its parameter)
+  typedef std::array<double, 10> Key;
+  const auto keys = [](const Mesh& tm, const auto& origins) {
+    std::vector<Key> k;
+    const auto vpm = default_vpm(tm);
+    const auto xyz = [&](typename MT::VD v, Key& key, std::size_t at) {
+      // through the exact value: the double of a lazy number depends on what was evaluated before
+      const auto p = to_exact(get(vpm, v));
+      key[at] = CGAL::to_double(p.x());
+      key[at + 1] = CGAL::to_double(p.y());
+      key[at + 2] = CGAL::to_double(p.z());
+    };
+    for(const auto v : vertices(tm)) {
+      const typename MT::Origin o = get(origins, v);
+      if(o.source == boost::graph_traits<Mesh>::null_vertex())
+        continue; // an input vertex
+      Key key;
+      xyz(v, key, 0);
+      xyz(o.source, key, 3);
+      xyz(o.target, key, 6);
+      key[9] = o.t;
+      k.push_back(key);
+    }
+    std::sort(k.begin(), k.end());
+    return k;
+  };
+  Mesh watched_again = input;
+  auto wmap2 = get(CGAL::dynamic_vertex_property_t<typename MT::Origin>(), watched_again);
+  typename Recording_visitor<typename MT::VD>::Log log;
+  DM::refine_to_delaunay_mesh(watched_again, DMP::vertex_origin_map(wmap2).visitor(Recording_visitor<typename MT::VD>(&log)));
+  const std::vector<Key> k_default = keys(by_default, omap), k_watched = keys(watched_again, wmap2);
+  REQUIRE(k_default.size() == k_watched.size());
+  std::size_t differ = 0;
+  std::string first;
+  for(std::size_t i = 0; i < k_default.size(); ++i)
+    if(k_default[i] != k_watched[i] && differ++ == 0)
+      for(const Key& key : {k_default[i], k_watched[i]})
+        for(const double x : key)
+          first += (std::ostringstream() << std::setprecision(17) << x).str() + (&x == &key.back() ? "\n" : " ");
+  INFO("first difference (default visitor, then a visitor with on_removal()):\n" << first);
+  CHECK(differ == 0);
+}
+
 template <class Mesh>
 void hand_built_all(const std::string& tag)
 {
+  SECTION("one redundant split vertex, or none") { hand_built_redundant_split<Mesh>(tag); }
   SECTION("toy model") { hand_built_toy_model<Mesh>(tag); }
   SECTION("butterfly") { hand_built_butterfly<Mesh>(tag); }
   SECTION("badly triangulated box") { hand_built_box<Mesh>(tag); }

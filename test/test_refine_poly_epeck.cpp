@@ -24,6 +24,7 @@ TEST_CASE("Polyhedron/Epeck real meshes", "[refine][real][boundary][poly][epeck]
   DYNAMIC_SECTION(file) { dmt::real_mesh<Poly>(file, TAG); }
 }
 TEST_CASE("Polyhedron/Epeck hand-built cases", "[refine][hand-built][poly][epeck]") { dmt::hand_built_all<Poly>(TAG); }
+TEST_CASE("Polyhedron/Epeck redundant split vertices removed (pig)", "[refine][real][redundant][poly][epeck]") { dmt::redundant_splits_removed<Poly>("pig.off", TAG); }
 TEST_CASE("Polyhedron/Epeck anisotropic torus, default rule", "[refine][anisotropic][poly][epeck]") { dmt::anisotropic_torus<Poly>(TAG); }
 TEST_CASE("Polyhedron/Epeck squashed rows on a cylinder: one split per NLD edge", "[refine][anisotropic][poly][epeck]") { dmt::squashed_rows_cylinder<Poly>(TAG); }
 TEST_CASE("Polyhedron/Epeck CAD mesh pinion, default rule", "[refine][real][cad][poly][epeck]") { dmt::cad_mesh<Poly>("pinion.off", TAG, 1000); }

@@ -29,6 +29,7 @@ TEST_CASE("Polyhedron/Epick real meshes", "[refine][real][large][boundary][poly]
   DYNAMIC_SECTION(file) { dmt::real_mesh<Poly>(file, TAG); }
 }
 TEST_CASE("Polyhedron/Epick hand-built cases", "[refine][hand-built][poly][epick]") { dmt::hand_built_all<Poly>(TAG); }
+TEST_CASE("Polyhedron/Epick redundant split vertices removed (pig)", "[refine][real][redundant][poly][epick]") { dmt::redundant_splits_removed<Poly>("pig.off", TAG); }
 TEST_CASE("Polyhedron/Epick anisotropic torus, default rule", "[refine][anisotropic][poly][epick]") { dmt::anisotropic_torus<Poly>(TAG); }
 TEST_CASE("Polyhedron/Epick squashed torus: no more splits than the midpoint rule", "[refine][anisotropic][poly][epick]") { dmt::squashed_torus_against_the_midpoint_rule<Poly>(TAG); }
 TEST_CASE("Polyhedron/Epick CAD mesh blade, default rule", "[refine][real][cad][poly][epick]") { dmt::cad_mesh<Poly>("blade.off", TAG, 400); }

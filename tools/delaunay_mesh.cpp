@@ -89,6 +89,11 @@ const char* const help_text =
     "                         and of their neighbour's) count as coplanar (e.g. 0.01 for\n"
     "                         flat CAD parts under rounding); the output is then within\n"
     "                         the reported distance of the input instead of on it (off)\n"
+    "  --redundant-splits remove|keep\n"
+    "                         remove (default with the adaptive rule): once the mesh is\n"
+    "                         Delaunay, remove every new vertex it does not need (exact\n"
+    "                         test; the surface and the input vertices do not change);\n"
+    "                         keep (default with the other rules): every split stays\n"
     "  --right-angle-points on|off\n"
     "                         on (default): with the adaptive rule, a rounded split point whose\n"
     "                         edge's two apexes have the same foot may move off the edge, by\n"
@@ -219,6 +224,7 @@ struct Refine_options
   std::size_t max_splits = (std::numeric_limits<std::size_t>::max)();
   double coplanar_angle = 0.; // degrees; 0: off
   bool right_angle_points = true; // --right-angle-points on|off
+  std::string redundant_splits;   // --redundant-splits remove|keep (empty: the rule's default)
   std::string construction = "edge-refinement"; // or geodesic-voronoi, naive-sampling
 };
 
@@ -279,7 +285,8 @@ DM::Voronoi_refinement_statistics refine_mesh(Mesh& mesh, const Refine_options& 
 {
   dm_tool::Progress_visitor visitor;
   visitor.splits = record;
-  const auto np = DMP::right_angle_points(o.right_angle_points, DMP::cosine_of_maximum_angle(
+  const bool remove_redundant = o.redundant_splits.empty() ? o.rule == "adaptive" : o.redundant_splits == "remove";
+  const auto np = DMP::remove_redundant_splits(remove_redundant, DMP::right_angle_points(o.right_angle_points, DMP::cosine_of_maximum_angle(
                       o.coplanar_angle > 0. ? std::cos(o.coplanar_angle * 3.14159265358979323846 / 180.) : 0.,
                       DMP::round_split_points(
                       o.kernel == "epeck",
@@ -294,7 +301,7 @@ DM::Voronoi_refinement_statistics refine_mesh(Mesh& mesh, const Refine_options& 
                                                 DMP::split_rule(o.rule == "dyer"       ? DM::Split_rule::DYER
                                                                 : o.rule == "adaptive" ? DM::Split_rule::ADAPTIVE
                                                                 : o.rule == "midpoint" ? DM::Split_rule::MIDPOINT
-                                                                                       : DM::Split_rule::GEOMETRY_AWARE))))))
+                                                                                       : DM::Split_rule::GEOMETRY_AWARE)))))))
                       .visitor(visitor);
   DM::Voronoi_refinement_statistics s;
   try {
@@ -313,6 +320,10 @@ DM::Voronoi_refinement_statistics refine_mesh(Mesh& mesh, const Refine_options& 
     throw Tool_error(dm_tool::EXIT_PROCESSING, o.input + ": " + e.what());
   }
   visitor.line->finish();
+  // The visitor's on_removal() keeps the removed split vertices as removed elements (their indices
+  // are in `record`); without a record, they are collected, for what follows (the simplification).
+  if(!record)
+    mesh.collect_garbage();
   if(s.nld_after != 0)
     throw Tool_error(dm_tool::EXIT_PROCESSING, o.input + ": the refinement left " + std::to_string(s.nld_after) +
                                                    " edges that are not locally Delaunay");
@@ -487,7 +498,9 @@ int refine(const Refine_options& o)
 
   std::cout << "refined " << o.input << ": " << report.file_vertices << " V -> " << points.size() << " V, "
             << plural(s.nld_before.total(), "NLD edge") << " (" << dm_tool::describe(s.nld_before) << "), "
-            << plural(s.splits, "split") << " (" << s.boundary_splits << " on the boundary), "
+            << plural(s.splits, "split") << " (" << s.boundary_splits << " on the boundary"
+            << (s.removed_splits > 0 ? "; " + std::to_string(s.removed_splits) + " more made and removed again" : std::string())
+            << "), "
             << plural(s.flips, "flip") << ", "
             << s.nld_after << " NLD left, " << seconds_string(s.seconds) << " -> " << o.output << "\n";
   if(s.splits > 0)
@@ -517,7 +530,7 @@ int refine(const Refine_options& o)
 int run_refine(int argc, char** argv)
 {
   const Arguments a(argc, argv, {"--kernel", "--rule", "--order", "--stats", "--max-splits", "--colored-ply",
-                                 "--construction", "--coplanar-angle", "--right-angle-points"});
+                                 "--construction", "--coplanar-angle", "--right-angle-points", "--redundant-splits"});
   if(a.positional.size() != 2)
     throw usage_error("refine needs an input and an output file");
   Refine_options o;
@@ -569,6 +582,13 @@ int run_refine(int argc, char** argv)
     if(o.construction != "edge-refinement")
       throw usage_error("--right-angle-points is an option of --construction edge-refinement, not " + o.construction);
     o.right_angle_points = v == "on";
+  }
+  if(a.options.count("--redundant-splits")) {
+    o.redundant_splits = a.get("--redundant-splits", "");
+    if(o.redundant_splits != "remove" && o.redundant_splits != "keep")
+      throw usage_error("--redundant-splits must be remove or keep, not '" + o.redundant_splits + "'");
+    if(o.construction != "edge-refinement")
+      throw usage_error("--redundant-splits is an option of --construction edge-refinement, not " + o.construction);
   }
   if(!dm_tool::is_writable_format(dm_tool::extension(o.output)))
     throw usage_error("cannot write '" + o.output + "': the output must end in .off, .ply or .obj");

@@ -182,6 +182,12 @@ struct Progress_visitor : CGAL::Delaunay_mesh::Default_refinement_visitor
     if(splits)
       splits->push_back({std::size_t(v), std::size_t(origin.source), std::size_t(origin.target)});
   }
+  // Declared so that the redundant split vertices are removed (parameters::remove_redundant_splits());
+  // the record of a removed vertex is never read: the mesh keeps it as a removed element, and the
+  // writers only visit live vertices.
+  template <class VertexDescriptor>
+  void on_removal(VertexDescriptor)
+  {}
 };
 
 /// "removed k of m" on stderr every 1000 removals of a simplification, only when stderr is a
@@ -262,6 +268,7 @@ inline void write_json(std::ostream& os, const std::string& input, const std::st
   j["flips"] = s.flips;
   j["splits"] = s.splits;
   j["boundary_splits"] = s.boundary_splits;
+  j["removed_splits"] = s.removed_splits;
   j["candidate_misses"] = s.candidate_misses;
   j["right_angle_splits"] = s.right_angle_splits;
   j["nld_after"] = s.nld_after;

@@ -35,4 +35,13 @@ public:
   /// `Default_refinement_visitor` does not have it, so that visitors derived from it keep seeing one
   /// run unless they declare it.
   void on_restart();
+  /// \em Optional. Called, after the last run, before the split vertex `v` (reported by `on_split()`)
+  /// is removed again because the mesh stays Delaunay without it
+  /// (`CGAL::Delaunay_mesh::parameters::remove_redundant_splits()`): `v` is then no longer a vertex
+  /// of the mesh, and the two sub-edges of its input edge at `v` have become one edge. A visitor that
+  /// does not have it (other than `Default_refinement_visitor`, which nobody can watch) turns that
+  /// removal off, so that every vertex it was told of stays in the mesh. With a `Surface_mesh`, the
+  /// removed vertices then stay as removed elements until `collect_garbage()` (so that the
+  /// descriptors the visitor was given stay valid); with the default visitor they are collected.
+  void on_removal(vertex_descriptor v);
 };

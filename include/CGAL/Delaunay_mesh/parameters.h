@@ -153,6 +153,7 @@ enum vertex_origin_map_t { vertex_origin_map };
 enum maximum_number_of_splits_t { maximum_number_of_splits };
 enum round_split_points_t { round_split_points };
 enum right_angle_points_t { right_angle_points };
+enum remove_redundant_splits_t { remove_redundant_splits };
 enum target_number_of_vertices_t { target_number_of_vertices };
 enum maximum_error_t { maximum_error };
 enum levels_t { levels };
@@ -227,6 +228,7 @@ struct Named_parameters : public CGAL::Named_function_parameters<T, Tag, Base>
   CGAL_DELAUNAY_MESH_CHAIN(maximum_number_of_splits, internal_np::maximum_number_of_splits_t)
   CGAL_DELAUNAY_MESH_CHAIN(round_split_points, internal_np::round_split_points_t)
   CGAL_DELAUNAY_MESH_CHAIN(right_angle_points, internal_np::right_angle_points_t)
+  CGAL_DELAUNAY_MESH_CHAIN(remove_redundant_splits, internal_np::remove_redundant_splits_t)
   CGAL_DELAUNAY_MESH_CHAIN(target_number_of_vertices, internal_np::target_number_of_vertices_t)
   CGAL_DELAUNAY_MESH_CHAIN(maximum_error, internal_np::maximum_error_t)
   CGAL_DELAUNAY_MESH_CHAIN(construction, internal_np::construction_t)
@@ -311,6 +313,19 @@ CGAL_DELAUNAY_MESH_NAMED_PARAMETER(round_split_points, internal_np::round_split_
 /// user manual, section \ref Delaunay_mesh_rounding "Rounding").
 /// \cgalInclude{CGAL/Delaunay_mesh/parameters.h}
 CGAL_DELAUNAY_MESH_NAMED_PARAMETER(right_angle_points, internal_np::right_angle_points_t)
+/// \ingroup PkgDelaunayMeshRef
+/// `remove_redundant_splits(bool b [, np])`: whether `refine_to_delaunay_mesh()`, once the mesh is
+/// a Delaunay mesh, removes again every inserted vertex that it does not need: a vertex s on an
+/// input edge goes if collapsing it into its neighbour along that edge leaves every edge locally
+/// Delaunay, makes no triangle degenerate or turned over and folds no edge (the exact type-I test
+/// of `simplify_delaunay_mesh()`); the surface stays the input surface, the input vertices stay
+/// as they are. Default: `true` with `Split_rule::ADAPTIVE`, `false` with the other rules (kept as
+/// their authors defined them). Removed vertices are counted in
+/// `Refinement_statistics::removed_splits`; a visitor is told of each by `on_removal()` (a visitor
+/// without it, other than the default one, turns the removal off). See the user manual, section
+/// \ref Delaunay_mesh_redundant_splits "Redundant splits".
+/// \cgalInclude{CGAL/Delaunay_mesh/parameters.h}
+CGAL_DELAUNAY_MESH_NAMED_PARAMETER(remove_redundant_splits, internal_np::remove_redundant_splits_t)
 
 /// \ingroup PkgDelaunayMeshRef
 /// `target_number_of_vertices(std::size_t n [, np])`: `simplify_delaunay_mesh()` stops at `n`

@@ -96,7 +96,8 @@ Refinement_statistics best_of_two_orders(TriangleMesh& tm, VPM vpm, const Traits
   bool stack_again = false; // the priority run was not smaller, or did not finish (rolled back)
   try {
     Refinement priority_run(tm, vpm, traits, visitor, origin_map, o);
-    s = priority_run.run();
+    priority_run.run();
+    s = priority_run.keep();
   } catch(const Split_limit_exceeded&) {
     stack_again = true;
   } catch(const Precision_limit_reached&) {
@@ -108,7 +109,8 @@ Refinement_statistics best_of_two_orders(TriangleMesh& tm, VPM vpm, const Traits
     options.keep_journal = false;
     restart(tm, visitor);
     Refinement again(tm, vpm, traits, visitor, origin_map, options);
-    s = again.run();
+    again.run();
+    s = again.keep();
   }
   return s;
 }
@@ -164,7 +166,8 @@ Refinement_statistics adaptive_portfolio(TriangleMesh& tm, VPM vpm, const Traits
 {
   if(!Accepts_restarts<Visitor>::value) { // one run, seen by the visitor
     Refinement only(tm, vpm, traits, visitor, origin_map, user);
-    return only.run();
+    only.run();
+    return only.keep();
   }
   std::exception_ptr failure; // the first run stopped at the rounding limit or by the safety net
   const auto keep_first_failure = [&failure] {
@@ -235,7 +238,7 @@ Refinement_statistics adaptive_portfolio(TriangleMesh& tm, VPM vpm, const Traits
       Refinement first(tm, vpm, traits, visitor, origin_map, local);
       const Refinement_statistics s = first.run();
       if(!more_splits_per_nld_edge_than(s, rival_splits_per_nld_edge))
-        return s;
+        return first.keep();
       best = s;
       best_trial = FIRST_RUN;
       first.undo();
@@ -294,6 +297,8 @@ Refinement_statistics adaptive_portfolio(TriangleMesh& tm, VPM vpm, const Traits
       best_is_in_the_mesh = last;
       if(!last)
         trial.undo();
+      else
+        best = trial.keep();
     } catch(const Split_limit_exceeded&) { // no better than the best so far, or the caller's cap
       if(best_trial < 0 && last)
         throw;
@@ -316,7 +321,8 @@ Refinement_statistics adaptive_portfolio(TriangleMesh& tm, VPM vpm, const Traits
     o.protect_angle = trials[best_trial].protect_angle;
     restart(tm, visitor);
     Refinement final_run(tm, vpm, traits, visitor, origin_map, o);
-    best = final_run.run();
+    final_run.run();
+    best = final_run.keep();
   }
   return best;
 }
@@ -531,6 +537,11 @@ Refinement_statistics refine_to_delaunay_mesh(TriangleMesh& tm,
       choose_parameter(get_parameter(np, internal_np::cosine_of_maximum_angle), 0.);
   if(!(options.cosine_of_maximum_angle <= 1.)) // NaN too
     throw std::invalid_argument("Delaunay_mesh: cosine_of_maximum_angle must be in (0, 1] (or <= 0: off)");
+  // the removal keeps the surface only where the triangles around a split vertex lie in two planes
+  options.remove_redundant_splits =
+      choose_parameter(get_parameter(np, internal_np::remove_redundant_splits), options.rule == Split_rule::ADAPTIVE) &&
+      internal::Accepts_removals<typename P::Visitor, typename boost::graph_traits<TriangleMesh>::vertex_descriptor>::value &&
+      !(options.cosine_of_maximum_angle > 0.);
   internal::check_input_mesh(tm, in.vpm, in.traits); // once, for every run below; throws before any change
 
   typedef internal::Delaunay_refinement<TriangleMesh, typename P::Vertex_point_map, typename P::Traits,
@@ -544,7 +555,8 @@ Refinement_statistics refine_to_delaunay_mesh(TriangleMesh& tm,
     result = internal::best_of_two_orders<Refinement>(tm, in.vpm, in.traits, in.visitor, in.origin_map, options);
   else {
     Refinement refinement(tm, in.vpm, in.traits, in.visitor, in.origin_map, options);
-    result = refinement.run();
+    refinement.run();
+    result = refinement.keep();
   }
   CGAL_expensive_postcondition(is_delaunay_mesh(tm, parameters::vertex_point_map(in.vpm).geom_traits(in.traits)));
   result.seconds = timer.time(); // the whole call: validation and every run

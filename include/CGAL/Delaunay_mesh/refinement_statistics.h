@@ -24,8 +24,14 @@ struct Refinement_statistics
   std::size_t input_edges = 0;        ///< edges of the input
   NLD_edge_counts nld_before;         ///< the input's NLD edges by class
   std::size_t flips = 0;              ///< edge flips performed (all inside planar regions)
-  std::size_t splits = 0;             ///< vertices inserted (interior and boundary splits)
+  /// vertices inserted (interior and boundary splits) that the output keeps: the output has
+  /// `input_vertices + splits` vertices
+  std::size_t splits = 0;
   std::size_t boundary_splits = 0;    ///< of which on boundary edges
+  /// inserted vertices removed again once the mesh was Delaunay, because the mesh stays Delaunay
+  /// without them (`parameters::remove_redundant_splits()`); the refinement made
+  /// `splits + removed_splits` splits
+  std::size_t removed_splits = 0;
   std::size_t candidate_misses = 0;   ///< splits whose candidate sample fell outside the chosen interval
   /// splits whose rounded point was moved off its input edge, by at most \f$2^{16} + 4\f$ ulps of the
   /// edge's largest coordinate, so that the right angles of a symmetric tessellation survive the

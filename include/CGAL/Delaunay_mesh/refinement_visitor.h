@@ -22,7 +22,10 @@ namespace Delaunay_mesh {
 /// or reference.
 ///
 /// It has no `on_restart()`: a visitor derived from it sees exactly one run of the refinement
-/// unless it declares `void on_restart()` itself (see `DelaunayRefinementVisitor`).
+/// unless it declares `void on_restart()` itself (see `DelaunayRefinementVisitor`). It has no
+/// `on_removal()` either: under a visitor derived from it the redundant split vertices are kept
+/// unless it declares `void on_removal(vertex_descriptor)`
+/// (`parameters::remove_redundant_splits()`).
 ///
 /// \cgalModels `DelaunayRefinementVisitor`
 ///
@@ -57,6 +60,34 @@ struct Accepts_restarts
     : std::integral_constant<bool, std::is_same<Visitor, Default_refinement_visitor>::value ||
                                        Has_on_restart<Visitor>::value>
 {};
+
+/// Whether the visitor declares the optional callback `on_removal(v)` of `DelaunayRefinementVisitor`
+/// (for the vertex descriptor `VertexDescriptor`).
+template <class Visitor, class VertexDescriptor, class = void>
+struct Has_on_removal : std::false_type
+{};
+template <class Visitor, class VertexDescriptor>
+struct Has_on_removal<Visitor, VertexDescriptor,
+                      decltype(std::declval<Visitor&>().on_removal(std::declval<VertexDescriptor>()), void())>
+    : std::true_type
+{};
+
+/// Whether the refinement may remove the redundant split vertices at the end under this visitor
+/// (`parameters::remove_redundant_splits()`): the default visitor sees nothing, and one with
+/// `on_removal()` is told.
+template <class Visitor, class VertexDescriptor>
+struct Accepts_removals
+    : std::integral_constant<bool, std::is_same<Visitor, Default_refinement_visitor>::value ||
+                                       Has_on_removal<Visitor, VertexDescriptor>::value>
+{};
+
+/// Calls `visitor.on_removal(v)` if the visitor has it.
+template <class Visitor, class VertexDescriptor>
+void notify_removal(Visitor& visitor, VertexDescriptor v)
+{
+  if constexpr(Has_on_removal<Visitor, VertexDescriptor>::value)
+    visitor.on_removal(v);
+}
 
 /// Calls `visitor.on_restart()` if the visitor has it.
 template <class Visitor>

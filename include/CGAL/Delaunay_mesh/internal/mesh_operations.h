@@ -2,8 +2,9 @@
  * Copyright (c) 2026 The Delaunay_mesh developers.
  * SPDX-License-Identifier: LGPL-3.0-or-later
  *
- * The two local operations of the refinement, on CGAL's Euler operations, and the count of the
- * vertices that have faces.
+ * The local operations of the refinement, on CGAL's Euler operations (a split, a flip, and the
+ * collapse that removes a redundant split vertex again), and the count of the vertices that have
+ * faces.
  *
  *   split (a, b) at s:                 flip (p, q) to (r, s):
  *
@@ -63,6 +64,22 @@ split_edge_and_triangulate(typename boost::graph_traits<TriangleMesh>::halfedge_
     on_new_edge(edge(h_sd, tm), nullptr);
   }
   return h_as;
+}
+
+/// Collapses the edge of `g` into its target: the source v is removed, the target w keeps its
+/// descriptor and its point, and of the two edges (v, a), (w, a) to the apex a of each triangle of
+/// the edge, (w, a) stays (with its descriptor). The caller has checked the link condition. Each
+/// triangle of the edge is first joined to its neighbour across (v, a) (`Euler::join_face()`), then
+/// `Euler::join_vertex()` moves every other edge of v to w.
+template <class TriangleMesh>
+void collapse_into_target(typename boost::graph_traits<TriangleMesh>::halfedge_descriptor g, TriangleMesh& tm)
+{
+  if(!is_border(g, tm))
+    CGAL::Euler::join_face(prev(g, tm), tm); // (a, v): the triangle (v, w, a) and the one across
+  const auto go = opposite(g, tm);
+  if(!is_border(go, tm))
+    CGAL::Euler::join_face(next(go, tm), tm); // (v, b): the triangle (w, v, b) and the one across
+  CGAL::Euler::join_vertex(g, tm);            // removes v, the source of g
 }
 
 /// The vertices of `tm` that have faces (isolated vertices are not part of the surface; a

@@ -38,6 +38,7 @@
 #include <CGAL/Delaunay_mesh/internal/rounding.h>
 #include <CGAL/Delaunay_mesh/internal/split_rules.h>
 #include <CGAL/Delaunay_mesh/internal/split_vertex.h>
+#include <CGAL/Delaunay_mesh/internal/split_vertex_removal.h>
 #include <CGAL/Delaunay_mesh/internal/undo_journal.h>
 #include <CGAL/Delaunay_mesh/internal/validation.h>
 #include <CGAL/Delaunay_mesh/parameters.h>
@@ -64,6 +65,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -85,6 +87,8 @@ struct Refinement_options
   /// > 0: stop (roll back, throw `Cascade_detected`) past this many splits per NLD edge of the
   /// input to split (non-flippable and boundary), at least one
   double cascade_splits_per_nld_edge = 0.;
+  /// keep(): remove the split vertices the Delaunay mesh does not need (split_vertex_removal.h)
+  bool remove_redundant_splits = false;
 };
 
 /// Thrown by `Delaunay_refinement::run()` (after its roll-back) when the splits pass
@@ -157,6 +161,37 @@ public:
 
   /// After a successful run() with `keep_journal`: gives the mesh back as it came in.
   void undo() { roll_back(); }
+
+  /// After a successful run() whose result the call returns: with `remove_redundant_splits`, the
+  /// split vertices that the Delaunay mesh does not need are removed again (split_vertex_removal.h;
+  /// no undo() after that), the visitor is told of each, a `Surface_mesh` under the default visitor
+  /// loses the removed elements, and the statistics count the output again. Returns them.
+  Refinement_statistics keep()
+  {
+    if(!options_.remove_redundant_splits || stats_.splits == 0)
+      return stats_;
+    journal_.release();
+    const auto is_split = [this](vertex_descriptor v) { return !is_input_vertex(v); };
+    const auto on_input_edge = [this](edge_descriptor e) { return get(edge_data_, e).input_edge >= 0; };
+    const std::size_t removed = remove_redundant_split_vertices(
+        tm_, vpm_, traits_, is_split, on_input_edge, [this](vertex_descriptor v, bool on_boundary) {
+          if(on_boundary)
+            --stats_.boundary_splits;
+          if(get(vertex_data_, v).right_angle)
+            --stats_.right_angle_splits;
+          notify_removal(visitor_, v);
+        });
+    if(removed == 0)
+      return stats_;
+    stats_.splits -= removed;
+    stats_.removed_splits = removed;
+    stats_.largest_split_point_deviation = stats_.largest_relative_split_point_deviation = 0.;
+    measure_split_point_deviations(); // of the vertices that stay
+    stats_.nld_after = number_of_nld_edges(tm_, vpm_, traits_);
+    if constexpr(std::is_same<Visitor, Default_refinement_visitor>::value)
+      collect_removed_split_vertices(tm_, is_split); // nobody holds a descriptor of a split vertex
+    return stats_;
+  }
 
 private:
   struct Near_planar_region_stuck

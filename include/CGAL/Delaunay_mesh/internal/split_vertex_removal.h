@@ -1,0 +1,135 @@
+// Copyright (c) 2026 The Delaunay_mesh developers.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// The last step of refine_to_delaunay_mesh() (parameters::remove_redundant_splits()): once the mesh
+// is a Delaunay mesh, the split vertices it does not need are removed again.
+//
+// A split vertex s lies on an input edge e, between its two neighbours p and q along e (input
+// vertices or split vertices of e). Every triangle around s lies in one of the two planar regions
+// of e (one on the boundary), so collapsing s into p along e replaces, in each region, the fan of
+// s by the fan of p over the same polygon (p, x_1, ..., x_k, q), whose points x_i all lie on one side
+// of the line pq. Where every new triangle (p, x_i, x_i+1) turns as the triangle (s, x_i, x_i+1)
+// it replaces, the directions from p to the x_i sweep less than pi monotonically, so the new
+// triangles tile the same polygon: the surface is unchanged, and (p, q) lies on e. That test, the
+// local Delaunay condition of every edge whose opposite angles change, no new degenerate triangle
+// or folded edge and the link condition are exactly the type-I test of the simplification
+// (removability.h, Liu et al. 2015, Definition 5), with the input vertices fixed and the sub-edges
+// of input edges as its lines: a split vertex has exactly two of them, and goes only along them.
+//
+//        x_1 ---- x_2                x_1 ---- x_2
+//        /  \      |  \              /   ---   |  \
+//       /    \     |   \     =>     /  --     |    \
+//      p ----- s ----- q           p ------------- q
+//
+// The split vertices are taken from the last made to the first, and the split vertices around a
+// removed one are taken again (their stars changed), until none can go. Every decision is an exact
+// predicate on the stored points; the mesh is Delaunay after every removal.
+
+#ifndef CGAL_DELAUNAY_MESH_INTERNAL_SPLIT_VERTEX_REMOVAL_H
+#define CGAL_DELAUNAY_MESH_INTERNAL_SPLIT_VERTEX_REMOVAL_H
+
+#include <CGAL/Delaunay_mesh/internal/mesh_operations.h>
+#include <CGAL/Delaunay_mesh/internal/removability.h>
+
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/properties.h>
+#include <CGAL/Surface_mesh/Surface_mesh_fwd.h>
+
+#include <boost/graph/graph_traits.hpp>
+
+#include <algorithm>
+#include <cstddef>
+#include <vector>
+
+namespace CGAL {
+namespace Delaunay_mesh {
+namespace internal {
+
+/// Removes the split vertices that the Delaunay mesh `tm` does not need (the steps at the top of
+/// this file). `is_split(v)` tells the split vertices, `on_input_edge(e)` the edges that lie on an
+/// input edge (the sub-edges of the split input edges among them; a flip never makes such an
+/// edge). `on_removal(s, on_boundary)` is called before each removal of a split vertex `s`.
+/// Returns how many vertices were removed.
+template <class TriangleMesh, class VertexPointMap, class Traits, class IsSplit, class OnInputEdge, class OnRemoval>
+std::size_t remove_redundant_split_vertices(TriangleMesh& tm, const VertexPointMap& vpm, const Traits& traits,
+                                            const IsSplit& is_split, const OnInputEdge& on_input_edge,
+                                            const OnRemoval& on_removal)
+{
+  typedef boost::graph_traits<TriangleMesh> GT;
+  typedef typename GT::vertex_descriptor vertex_descriptor;
+  typedef typename GT::halfedge_descriptor halfedge_descriptor;
+
+  const auto is_input_vertex = [&](vertex_descriptor v) { return !is_split(v); };
+
+  // The work list, a stack: vertices(tm) lists the split vertices as they were made, so the last
+  // made is on top. `queued` tells which are in it.
+  typedef typename boost::property_map<TriangleMesh, CGAL::dynamic_vertex_property_t<bool> >::type Flags;
+  Flags queued = get(CGAL::dynamic_vertex_property_t<bool>(), tm);
+  std::vector<vertex_descriptor> work;
+  for(const vertex_descriptor v : vertices(tm)) {
+    put(queued, v, is_split(v));
+    if(is_split(v))
+      work.push_back(v);
+  }
+
+  std::size_t removed = 0;
+  std::vector<vertex_descriptor> ring;
+  while(!work.empty()) {
+    const vertex_descriptor s = work.back();
+    work.pop_back();
+    put(queued, s, false);
+    for(const halfedge_descriptor g : CGAL::halfedges_around_source(s, tm)) {
+      if(!on_input_edge(edge(g, tm)) ||
+         !is_type_I_collapse(g, tm, vpm, traits, is_input_vertex, on_input_edge))
+        continue;
+      ring.clear();
+      for(const halfedge_descriptor h : CGAL::halfedges_around_source(s, tm))
+        ring.push_back(target(h, tm));
+      on_removal(s, bool(is_border_edge(g, tm)));
+      collapse_into_target(g, tm);
+      ++removed;
+      // The test of a split vertex reads its star and the triangles across its link: the stars of
+      // the ring of s changed, and so did the triangles across the links of their neighbours.
+      for(const vertex_descriptor x : ring)
+        for(const halfedge_descriptor h : CGAL::halfedges_around_target(x, tm))
+          for(const vertex_descriptor y : {x, source(h, tm)})
+            if(is_split(y) && !get(queued, y)) {
+              put(queued, y, true);
+              work.push_back(y);
+            }
+      break; // s is gone
+    }
+  }
+  return removed;
+}
+
+/// With a `Surface_mesh`, after the removal under the default visitor: the removed elements are
+/// collected if no input vertex (not `is_split()`) comes after a removed vertex, so that the input
+/// vertices keep their indices (collect_garbage() moves the last live vertices into the holes:
+/// only split vertices get new indices, and the property maps of the mesh follow them).
+template <class TriangleMesh, class IsSplit>
+void collect_removed_split_vertices(TriangleMesh&, const IsSplit&)
+{}
+
+template <class P, class IsSplit>
+void collect_removed_split_vertices(CGAL::Surface_mesh<P>& sm, const IsSplit& is_split)
+{
+  typedef typename CGAL::Surface_mesh<P>::Vertex_index Vertex_index;
+  if(!sm.has_garbage())
+    return;
+  bool hole = false; // a removed vertex before this one
+  for(std::size_t i = 0; i < sm.num_vertices(); ++i) {
+    const Vertex_index v(static_cast<typename Vertex_index::size_type>(i));
+    if(sm.is_removed(v))
+      hole = true;
+    else if(hole && !is_split(v))
+      return; // an input vertex would move
+  }
+  sm.collect_garbage();
+}
+
+} // namespace internal
+} // namespace Delaunay_mesh
+} // namespace CGAL
+
+#endif // CGAL_DELAUNAY_MESH_INTERNAL_SPLIT_VERTEX_REMOVAL_H
