@@ -971,7 +971,8 @@ void hand_built_redundant_split(const std::string& tag)
         tm, vpm, typename MT::Traits(), is_split, sub_edge, [&](VD v, bool) {
           CHECK(v == sv);
           ++told;
-        });
+        },
+        [](typename MT::HD) { FAIL("no flip is needed"); });
     CHECK(removed == (k.removable ? 1u : 0u));
     CHECK(told == removed);
     CHECK(exact_delaunay_report(tm, vpm).nld() == 0);

@@ -18,7 +18,8 @@ In the functions below, `vertex_descriptor` and `halfedge_descriptor` are those 
 class DelaunayRefinementVisitor
 {
 public:
-  /// called after an edge flip (inside a planar region); `h` is a halfedge of the new edge
+  /// called after an edge flip (inside a planar region); `h` is a halfedge of the new edge (also
+  /// for the flips that complete a removal, after its `on_removal()`)
   void on_flip(halfedge_descriptor h);
   /// called after the vertex `v` was inserted on the input edge of `origin` (its point is already set)
   void on_split(vertex_descriptor v, const CGAL::Delaunay_mesh::Split_vertex_origin<vertex_descriptor>& origin);

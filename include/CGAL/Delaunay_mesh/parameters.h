@@ -318,8 +318,8 @@ CGAL_DELAUNAY_MESH_NAMED_PARAMETER(right_angle_points, internal_np::right_angle_
 /// a Delaunay mesh, removes again every inserted vertex that it does not need: a vertex s on an
 /// input edge goes if collapsing it into its neighbour along that edge leaves every edge locally
 /// Delaunay, makes no triangle degenerate or turned over and folds no edge (the exact type-I test
-/// of `simplify_delaunay_mesh()`); the surface stays the input surface, the input vertices stay
-/// as they are. Default: `true` with `Split_rule::ADAPTIVE`, `false` with the other rules (kept as
+/// of `simplify_delaunay_mesh()`), or does so after flips inside the two planar regions of the edge
+/// (type II); the surface stays the input surface, the input vertices stay as they are. Default: `true` with `Split_rule::ADAPTIVE`, `false` with the other rules (kept as
 /// their authors defined them). Removed vertices are counted in
 /// `Refinement_statistics::removed_splits`; a visitor is told of each by `on_removal()` (a visitor
 /// without it, other than the default one, turns the removal off). See the user manual, section

@@ -180,6 +180,13 @@ public:
           if(get(vertex_data_, v).right_angle)
             --stats_.right_angle_splits;
           notify_removal(visitor_, v);
+        },
+        [this](halfedge_descriptor h) { // a flip of a type-II removal, inside a planar region
+          Edge_data d = get(edge_data_, edge(h, tm_));
+          d.input_edge = -1;
+          put(edge_data_, edge(h, tm_), d);
+          ++stats_.flips;
+          visitor_.on_flip(h);
         });
     if(removed == 0)
       return stats_;

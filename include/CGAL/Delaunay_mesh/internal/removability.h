@@ -569,6 +569,11 @@ constexpr int stuck_max_absorbed_triangles = 16;
 /// diagonal, and the flips go on; at most `max_absorbed` triangles join. Every test below then
 /// applies to the whole region: its old triangles are the fan and the triangles that joined.
 ///
+/// With `along_line`, v may lie on exactly two feature edges, g being one (a split vertex of the
+/// refinement on its input edge, split_vertex_removal.h): the diagonal from w to the other end of
+/// that line is never flipped, nothing joins and nothing is re-triangulated, so every flip is
+/// between two triangles on the same side of the line.
+///
 /// With `retriangulate`, where the fan of w is not proper, the flips start from the triangulation
 /// of ear_clipped_hole() instead (then no triangle joins): `flips` then holds the combinatorial
 /// flips from the fan to the final triangulation (through improper intermediate triangles; every
@@ -578,7 +583,7 @@ bool is_type_II_collapse(
     typename boost::graph_traits<TriangleMesh>::halfedge_descriptor g, const TriangleMesh& tm,
     const VertexPointMap& vpm, const Traits& traits, const IsFixed& is_fixed, const IsFeature& is_feature,
     std::vector<std::array<typename boost::graph_traits<TriangleMesh>::vertex_descriptor, 2> >& flips,
-    double& squared_hausdorff, int max_absorbed = 0, bool retriangulate = false)
+    double& squared_hausdorff, int max_absorbed = 0, bool retriangulate = false, bool along_line = false)
 {
   typedef boost::graph_traits<TriangleMesh> GT;
   typedef typename GT::vertex_descriptor vertex_descriptor;
@@ -587,9 +592,17 @@ bool is_type_II_collapse(
 
   flips.clear();
   const vertex_descriptor v = source(g, tm);
-  for(const halfedge_descriptor h : CGAL::halfedges_around_target(v, tm))
-    if(is_border_edge(h, tm) || is_feature(edge(h, tm)))
-      return false; // boundary and feature vertices: type I only
+  vertex_descriptor line_end = GT::null_vertex(); // with `along_line`: the other end of v's line
+  for(const halfedge_descriptor h : CGAL::halfedges_around_target(v, tm)) {
+    if(is_border_edge(h, tm))
+      return false; // boundary vertices: type I only
+    if(is_feature(edge(h, tm))) {
+      if(!along_line)
+        return false; // feature vertices: type I only, unless `along_line`
+      if(edge(h, tm) != edge(g, tm))
+        line_end = source(h, tm); // collapse_is_allowed() below: v has two line edges, g on one
+    }
+  }
   if(!collapse_is_allowed(g, tm, is_fixed, is_feature) || !CGAL::Euler::does_satisfy_link_condition(edge(g, tm), tm))
     return false;
 
@@ -618,6 +631,21 @@ bool is_type_II_collapse(
   const int k = int(pts.size());
   if(k < 4)
     return false; // nothing to flip: type I or nothing
+  // With `along_line`, the diagonal from w to the other end of the line is the merged line edge:
+  // never flipped (its two triangles lie on either side of the line).
+  int line_diagonal = -1;
+  if(along_line) {
+    for(int i = 0; i < k; ++i)
+      if(pts[i] == line_end)
+        line_diagonal = i;
+    if(line_diagonal < 0)
+      return false;
+    max_absorbed = 0;
+    retriangulate = false;
+  }
+  const auto is_line_diagonal = [line_diagonal](int i, int j) {
+    return line_diagonal >= 0 && ((i == 0 && j == line_diagonal) || (j == 0 && i == line_diagonal));
+  };
   h = g;
   for(int i = 0; i < k; ++i, h = opposite(prev(h, tm), tm))
     sides.push_back(Side{i, (i + 1) % k, next(h, tm), v});
@@ -722,7 +750,7 @@ bool is_type_II_collapse(
     for(std::size_t t = 0; t < tris.size() && !flipped; ++t) {
       for(int c = 0; c < 3 && !flipped; ++c) {
         const int i = tris[t][c], j = tris[t][(c + 1) % 3], r = tris[t][(c + 2) % 3];
-        if(is_side(i, j))
+        if(is_side(i, j) || is_line_diagonal(i, j))
           continue;
         int s_ = -1;
         const int u = find(j, i, s_);

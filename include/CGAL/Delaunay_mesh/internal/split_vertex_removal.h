@@ -15,6 +15,10 @@
 // or folded edge and the link condition are exactly the type-I test of the simplification
 // (removability.h, Liu et al. 2015, Definition 5), with the input vertices fixed and the sub-edges
 // of input edges as its lines: a split vertex has exactly two of them, and goes only along them.
+// Where that test fails, the type-II test follows (an interior split vertex only): the collapse,
+// then Lawson flips of the diagonals of the hole, except the merged sub-edge pq, which separates
+// the two planar regions; each flip replaces two triangles of a convex quadrilateral of one plane
+// by the two others, so the surface is unchanged again (removability.h, `along_line`).
 //
 //        x_1 ---- x_2                x_1 ---- x_2
 //        /  \      |  \              /   ---   |  \
@@ -38,6 +42,7 @@
 #include <boost/graph/graph_traits.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cstddef>
 #include <vector>
 
@@ -48,12 +53,14 @@ namespace internal {
 /// Removes the split vertices that the Delaunay mesh `tm` does not need (the steps at the top of
 /// this file). `is_split(v)` tells the split vertices, `on_input_edge(e)` the edges that lie on an
 /// input edge (the sub-edges of the split input edges among them; a flip never makes such an
-/// edge). `on_removal(s, on_boundary)` is called before each removal of a split vertex `s`.
-/// Returns how many vertices were removed.
-template <class TriangleMesh, class VertexPointMap, class Traits, class IsSplit, class OnInputEdge, class OnRemoval>
+/// edge). `on_removal(s, on_boundary)` is called before each removal of a split vertex `s`, and
+/// `on_flip(h)` after each flip of a type-II removal (`h` a halfedge of the new edge). Returns how
+/// many vertices were removed.
+template <class TriangleMesh, class VertexPointMap, class Traits, class IsSplit, class OnInputEdge, class OnRemoval,
+          class OnFlip>
 std::size_t remove_redundant_split_vertices(TriangleMesh& tm, const VertexPointMap& vpm, const Traits& traits,
                                             const IsSplit& is_split, const OnInputEdge& on_input_edge,
-                                            const OnRemoval& on_removal)
+                                            const OnRemoval& on_removal, const OnFlip& on_flip)
 {
   typedef boost::graph_traits<TriangleMesh> GT;
   typedef typename GT::vertex_descriptor vertex_descriptor;
@@ -74,19 +81,52 @@ std::size_t remove_redundant_split_vertices(TriangleMesh& tm, const VertexPointM
 
   std::size_t removed = 0;
   std::vector<vertex_descriptor> ring;
+  std::vector<std::array<vertex_descriptor, 2> > flips;
+#ifdef DM_EXPERIMENT_NO_TYPE_II
+  const bool with_type_II = false;
+#else
+  const bool with_type_II = true;
+#endif
   while(!work.empty()) {
     const vertex_descriptor s = work.back();
     work.pop_back();
     put(queued, s, false);
-    for(const halfedge_descriptor g : CGAL::halfedges_around_source(s, tm)) {
-      if(!on_input_edge(edge(g, tm)) ||
-         !is_type_I_collapse(g, tm, vpm, traits, is_input_vertex, on_input_edge))
-        continue;
+    // the two sub-edges at s, type I first
+    halfedge_descriptor lines[2];
+    int n_lines = 0;
+    for(const halfedge_descriptor g : CGAL::halfedges_around_source(s, tm))
+      if(on_input_edge(edge(g, tm)) && n_lines < 2)
+        lines[n_lines++] = g;
+    if(n_lines != 2)
+      continue;
+    halfedge_descriptor chosen = lines[0];
+    bool removable = false;
+    flips.clear();
+    for(int i = 0; i < 2 && !removable; ++i)
+      if(is_type_I_collapse(lines[i], tm, vpm, traits, is_input_vertex, on_input_edge)) {
+        chosen = lines[i];
+        removable = true;
+      }
+    double unused = 0.;
+    for(int i = 0; i < 2 && !removable && with_type_II; ++i)
+      if(is_type_II_collapse(lines[i], tm, vpm, traits, is_input_vertex, on_input_edge, flips, unused, 0, false, true)) {
+        chosen = lines[i];
+        removable = true;
+      }
+    if(removable) {
+      const halfedge_descriptor g = chosen;
       ring.clear();
       for(const halfedge_descriptor h : CGAL::halfedges_around_source(s, tm))
         ring.push_back(target(h, tm));
       on_removal(s, bool(is_border_edge(g, tm)));
-      collapse_into_target(g, tm);
+      collapse_into_target(g, tm); // w keeps its descriptor: the flips name it
+      for(const auto& f : flips) {
+        const auto hf = halfedge(f[0], f[1], tm);
+        CGAL_assertion(hf.second);
+        CGAL::Euler::flip_edge(hf.first, tm);
+        on_flip(hf.first);
+        ring.push_back(f[0]);
+      }
       ++removed;
       // The test of a split vertex reads its star and the triangles across its link: the stars of
       // the ring of s changed, and so did the triangles across the links of their neighbours.
@@ -97,7 +137,6 @@ std::size_t remove_redundant_split_vertices(TriangleMesh& tm, const VertexPointM
               put(queued, y, true);
               work.push_back(y);
             }
-      break; // s is gone
     }
   }
   return removed;
