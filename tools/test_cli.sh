@@ -657,6 +657,32 @@ off=$(sed -n 's/.*"splits": *\([0-9]*\).*/\1/p' rows_off.json | head -1)
 expect 0 "the result without moves is a Delaunay mesh" -- "$tool" check rows_off.off
 expect 1 "bad --right-angle-points" -- "$tool" refine squashed_rows.off x.off --right-angle-points maybe
 
+# --- --redundant-splits (issue 9): pig.off (a boundary, 468 vertices) has split vertices that the
+# Delaunay mesh does not need; by default they go again, with keep they stay: the same runs, so
+# the kept splits are the removed ones plus the others, and both outputs are Delaunay meshes with
+# the input's vertices first, bit for bit.
+expect 0 "pig, redundant splits removed (default)" -- "$tool" refine "$data/pig.off" pig_removed.off --stats pig_removed.json
+contains out.txt "more made and removed again"
+expect 0 "pig, --redundant-splits keep" -- "$tool" refine "$data/pig.off" pig_kept.off --redundant-splits keep --stats pig_kept.json
+grep -q "removed again" out.txt && fail "--redundant-splits keep: vertices were removed"
+grep -q '"removed_splits": 0' pig_kept.json || fail "--redundant-splits keep: removed_splits is not 0"
+kept=$(sed -n 's/.*"splits": *\([0-9]*\).*/\1/p' pig_kept.json | head -1)
+left=$(sed -n 's/.*"splits": *\([0-9]*\).*/\1/p' pig_removed.json | head -1)
+gone=$(sed -n 's/.*"removed_splits": *\([0-9]*\).*/\1/p' pig_removed.json | head -1)
+[[ -n $kept && -n $left && -n $gone && $gone -gt 0 && $((left + gone)) -eq $kept ]] &&
+  pass "--redundant-splits: $left + $gone removed = $kept kept" ||
+  fail "--redundant-splits: $left splits and $gone removed, $kept with keep"
+v_removed=$(sed -n '2p' pig_removed.off | cut -d' ' -f1)
+v_kept=$(sed -n '2p' pig_kept.off | cut -d' ' -f1)
+[[ $((v_kept - v_removed)) -eq $gone ]] && pass "the file has $gone vertices fewer" ||
+  fail "vertices written: $v_removed (removed), $v_kept (kept)"
+expect 0 "the result with removals is a Delaunay mesh" -- "$tool" check pig_removed.off
+expect 0 "its input vertices are the input's, first and bit for bit" -- "$same" "$data/pig.off" pig_removed.off
+expect 0 "the removal with --kernel epeck" -- "$tool" refine "$data/pig.off" pig_epeck.off --kernel epeck
+contains out.txt "more made and removed again"
+expect 0 "and its result is a Delaunay mesh" -- "$tool" check pig_epeck.off
+expect 1 "bad --redundant-splits" -- "$tool" refine "$data/pig.off" x.off --redundant-splits maybe
+
 if [[ $failures -ne 0 ]]; then
   echo "$failures check(s) failed"
   exit 1

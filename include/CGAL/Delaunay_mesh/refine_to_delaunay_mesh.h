@@ -440,6 +440,19 @@ Refinement_statistics adaptive_portfolio(TriangleMesh& tm, VPM vpm, const Traits
 ///                     its input edge; symmetric tessellations then need more splits; see
 ///                     \ref Delaunay_mesh_rounding "Rounding"}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{remove_redundant_splits}
+///     \cgalParamDescription{whether, once the mesh is a Delaunay mesh, every inserted vertex that it
+///                           does not need is removed again: one whose collapse into its neighbour along
+///                           its input edge (then flips inside one planar region, if needed) keeps every
+///                           edge locally Delaunay, by the exact tests of the simplification; the surface
+///                           does not change (`Delaunay_mesh::parameters::remove_redundant_splits()`)}
+///     \cgalParamType{`bool`}
+///     \cgalParamDefault{`true` with `Split_rule::ADAPTIVE`, `false` with the other rules}
+///     \cgalParamExtra{made only under the default visitor or a `visitor` that declares `on_removal()`,
+///                     and not with `cosine_of_maximum_angle`; counted in
+///                     `Refinement_statistics::removed_splits`; see
+///                     \ref Delaunay_mesh_redundant_splits "Redundant splits"}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{cosine_of_maximum_angle}
 ///     \cgalParamDescription{lets nearly planar parts be flipped as if they were flat: input faces whose
 ///                           normals make an angle of at most `acos(c)` with the normal of their region's
@@ -495,10 +508,16 @@ Refinement_statistics adaptive_portfolio(TriangleMesh& tm, VPM vpm, const Traits
 /// and in their order, and the input's triangles. (Halfedge and face descriptors may be
 /// different, a `Surface_mesh` holds the removed elements until `collect_garbage()`, and the
 /// visitor has seen the undone operations: it is not called during the undo.) The undo journal
-/// costs about 32 bytes per split or flip during the run. On success, a `Surface_mesh` that came in
-/// without removed elements comes out without them: the elements of the runs undone within the
-/// call (the second order, the last resort) are collected before the next run, the vertices keeping
-/// their indices; halfedge and face indices may then differ from the input's.
+/// costs about 32 bytes per split or flip during the run. The removal of redundant splits comes after
+/// the journal is given up: an exception there (`std::bad_alloc`, or one thrown by the visitor's
+/// `on_removal()`) leaves a Delaunay mesh of the input surface with the removals made so far. On
+/// success, a `Surface_mesh` that came in without removed elements comes out without them: the
+/// elements of the runs undone within the call (the second order, the last resort) are collected
+/// before the next run, the vertices keeping their indices; halfedge and face indices may then
+/// differ from the input's. The vertices removed as redundant splits are collected too under the
+/// default visitor (the input vertices keep their indices, inserted vertices after a removed one may
+/// get new ones); under a visitor with `on_removal()` they stay as removed elements, so that the
+/// descriptors it was given stay valid.
 ///
 /// <b>Complexity:</b> with n the size of the input, S the number of splits and F the number of flips,
 /// O(n) for the set-up (validation, candidate pools, planar regions) and for the final count, plus a

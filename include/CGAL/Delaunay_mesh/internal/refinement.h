@@ -192,8 +192,10 @@ public:
       return stats_;
     stats_.splits -= removed;
     stats_.removed_splits = removed;
+    // of the vertices that stay (run() measured them all, inside its undo: a bound too far throws
+    // there, with the mesh given back)
     stats_.largest_split_point_deviation = stats_.largest_relative_split_point_deviation = 0.;
-    measure_split_point_deviations(); // of the vertices that stay
+    measure_split_point_deviations();
     stats_.nld_after = number_of_nld_edges(tm_, vpm_, traits_);
     if constexpr(std::is_same<Visitor, Default_refinement_visitor>::value)
       collect_removed_split_vertices(tm_, is_split); // nobody holds a descriptor of a split vertex

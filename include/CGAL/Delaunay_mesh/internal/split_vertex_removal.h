@@ -82,11 +82,6 @@ std::size_t remove_redundant_split_vertices(TriangleMesh& tm, const VertexPointM
   std::size_t removed = 0;
   std::vector<vertex_descriptor> ring;
   std::vector<std::array<vertex_descriptor, 2> > flips;
-#ifdef DM_EXPERIMENT_NO_TYPE_II
-  const bool with_type_II = false;
-#else
-  const bool with_type_II = true;
-#endif
   while(!work.empty()) {
     const vertex_descriptor s = work.back();
     work.pop_back();
@@ -102,14 +97,19 @@ std::size_t remove_redundant_split_vertices(TriangleMesh& tm, const VertexPointM
     halfedge_descriptor chosen = lines[0];
     bool removable = false;
     flips.clear();
+    Type_I_failure<vertex_descriptor> why[2];
     for(int i = 0; i < 2 && !removable; ++i)
-      if(is_type_I_collapse(lines[i], tm, vpm, traits, is_input_vertex, on_input_edge)) {
+      if(is_type_I_collapse(lines[i], tm, vpm, traits, is_input_vertex, on_input_edge, nullptr, &why[i])) {
         chosen = lines[i];
         removable = true;
       }
+    // Type II only where type I found a new spoke not locally Delaunay (SPOKE): its flips are of
+    // such spokes (the diagonals of the hole), and every other failure of type I (a triangle turned
+    // over, the link condition, a line) fails the type-II test as well. So this skips no removal.
     double unused = 0.;
-    for(int i = 0; i < 2 && !removable && with_type_II; ++i)
-      if(is_type_II_collapse(lines[i], tm, vpm, traits, is_input_vertex, on_input_edge, flips, unused, 0, false, true)) {
+    for(int i = 0; i < 2 && !removable; ++i)
+      if(why[i].kind == Type_I_failure<vertex_descriptor>::SPOKE &&
+         is_type_II_collapse(lines[i], tm, vpm, traits, is_input_vertex, on_input_edge, flips, unused, 0, false, true)) {
         chosen = lines[i];
         removable = true;
       }
@@ -124,8 +124,7 @@ std::size_t remove_redundant_split_vertices(TriangleMesh& tm, const VertexPointM
         const auto hf = halfedge(f[0], f[1], tm);
         CGAL_assertion(hf.second);
         CGAL::Euler::flip_edge(hf.first, tm);
-        on_flip(hf.first);
-        ring.push_back(f[0]);
+        on_flip(hf.first); // between vertices of the ring
       }
       ++removed;
       // The test of a split vertex reads its star and the triangles across its link: the stars of
