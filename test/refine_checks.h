@@ -1024,10 +1024,6 @@ void redundant_splits_removed(const std::string& file, const std::string& tag)
   check_surface_kept(by_default, snap, what);
   CHECK(exact_delaunay_report(by_default, default_vpm(by_default)).nld() == 0);
 
-  Mesh watched = input;
-  const DM::Refinement_statistics sw = refine_and_check(watched, what + ", visitor with on_removal()");
-  CHECK(sw.removed_splits == sd.removed_splits);
-  CHECK(sw.splits == sd.splits);
   // the same vertices, with the same points and origins, whatever their descriptors (each new
   // vertex as its point, the points of its input edge's ends and its parameter)
   typedef std::array<double, 10> Key;
@@ -1055,11 +1051,17 @@ void redundant_splits_removed(const std::string& file, const std::string& tag)
     std::sort(k.begin(), k.end());
     return k;
   };
-  Mesh watched_again = input;
-  auto wmap2 = get(CGAL::dynamic_vertex_property_t<typename MT::Origin>(), watched_again);
+  // under a visitor with on_removal(): every check of refine_and_check(), and the same output
+  Mesh watched = input;
+  const Snapshot<Mesh> snap_watched = take_snapshot(watched);
+  auto wmap = get(CGAL::dynamic_vertex_property_t<typename MT::Origin>(), watched);
   typename Recording_visitor<typename MT::VD>::Log log;
-  DM::refine_to_delaunay_mesh(watched_again, DMP::vertex_origin_map(wmap2).visitor(Recording_visitor<typename MT::VD>(&log)));
-  const std::vector<Key> k_default = keys(by_default, omap), k_watched = keys(watched_again, wmap2);
+  const DM::Refinement_statistics sw = DM::refine_to_delaunay_mesh(
+      watched, DMP::vertex_origin_map(wmap).visitor(Recording_visitor<typename MT::VD>(&log)));
+  check_refinement(watched, snap_watched, sw, wmap, log, what + ", visitor with on_removal()");
+  CHECK(sw.removed_splits == sd.removed_splits);
+  CHECK(sw.splits == sd.splits);
+  const std::vector<Key> k_default = keys(by_default, omap), k_watched = keys(watched, wmap);
   REQUIRE(k_default.size() == k_watched.size());
   std::size_t differ = 0;
   std::string first;

@@ -42,23 +42,13 @@ namespace internal {
 
 /// Between two runs of one call: the elements an undone run removed are collected, so that the
 /// next run, and the result, are made on a mesh without removed elements (CGAL packages such as
-/// Heat_method_3 index a `Surface_mesh`'s vertices 0 ... n - 1). Only a `Surface_mesh`, and only
-/// when every removed vertex comes after every live one (always so unless the caller's input had
-/// removed elements of its own): the vertices then keep their indices. Other mesh types delete
-/// what they remove.
+/// Heat_method_3 index a `Surface_mesh`'s vertices 0 ... n - 1). Only when every removed vertex
+/// comes after every live one (always so unless the caller's input had removed elements of its
+/// own): the vertices then keep their indices (collect_removed_elements(), mesh_operations.h).
 template <class TriangleMesh>
-void collect_undone_elements(TriangleMesh&)
-{}
-
-template <class P>
-void collect_undone_elements(CGAL::Surface_mesh<P>& sm)
+void collect_undone_elements(TriangleMesh& tm)
 {
-  if(!sm.has_garbage())
-    return;
-  for(const auto v : sm.vertices())
-    if(std::size_t(v) >= sm.number_of_vertices())
-      return; // a live vertex after a removed one: collecting would renumber it
-  sm.collect_garbage();
+  collect_removed_elements(tm, [](const auto&) { return false; });
 }
 
 /// Before each run of one call after the first: the removed elements of the undone runs are

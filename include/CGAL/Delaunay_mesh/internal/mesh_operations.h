@@ -22,6 +22,7 @@
 
 #include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/helpers.h>
+#include <CGAL/Surface_mesh/Surface_mesh_fwd.h>
 
 #include <boost/graph/graph_traits.hpp>
 
@@ -80,6 +81,31 @@ void collapse_into_target(typename boost::graph_traits<TriangleMesh>::halfedge_d
   if(!is_border(go, tm))
     CGAL::Euler::join_face(next(go, tm), tm); // (v, b): the triangle (w, v, b) and the one across
   CGAL::Euler::join_vertex(g, tm);            // removes v, the source of g
+}
+
+/// The removed elements of a `Surface_mesh` are collected unless a live vertex that must keep its
+/// index comes after a removed one (`collect_garbage()` moves the last live vertices into the
+/// holes); `may_move(v)` tells the live vertices that may get a new index. Other mesh types delete
+/// what they remove.
+template <class TriangleMesh, class MayMove>
+void collect_removed_elements(TriangleMesh&, const MayMove&)
+{}
+
+template <class P, class MayMove>
+void collect_removed_elements(CGAL::Surface_mesh<P>& sm, const MayMove& may_move)
+{
+  typedef typename CGAL::Surface_mesh<P>::Vertex_index Vertex_index;
+  if(!sm.has_garbage())
+    return;
+  bool hole = false; // a removed vertex before this one
+  for(std::size_t i = 0; i < sm.num_vertices(); ++i) {
+    const Vertex_index v(static_cast<typename Vertex_index::size_type>(i));
+    if(sm.is_removed(v))
+      hole = true;
+    else if(hole && !may_move(v))
+      return;
+  }
+  sm.collect_garbage();
 }
 
 /// The vertices of `tm` that have faces (isolated vertices are not part of the surface; a

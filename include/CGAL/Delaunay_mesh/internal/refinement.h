@@ -198,7 +198,8 @@ public:
     measure_split_point_deviations();
     stats_.nld_after = number_of_nld_edges(tm_, vpm_, traits_);
     if constexpr(std::is_same<Visitor, Default_refinement_visitor>::value)
-      collect_removed_split_vertices(tm_, is_split); // nobody holds a descriptor of a split vertex
+      collect_removed_elements(tm_, is_split); // the input vertices keep their indices; nobody holds
+                                               // a descriptor of a split vertex
     return stats_;
   }
 

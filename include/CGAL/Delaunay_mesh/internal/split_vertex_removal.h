@@ -37,7 +37,6 @@
 
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/boost/graph/properties.h>
-#include <CGAL/Surface_mesh/Surface_mesh_fwd.h>
 
 #include <boost/graph/graph_traits.hpp>
 
@@ -90,10 +89,13 @@ std::size_t remove_redundant_split_vertices(TriangleMesh& tm, const VertexPointM
     halfedge_descriptor lines[2];
     int n_lines = 0;
     for(const halfedge_descriptor g : CGAL::halfedges_around_source(s, tm))
-      if(on_input_edge(edge(g, tm)) && n_lines < 2)
-        lines[n_lines++] = g;
+      if(on_input_edge(edge(g, tm))) {
+        if(n_lines < 2)
+          lines[n_lines] = g;
+        ++n_lines;
+      }
     if(n_lines != 2)
-      continue;
+      continue; // not a vertex inside one input edge
     halfedge_descriptor chosen = lines[0];
     bool removable = false;
     flips.clear();
@@ -139,31 +141,6 @@ std::size_t remove_redundant_split_vertices(TriangleMesh& tm, const VertexPointM
     }
   }
   return removed;
-}
-
-/// With a `Surface_mesh`, after the removal under the default visitor: the removed elements are
-/// collected if no input vertex (not `is_split()`) comes after a removed vertex, so that the input
-/// vertices keep their indices (collect_garbage() moves the last live vertices into the holes:
-/// only split vertices get new indices, and the property maps of the mesh follow them).
-template <class TriangleMesh, class IsSplit>
-void collect_removed_split_vertices(TriangleMesh&, const IsSplit&)
-{}
-
-template <class P, class IsSplit>
-void collect_removed_split_vertices(CGAL::Surface_mesh<P>& sm, const IsSplit& is_split)
-{
-  typedef typename CGAL::Surface_mesh<P>::Vertex_index Vertex_index;
-  if(!sm.has_garbage())
-    return;
-  bool hole = false; // a removed vertex before this one
-  for(std::size_t i = 0; i < sm.num_vertices(); ++i) {
-    const Vertex_index v(static_cast<typename Vertex_index::size_type>(i));
-    if(sm.is_removed(v))
-      hole = true;
-    else if(hole && !is_split(v))
-      return; // an input vertex would move
-  }
-  sm.collect_garbage();
 }
 
 } // namespace internal
