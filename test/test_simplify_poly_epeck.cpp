@@ -6,6 +6,7 @@
 // independent exact checker, valid, topology kept, made of input points exactly.
 
 #include "simplify_checks.h"
+#include "simplify_to_checks.h"
 
 #include <CGAL/Polyhedron_3.h>
 
@@ -41,4 +42,10 @@ TEST_CASE("simplify Polyhedron/Epeck: optimal placement, with levels, replay, co
 TEST_CASE("simplify Polyhedron/Epeck: the boundary planes of the quadrics keep the boundary", "[simplify][quadrics][poly][epeck]")
 {
   dmt::boundary_planes_keep_the_boundary<Mesh>("Polyhedron/Epeck");
+}
+
+TEST_CASE("simplify_to_delaunay_mesh() Polyhedron/Epeck: collapse, refinement and Delaunay removals to N",
+          "[simplify_to][poly][epeck]")
+{
+  dmt::check_simplify_to_delaunay_mesh<Mesh>("elephant.off", "Polyhedron/Epeck");
 }

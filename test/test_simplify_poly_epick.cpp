@@ -11,6 +11,7 @@
 //  - bad inputs are refused before anything changes.
 
 #include "simplify_checks.h"
+#include "simplify_to_checks.h"
 
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/Polyhedron_items_with_id_3.h>
@@ -323,4 +324,10 @@ TEST_CASE("simplify Poly/Epick: optimal placement, with levels, replay, constrai
 TEST_CASE("simplify Poly/Epick: the boundary planes of the quadrics keep the boundary", "[simplify][quadrics][poly][epick]")
 {
   dmt::boundary_planes_keep_the_boundary<Poly>("Poly/Epick");
+}
+
+TEST_CASE("simplify_to_delaunay_mesh() Polyhedron/Epick: collapse, refinement and Delaunay removals to N",
+          "[simplify_to][poly][epick]")
+{
+  dmt::check_simplify_to_delaunay_mesh<Poly>("elephant-with-holes.off", "Polyhedron/Epick");
 }

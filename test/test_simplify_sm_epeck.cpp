@@ -8,6 +8,7 @@
 // is reached on closed meshes.
 
 #include "simplify_checks.h"
+#include "simplify_to_checks.h"
 
 #include <CGAL/Surface_mesh.h>
 
@@ -42,4 +43,10 @@ TEST_CASE("simplify SM/Epeck: optimal placement, with levels, replay, constraint
 TEST_CASE("simplify SM/Epeck: the boundary planes of the quadrics keep the boundary", "[simplify][quadrics][sm][epeck]")
 {
   dmt::boundary_planes_keep_the_boundary<Mesh>("SM/Epeck");
+}
+
+TEST_CASE("simplify_to_delaunay_mesh() Surface_mesh/Epeck: collapse, refinement and Delaunay removals to N",
+          "[simplify_to][surface_mesh][epeck]")
+{
+  dmt::check_simplify_to_delaunay_mesh<Mesh>("elephant-with-holes.off", "Surface_mesh/Epeck");
 }

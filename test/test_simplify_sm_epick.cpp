@@ -8,6 +8,7 @@
 // before anything changes.
 
 #include "simplify_checks.h"
+#include "simplify_to_checks.h"
 #include "test_utils.h"
 
 #include <CGAL/Delaunay_mesh/refine_to_delaunay_mesh.h>
@@ -227,4 +228,10 @@ TEST_CASE("simplify SM/Epick: optimal placement, with levels, replay, constraint
 TEST_CASE("simplify SM/Epick: the boundary planes of the quadrics keep the boundary", "[simplify][quadrics][sm][epick]")
 {
   dmt::boundary_planes_keep_the_boundary<Mesh>("SM/Epick");
+}
+
+TEST_CASE("simplify_to_delaunay_mesh() Surface_mesh/Epick: collapse, refinement and Delaunay removals to N",
+          "[simplify_to][surface_mesh][epick]")
+{
+  dmt::check_simplify_to_delaunay_mesh<Mesh>("elephant.off", "Surface_mesh/Epick");
 }

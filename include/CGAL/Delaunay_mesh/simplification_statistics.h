@@ -29,7 +29,8 @@ enum class Simplification_stop
 
 /// \ingroup PkgDelaunayMeshRef
 /// What `simplify_delaunay_mesh()` did. `input_vertices - output_vertices` equals
-/// `type_I_removals + type_II_removals`.
+/// `type_I_removals + type_II_removals` (for `simplify_to_delaunay_mesh()`, after
+/// `- collapsed_vertices + refinement_splits` on the left).
 ///
 /// \cgalExample{examples/simplify_with_constraints.cpp}
 /// \cgalInclude{CGAL/Delaunay_mesh/simplification_statistics.h}
@@ -47,6 +48,12 @@ struct Simplification_statistics
   /// why the simplification stopped; the target was reached iff it is `Simplification_stop::TARGET_REACHED`
   Simplification_stop stop = Simplification_stop::TARGET_REACHED;
   double seconds = 0.; ///< wall-clock time of the whole call, the input checks included
+  /// `simplify_to_delaunay_mesh()` only: the vertices its edge collapse removed before the
+  /// refinement (0 for `simplify_delaunay_mesh()`)
+  std::size_t collapsed_vertices = 0;
+  /// `simplify_to_delaunay_mesh()` only: the vertices `refine_to_delaunay_mesh()` added to the
+  /// collapsed mesh (0 for `simplify_delaunay_mesh()`)
+  std::size_t refinement_splits = 0;
 };
 
 } // namespace Delaunay_mesh

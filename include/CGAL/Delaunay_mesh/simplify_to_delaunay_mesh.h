@@ -1,0 +1,243 @@
+// Copyright (c) 2026 The Delaunay_mesh developers.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// A Delaunay mesh of a given number of vertices that approximates a triangle mesh: Garland-Heckbert
+// edge collapse below the target, refine_to_delaunay_mesh(), then the Delaunay removals of
+// simplify_delaunay_mesh() (Liu et al. 2015, Algorithm 3) down to the target. Needs Eigen.
+
+#ifndef CGAL_DELAUNAY_MESH_SIMPLIFY_TO_DELAUNAY_MESH_H
+#define CGAL_DELAUNAY_MESH_SIMPLIFY_TO_DELAUNAY_MESH_H
+
+#include <CGAL/Delaunay_mesh/exceptions.h>
+#include <CGAL/Delaunay_mesh/internal/garland_heckbert_collapse.h>
+#include <CGAL/Delaunay_mesh/internal/mesh_operations.h>
+#include <CGAL/Delaunay_mesh/internal/named_parameters.h>
+#include <CGAL/Delaunay_mesh/internal/validation.h>
+#include <CGAL/Delaunay_mesh/is_delaunay_mesh.h>
+#include <CGAL/Delaunay_mesh/parameters.h>
+#include <CGAL/Delaunay_mesh/refine_to_delaunay_mesh.h>
+#include <CGAL/Delaunay_mesh/simplify_delaunay_mesh.h>
+
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/boost/graph/copy_face_graph.h>
+#include <CGAL/boost/graph/helpers.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace CGAL {
+namespace Delaunay_mesh {
+
+namespace internal {
+
+/// The trials of `simplify_to_delaunay_mesh()`: the edge collapse goes down to these multiples of
+/// the target, in this order (each continues the previous one). Measured on the 20 (mesh, target)
+/// pairs of `simplify_benchmark` (the user manual, section "A Delaunay mesh of N vertices"): below
+/// the target, the refinement's new vertices leave room for the Delaunay removals to choose.
+constexpr double collapse_ratios[] = {1.0, 0.7};
+
+/// The removed elements of a `Surface_mesh` are collected (every vertex may move); other mesh types
+/// delete what they remove.
+template <class TriangleMesh>
+void collect_all_removed_elements(TriangleMesh& tm)
+{
+  collect_removed_elements(tm, [](const auto&) { return true; });
+}
+
+/// A copy of `tm` with double coordinates (read through `vpm`).
+template <class TriangleMesh, class VPM>
+Collapse_mesh copy_in_doubles(const TriangleMesh& tm, VPM vpm)
+{
+  Collapse_mesh m;
+  CGAL::copy_face_graph(tm, m, CGAL::parameters::vertex_point_map(vpm));
+  return m;
+}
+
+} // namespace internal
+
+/// \ingroup PkgDelaunayMeshRef
+/// Makes `tm` a Delaunay mesh of `target_number_of_vertices` vertices that approximates it: the
+/// route of \ref Delaunay_mesh_simplify_to "A Delaunay mesh of N vertices" in the user manual.
+/// `tm` need not be a Delaunay mesh: any triangle mesh that passes `validate_input_mesh()` will do.
+///
+/// Each trial takes a copy of `tm` with double coordinates down to \f$\rho N\f$ vertices by
+/// \cgal's Garland-Heckbert edge collapse (`Surface_mesh_simplification::edge_collapse()` with
+/// `GarlandHeckbert_plane_policies`, whose placement is refused where a normal would turn by more
+/// than 90 degrees), for \f$\rho\f$ = 1 and then 0.7 (the second trial continues the first);
+/// `refine_to_delaunay_mesh()` makes the result a Delaunay mesh of the same surface, with more
+/// vertices; `simplify_delaunay_mesh()` (Algorithm 3 of Liu, Xu, Fan and He 2015) removes the
+/// vertices of least error until N are left, keeping it a Delaunay mesh. The trial kept is the one
+/// nearest to `tm`, measured by the larger distance of a vertex of either surface to the other
+/// (vertices of the trials that reached N first); where no trial gives a Delaunay mesh with at
+/// least N vertices (the refinement failed on a collapsed mesh, or added too few vertices), `tm`
+/// itself is refined (if it is not a Delaunay mesh) and simplified.
+///
+/// The collapse is not restricted by the Delaunay condition and moves vertices to the quadric
+/// optimum; the refinement then costs vertices only where the collapsed mesh needs them. At equal
+/// size this is closer to the input than `simplify_delaunay_mesh()` alone on most meshes, and
+/// than the route "collapse to the best N', then refine", and it costs about the time of one
+/// Garland-Heckbert collapse of `tm` plus two short simplifications (measured in
+/// \ref Delaunay_mesh_perf_simplify "Performance of the simplification").
+///
+/// What it does not keep, unlike `simplify_delaunay_mesh()` with `Placement::HALF_EDGE`: the
+/// vertices are new points (doubles), not the input vertices; no removal sequence is recorded (no
+/// visitor, no levels); there are no constraints and no error bound (those named parameters are
+/// refused at compile time); the collapse may fold a thin part over, so the output may have more
+/// folded edges than `tm`. It keeps: the result is a Delaunay mesh (exact test), a valid
+/// 2-manifold with the genus and the boundary cycles of `tm`, with N vertices unless even `tm`'s
+/// own simplification stops short (`Simplification_stop::NO_REMOVABLE_VERTEX`).
+///
+/// \tparam TriangleMesh a model of `MutableFaceGraph`, default constructible and with an internal
+///         `vertex_point` property map of the traits' point type (`Surface_mesh`, `Polyhedron_3`)
+/// \tparam NamedParameters a sequence of named parameters
+///
+/// \param tm the mesh to approximate, replaced by the result
+/// \param np optional named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{target_number_of_vertices}
+///     \cgalParamDescription{N, the number of vertices of the result (`Delaunay_mesh::parameters::target_number_of_vertices()`)}
+///     \cgalParamType{`std::size_t`}
+///     \cgalParamDefault{4}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{placement}
+///     \cgalParamDescription{the placement of the Delaunay removals (`Delaunay_mesh::parameters::placement()`)}
+///     \cgalParamType{`Placement`}
+///     \cgalParamDefault{`Placement::OPTIMAL`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{a property map associating points to the vertices of `tm`}
+///     \cgalParamType{a class model of `ReadWritePropertyMap` with `boost::graph_traits<TriangleMesh>::%vertex_descriptor`
+///                    as key type and `%Point_3` as value type}
+///     \cgalParamDefault{`boost::get(CGAL::vertex_point, tm)`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{geom_traits}
+///     \cgalParamDescription{an instance of a model of `DelaunayMeshTraits_3`, or a \cgal kernel}
+///     \cgalParamDefault{`Delaunay_mesh_traits_3<K>`, `K` the kernel of the point type}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+///
+/// \returns what was done (`Simplification_statistics`): `collapsed_vertices` and
+///          `refinement_splits` of the trial kept, the removals of its last phase, and
+///          `input_vertices - collapsed_vertices + refinement_splits - type_I_removals -
+///          type_II_removals == output_vertices`
+/// \throws Invalid_input before any modification if `validate_input_mesh()` rejects `tm`
+/// \throws std::invalid_argument before any modification if the target is below 4 or above the
+///         number of vertices of `tm`
+/// \throws what `refine_to_delaunay_mesh()` throws on `tm`, where it is the last resort (`tm` is
+///         then unchanged)
+///
+/// \note This header needs Eigen 3.3 or later (link with `CGAL::Eigen3_support`), as \cgal's
+///       Garland-Heckbert policies do.
+///
+/// \sa `simplify_delaunay_mesh()` (which keeps input vertices bit for bit, constraints, levels and
+///     a replayable sequence), `refine_to_delaunay_mesh()`
+/// \cgalExample{examples/simplify_to_delaunay_mesh.cpp}
+/// \cgalInclude{CGAL/Delaunay_mesh/simplify_to_delaunay_mesh.h}
+template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
+Simplification_statistics simplify_to_delaunay_mesh(TriangleMesh& tm,
+                                                    const NamedParameters& np = parameters::default_values())
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  using parameters::is_default_parameter;
+  static_assert(is_default_parameter<NamedParameters, internal_np::levels_t>::value &&
+                    is_default_parameter<NamedParameters, CGAL::internal_np::visitor_t>::value,
+                "simplify_to_delaunay_mesh() records no removals: no levels and no visitor "
+                "(simplify_delaunay_mesh() has both)");
+  static_assert(is_default_parameter<NamedParameters, internal_np::maximum_error_t>::value &&
+                    is_default_parameter<NamedParameters, CGAL::internal_np::vertex_is_constrained_t>::value &&
+                    is_default_parameter<NamedParameters, CGAL::internal_np::edge_is_constrained_t>::value,
+                "simplify_to_delaunay_mesh() takes no error bound and no constraints "
+                "(simplify_delaunay_mesh() does)");
+  typedef internal::Mutable_mesh_geometry<TriangleMesh, NamedParameters> G;
+  const auto start = std::chrono::steady_clock::now();
+  const auto vpm = G::vertex_point_map(tm, np);
+  const auto traits = G::traits(np);
+  const Placement placement = choose_parameter(get_parameter(np, internal_np::placement), Placement::OPTIMAL);
+  const std::size_t target = choose_parameter(get_parameter(np, internal_np::target_number_of_vertices), std::size_t(4));
+
+  internal::check_input_mesh(tm, vpm, traits);
+  const std::size_t n_vertices = internal::number_of_vertices_with_faces(tm);
+  if(target < 4 || target > n_vertices)
+    throw std::invalid_argument("Delaunay_mesh: the target of " + std::to_string(target) +
+                                " vertices is not between 4 and the " + std::to_string(n_vertices) +
+                                " vertices of the mesh");
+
+  const auto simplify_to_target = [&](TriangleMesh& m) {
+    Simplification_statistics s =
+        simplify_delaunay_mesh(m, parameters::target_number_of_vertices(target).placement(placement).geom_traits(traits));
+    internal::collect_all_removed_elements(m);
+    return s;
+  };
+
+  const internal::Collapse_mesh reference = internal::copy_in_doubles(tm, vpm);
+  const internal::Surface_distance to_reference(reference);
+  internal::Collapse_mesh collapsed = reference;
+  std::size_t collapses = 0;
+  std::unique_ptr<TriangleMesh> best;
+  Simplification_statistics best_stats;
+  double best_distance = std::numeric_limits<double>::infinity();
+  bool best_reached = false;
+  for(const double rho : internal::collapse_ratios) {
+    const std::size_t n1 = (std::max)(std::size_t(4), std::size_t(std::ceil(rho * double(target))));
+    if(n1 >= collapsed.number_of_vertices())
+      continue; // no collapse: the last resort below does it without rounding the points
+    collapses += internal::garland_heckbert_collapse(collapsed, n1);
+    std::unique_ptr<TriangleMesh> trial(new TriangleMesh());
+    CGAL::copy_face_graph(collapsed, *trial);
+    Refinement_statistics refinement;
+    try {
+      refinement = refine_to_delaunay_mesh(*trial, parameters::geom_traits(traits));
+    } catch(const Invalid_input&) { // e.g. a zero-area triangle after the collapse
+      continue;
+    } catch(const std::runtime_error&) { // the refinement's limits (Delaunay_mesh/exceptions.h)
+      continue;
+    }
+    internal::collect_all_removed_elements(*trial);
+    if(internal::number_of_vertices_with_faces(*trial) < target)
+      continue; // too few to choose from: a larger rho was tried first
+    Simplification_statistics s = simplify_to_target(*trial);
+    const bool reached = (s.stop == Simplification_stop::TARGET_REACHED);
+    const internal::Collapse_mesh result = internal::copy_in_doubles(*trial, get(CGAL::vertex_point, *trial));
+    const double distance = to_reference.estimate_to(internal::Surface_distance(result));
+    if(!best || (reached && !best_reached) || (reached == best_reached && distance < best_distance)) {
+      best = std::move(trial);
+      best_distance = distance;
+      best_reached = reached;
+      best_stats = s;
+      best_stats.input_vertices = n_vertices;
+      best_stats.collapsed_vertices = collapses;
+      best_stats.refinement_splits = refinement.splits;
+    }
+  }
+  if(!best) { // the last resort: tm itself (exact points), refined if need be, then simplified
+    best.reset(new TriangleMesh());
+    CGAL::copy_face_graph(tm, *best, CGAL::parameters::vertex_point_map(vpm));
+    std::size_t splits = 0;
+    if(!is_delaunay_mesh(*best, parameters::geom_traits(traits))) {
+      splits = refine_to_delaunay_mesh(*best, parameters::geom_traits(traits)).splits;
+      internal::collect_all_removed_elements(*best);
+    }
+    best_stats = simplify_to_target(*best);
+    best_stats.input_vertices = n_vertices;
+    best_stats.collapsed_vertices = 0;
+    best_stats.refinement_splits = splits;
+  }
+  CGAL::clear(tm);
+  CGAL::copy_face_graph(*best, tm, CGAL::parameters::default_values(), CGAL::parameters::vertex_point_map(vpm));
+  best_stats.output_vertices = internal::number_of_vertices_with_faces(tm);
+  best_stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return best_stats;
+}
+
+} // namespace Delaunay_mesh
+} // namespace CGAL
+
+#endif // CGAL_DELAUNAY_MESH_SIMPLIFY_TO_DELAUNAY_MESH_H

@@ -1,0 +1,147 @@
+// Copyright (c) 2026 The Delaunay_mesh developers.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// Post-conditions of simplify_to_delaunay_mesh() (Garland-Heckbert collapse below the target,
+// refinement, Delaunay removals to the target), templated on the mesh type and through it on the
+// kernel; needs Eigen. On a raw input mesh and on its Delaunay mesh:
+//  - the output is a Delaunay mesh by the independent exact checker, valid, with the input's Euler
+//    characteristic, boundary cycles and components, at exactly the target on a closed mesh;
+//  - the statistics add up (input - collapsed + splits - removals = output) and match the mesh;
+//  - every output vertex is near the input surface and every input vertex near the output one
+//    (distances through AABB trees on doubles, relative to the bounding-box diagonal);
+//  - a target at the input's vertex count takes the last resort (no collapse) and keeps the count;
+//  - a bad target or a bad input is refused before the mesh is touched.
+
+#ifndef DELAUNAY_MESH_TEST_SIMPLIFY_TO_CHECKS_H
+#define DELAUNAY_MESH_TEST_SIMPLIFY_TO_CHECKS_H
+
+#include "simplify_checks.h"
+
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/Delaunay_mesh/simplify_to_delaunay_mesh.h>
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+
+namespace dmt {
+
+/// The larger of the farthest vertex of `a` from the surface of `b` and of `b` from `a`, over the
+/// bounding-box diagonal of `b` (computed on double copies, independently of the library's estimate).
+template <class MeshA, class MeshB>
+double relative_vertex_distance(const MeshA& a, const MeshB& b)
+{
+  typedef CGAL::Surface_mesh<Epick::Point_3> Dmesh;
+  typedef CGAL::AABB_face_graph_triangle_primitive<Dmesh> Primitive;
+  typedef CGAL::AABB_tree<CGAL::AABB_traits<Epick, Primitive> > Tree;
+  Dmesh da, db;
+  CGAL::copy_face_graph(a, da);
+  CGAL::copy_face_graph(b, db);
+  const auto farthest = [](const Dmesh& from, const Dmesh& to) {
+    Tree tree(faces(to).first, faces(to).second, to);
+    tree.accelerate_distance_queries();
+    double d2 = 0.;
+    for(const auto v : vertices(from))
+      d2 = (std::max)(d2, tree.squared_distance(from.point(v)));
+    return std::sqrt(d2);
+  };
+  const CGAL::Bbox_3 box = CGAL::Polygon_mesh_processing::bbox(db);
+  const double diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
+                                    CGAL::square(box.zmax() - box.zmin()));
+  return (std::max)(farthest(da, db), farthest(db, da)) / diagonal;
+}
+
+/// One call on a copy of `input` to `target` vertices, and its checks.
+template <class Mesh>
+DM::Simplification_statistics simplify_to_and_check(const Mesh& input, std::size_t target, double max_distance,
+                                                    const std::string& what)
+{
+  INFO(what << ", target " << target);
+  const Topology before = topology(input);
+  const std::size_t live_before = before.vertices - before.isolated;
+  Mesh tm = input;
+  DM::Simplification_statistics st;
+  REQUIRE_NOTHROW(st = DM::simplify_to_delaunay_mesh(tm, DMP::target_number_of_vertices(target)));
+  collect_garbage_if_any(tm);
+  const double distance = relative_vertex_distance(tm, input);
+  std::cout << "  " << what << ": V " << live_before << " -> " << st.output_vertices << " (target " << target
+            << "), collapsed " << st.collapsed_vertices << ", refinement splits " << st.refinement_splits
+            << ", type I " << st.type_I_removals << ", type II " << st.type_II_removals << ", stop " << int(st.stop)
+            << ", vertex distance " << distance << " of the diagonal, " << st.seconds << " s" << std::endl;
+
+  const Topology after = topology(tm);
+  const std::size_t live_after = after.vertices - after.isolated;
+  CHECK(is_valid_ignoring_isolated(tm));
+  CHECK(CGAL::is_triangle_mesh(tm));
+  const Exact_report rep = exact_delaunay_report(tm);
+  INFO("first problem: " << rep.first_problem);
+  CHECK(rep.interior_nld == 0);
+  CHECK(rep.boundary_nld == 0);
+  CHECK(rep.degenerate_faces == 0);
+  CHECK(DM::is_delaunay_mesh(tm));
+  CHECK(after.euler() == before.euler());
+  CHECK(after.boundary_cycles == before.boundary_cycles);
+  CHECK(after.components == before.components);
+
+  CHECK(st.input_vertices == live_before);
+  CHECK(st.output_vertices == live_after);
+  CHECK(st.input_vertices - st.collapsed_vertices + st.refinement_splits - st.type_I_removals - st.type_II_removals ==
+        st.output_vertices);
+  CHECK(live_after >= target);
+  if(st.stop == DM::Simplification_stop::TARGET_REACHED)
+    CHECK(live_after == target);
+  if(before.boundary_cycles == 0)
+    CHECK(st.stop == DM::Simplification_stop::TARGET_REACHED);
+  CHECK(distance <= max_distance);
+  return st;
+}
+
+/// The checks above on `name` (raw, then refined) at 10 % and at the vertex count of the input;
+/// the refusals of bad targets and of a non-finite coordinate, with the mesh unchanged.
+template <class Mesh>
+void check_simplify_to_delaunay_mesh(const std::string& name, const std::string& tag)
+{
+  const Mesh raw = load_mesh<Mesh>(name);
+  const std::size_t n = live_vertices(raw);
+  REQUIRE(n > 200);
+  const auto st = simplify_to_and_check(raw, n / 10, 0.05, tag + " " + name + " at 10 %");
+  CHECK(st.collapsed_vertices > 0); // a collapse trial was kept (the last resort makes none)
+
+  Mesh refined = raw;
+  DM::refine_to_delaunay_mesh(refined);
+  collect_garbage_if_any(refined);
+  simplify_to_and_check(refined, n / 10, 0.05, tag + " refined " + name + " at 10 % of the input");
+
+  // the target at the input's count: no collapse (the last resort), the input refined and then
+  // simplified back to it
+  const auto all = simplify_to_and_check(raw, n, 0.05, tag + " " + name + " at 100 %");
+  CHECK(all.collapsed_vertices == 0);
+
+  // refused before any change
+  for(const std::size_t bad : {std::size_t(3), live_vertices(refined) + 1}) {
+    Mesh tm = refined;
+    CHECK_THROWS_AS(DM::simplify_to_delaunay_mesh(tm, DMP::target_number_of_vertices(bad)), std::invalid_argument);
+    CHECK(same_geometry(tm, refined));
+  }
+  typedef typename boost::property_traits<typename boost::property_map<Mesh, CGAL::vertex_point_t>::type>::value_type
+      Point;
+  if constexpr(std::is_same<typename CGAL::Kernel_traits<Point>::Kernel::FT, double>::value) {
+    Mesh tm = refined;
+    auto vpm = get(CGAL::vertex_point, tm);
+    const auto v = *vertices(tm).begin();
+    const auto p = get(vpm, v);
+    put(vpm, v, Point(std::numeric_limits<double>::quiet_NaN(), p.y(), p.z()));
+    Mesh copy = tm;
+    CHECK_THROWS_AS(DM::simplify_to_delaunay_mesh(tm, DMP::target_number_of_vertices(n / 10)), DM::Invalid_input);
+    CHECK(num_vertices(tm) == num_vertices(copy));
+    CHECK(num_faces(tm) == num_faces(copy));
+  }
+}
+
+} // namespace dmt
+
+#endif // DELAUNAY_MESH_TEST_SIMPLIFY_TO_CHECKS_H
