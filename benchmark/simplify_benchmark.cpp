@@ -35,6 +35,7 @@
 #include <CGAL/Delaunay_mesh/refine_to_delaunay_mesh.h>
 #include <CGAL/Delaunay_mesh/simplification_visitor.h>
 #include <CGAL/Delaunay_mesh/simplify_delaunay_mesh.h>
+#include <CGAL/Delaunay_mesh/simplify_to_delaunay_mesh.h>
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
@@ -130,6 +131,8 @@ struct Method_result
   int runs = 0;
   double search_seconds = 0.;
   bool within = false;
+  // simplify_to_delaunay_mesh() only: the vertices its collapse removed and its refinement added
+  std::size_t collapsed = 0, splits = 0;
 
   bool ok() const { return status == OK; }
 };
@@ -156,6 +159,7 @@ struct Mesh_result
   Method_result tuned[NUM_TARGETS]; // the tuned naive route
   Method_result ours_opt[NUM_TARGETS]; // ours with Placement::OPTIMAL
   Method_result gh_endpoint[NUM_TARGETS]; // GH onto the better end point (once: distances only)
+  Method_result to_dm_D[NUM_TARGETS], to_dm_input[NUM_TARGETS]; // simplify_to_delaunay_mesh() from D, from the input
   // error curves
   std::size_t level_counts[NUM_LEVELS] = {0};
   Curve_point ours_curve[NUM_LEVELS], gh_curve[NUM_LEVELS];
@@ -452,6 +456,43 @@ Method_result run_naive(const Mesh& input, std::size_t target, int repeat, const
 // bracket closes (then the best N' met, the largest f <= target, is the result: `within` false).
 // Every run is timed (GH + collect_garbage + refinement, on a fresh copy; the copy is not timed):
 // their sum is `search_seconds`; the final N' is then re-run `repeat` times for `median_seconds`.
+// simplify_to_delaunay_mesh(copy of start_mesh, target): collapse, refinement, Delaunay removals.
+Method_result run_to_dm(const Mesh& start_mesh, std::size_t target, int repeat, const Reference& ref)
+{
+  Method_result r;
+  std::vector<double> times;
+  try {
+    Mesh last;
+    for(int i = 0; i < repeat; ++i) {
+      Mesh m = copy_of(start_mesh);
+      const double start = now_seconds();
+      const DM::Simplification_statistics s = DM::simplify_to_delaunay_mesh(m, DMP::target_number_of_vertices(target));
+      times.push_back(now_seconds() - start);
+      if(i == 0) {
+        r.stop = static_cast<int>(s.stop);
+        r.type_I = s.type_I_removals;
+        r.type_II = s.type_II_removals;
+        r.relocations = s.relocations;
+        r.vertices = s.output_vertices;
+        r.collapsed = s.collapsed_vertices;
+        r.splits = s.refinement_splits;
+      } else if(s.output_vertices != r.vertices || s.collapsed_vertices != r.collapsed ||
+                s.type_I_removals != r.type_I) {
+        r.deterministic = false;
+      }
+      if(i + 1 == repeat)
+        last = std::move(m);
+    }
+    finish(r, last, ref);
+    r.status = OK;
+  } catch(const std::exception& e) {
+    r.status = EXCEPTION;
+    set_message(r.message, e.what());
+  }
+  set_times(r, times);
+  return r;
+}
+
 Method_result run_tuned_naive(const Mesh& input, std::size_t target, int repeat, const Reference& ref)
 {
   Method_result r;
@@ -615,7 +656,11 @@ Mesh_result run_mesh(const Mesh& input, int repeat)
       std::cerr << ", naive " << r.naive[t].vertices << " V" << std::flush;
       r.tuned[t] = run_tuned_naive(input, r.targets[t], repeat, ref);
       std::cerr << ", tuned naive " << r.tuned[t].vertices << " V (N' " << r.tuned[t].n_prime << ", "
-                << r.tuned[t].runs << " runs)]" << std::flush;
+                << r.tuned[t].runs << " runs)" << std::flush;
+      r.to_dm_D[t] = run_to_dm(D, r.targets[t], repeat, ref);
+      r.to_dm_input[t] = run_to_dm(input, r.targets[t], repeat, ref);
+      std::cerr << ", simplify_to_delaunay_mesh " << r.to_dm_D[t].vertices << " / " << r.to_dm_input[t].vertices
+                << " V]" << std::flush;
     }
 
     // The curves: 8 vertex counts, geometric from 50 % of the input down to 250 vertices.
@@ -882,6 +927,46 @@ void write_report(std::ostream& out, const std::vector<Named_result>& results, i
            "quadric or the best point of the collapsed edge (tried in the order of their quadric error, with the "
            "half-edge collapse, each by the exact tests on the stored coordinates); *relocations* counts the "
            "removals that moved it.\n\n";
+    t.print(out);
+  }
+
+  // --- simplify_to_delaunay_mesh()
+  {
+    Table t;
+    t.header = {"mesh", "target", "from", "V", "collapsed / refinement splits", "time (ms)", "/ GH time", "H ‰",
+                "/ GH H", "/ tuned H", "/ optimal H", "mean ‰", "NLD", "folds", "stop"};
+    for(const Named_result& nr : results) {
+      const Mesh_result& r = nr.r;
+      if(!r.ok())
+        continue;
+      for(int k = 0; k < NUM_TARGETS; ++k) {
+        const Method_result& b = r.gh[k];
+        const Method_result& c = r.tuned[k];
+        const Method_result& o = r.ours_opt[k];
+        const std::string target = count(r.targets[k]) + " (" + target_names[k] + ")";
+        for(int from = 0; from < 2; ++from) {
+          const Method_result& a = from == 0 ? r.to_dm_D[k] : r.to_dm_input[k];
+          const std::string where = from == 0 ? "D" : "input";
+          if(!a.ok()) {
+            t.rows.push_back({nr.name, target, where, std::string(status_word(a.status)) + ": " + a.message, "", "",
+                              "", "", "", "", "", "", "", "", ""});
+            continue;
+          }
+          t.rows.push_back({nr.name, target, where, count(a.vertices), count(a.collapsed) + " / " + count(a.splits),
+                            ms(a.median_seconds), b.ok() ? ratio(safe_ratio(a.median_seconds, b.median_seconds)) : "–",
+                            rel(a.hausdorff), b.ok() ? ratio(safe_ratio(a.hausdorff, b.hausdorff)) : "–",
+                            c.ok() ? ratio(safe_ratio(a.hausdorff, c.hausdorff)) : "–",
+                            o.ok() ? ratio(safe_ratio(a.hausdorff, o.hausdorff)) : "–", rel(a.mean_distance),
+                            count(a.nld), count(a.folds), stop_word(a.stop)});
+        }
+      }
+    }
+    out << "## `simplify_to_delaunay_mesh()`: collapse below N, refine, Delaunay removals to N\n\n"
+        << "`simplify_to_delaunay_mesh(copy, target_number_of_vertices(N))` from D and from the input: CGAL GH "
+           "(with a bounded normal change) to N, 0.7 N and 0.5 N, each refined by `refine_to_delaunay_mesh()` and "
+           "taken to N by `simplify_delaunay_mesh()` with `Placement::OPTIMAL`, the trial nearest to the mesh "
+           "given kept (by the largest distance of a vertex or face centroid of either surface to the other); *collapsed / refinement splits* are those of the trial kept. "
+           "The ratios compare with GH on D, the tuned naive route and ours with `Placement::OPTIMAL` on D.\n\n";
     t.print(out);
   }
 
@@ -1225,6 +1310,55 @@ void write_report(std::ostream& out, const std::vector<Named_result>& results, i
           << " at N; short: " << list(short_he) << "); optimal " << verdict(dm_opt == n && short_opt.empty()) << " ("
           << dm_opt << " Delaunay, " << exact_opt << " at N of " << n << "; short: " << list(short_opt) << ").\n";
     }
+    for(int from = 0; from < 2; ++from) {
+      // simplify_to_delaunay_mesh() against the same targets
+      std::vector<double> h_gh, h_tuned, t_gh;
+      std::vector<std::string> tuned_missed, time_missed3, short_n, not_dm;
+      int n = 0, tuned_met = 0, time_met = 0;
+      for(const Named_result& nr : results) {
+        if(!nr.r.ok())
+          continue;
+        for(int k = 0; k < NUM_TARGETS; ++k) {
+          const Method_result& a = from == 0 ? nr.r.to_dm_D[k] : nr.r.to_dm_input[k];
+          const Method_result& b = nr.r.gh[k];
+          const Method_result& c = nr.r.tuned[k];
+          const std::string where = nr.name + " " + count(nr.r.targets[k]);
+          if(!a.ok() || !b.ok() || !c.ok())
+            continue;
+          ++n;
+          if(a.vertices != nr.r.targets[k])
+            short_n.push_back(where + " (" + count(a.vertices) + ")");
+          if(a.nld != 0)
+            not_dm.push_back(where);
+          h_gh.push_back(safe_ratio(a.hausdorff, b.hausdorff));
+          const double ht = safe_ratio(a.hausdorff, c.hausdorff);
+          h_tuned.push_back(ht);
+          if(ht <= 1.)
+            ++tuned_met;
+          else
+            tuned_missed.push_back(where + " " + ratio(ht) + "×");
+          const double tr = safe_ratio(a.median_seconds, b.median_seconds);
+          t_gh.push_back(tr);
+          if(tr <= target_time_ratio)
+            ++time_met;
+          else
+            time_missed3.push_back(where + " " + ratio(tr) + "×");
+        }
+      }
+      const char* label = from == 0 ? "`simplify_to_delaunay_mesh()` from D" : "`simplify_to_delaunay_mesh()` from the input";
+      const double med = h_gh.empty() ? std::numeric_limits<double>::quiet_NaN() : median(h_gh);
+      out << (from == 0 ? "9" : "10") << ". " << label << ": Hausdorff ≤ " << ratio(target_hausdorff_ratio)
+          << "× GH on D (median): " << verdict(med <= target_hausdorff_ratio) << " — median " << ratio(med) << "× over "
+          << n << " pairs; ≤ 1.0× the tuned naive route on every pair: " << verdict(n > 0 && tuned_met == n)
+          << " — met on " << tuned_met << " of " << n << ", median "
+          << ratio(h_tuned.empty() ? std::numeric_limits<double>::quiet_NaN() : median(h_tuned))
+          << "× (missed: " << list(tuned_missed) << "); time ≤ " << ratio(target_time_ratio)
+          << "× GH's on every pair: " << verdict(n > 0 && time_met == n) << " — met on " << time_met << " of " << n
+          << ", median " << ratio(t_gh.empty() ? std::numeric_limits<double>::quiet_NaN() : median(t_gh))
+          << "× (missed: " << list(time_missed3) << "); exactly Delaunay at exactly N: "
+          << verdict(short_n.empty() && not_dm.empty()) << " (short: " << list(short_n) << "; not Delaunay: "
+          << list(not_dm) << ").\n";
+    }
     out << "\nFailures and oddities: ";
     if(problems.empty())
       out << "none — no crash, exception or time-out; every output of ours (each target and each level) has "
@@ -1363,14 +1497,17 @@ int main(int argc, char** argv)
     std::cerr << "report written to " << out_path << "\n";
   }
 
-  // Exit status: 0 when every mesh ran and every output of ours (both placements) is a Delaunay
-  // mesh without more folded edges than D.
+  // Exit status: 0 when every mesh ran, every output of ours (both placements) is a Delaunay mesh
+  // without more folded edges than D, and every output of simplify_to_delaunay_mesh() is a Delaunay
+  // mesh (its collapse may fold).
   for(const Named_result& nr : results) {
     if(!nr.load_error.empty() || !nr.r.ok())
       return 2;
     for(int k = 0; k < NUM_TARGETS; ++k)
       if(!nr.r.ours[k].ok() || nr.r.ours[k].nld != 0 || nr.r.ours[k].folds > nr.r.D_folds ||
-         !nr.r.ours_opt[k].ok() || nr.r.ours_opt[k].nld != 0 || nr.r.ours_opt[k].folds > nr.r.D_folds)
+         !nr.r.ours_opt[k].ok() || nr.r.ours_opt[k].nld != 0 || nr.r.ours_opt[k].folds > nr.r.D_folds ||
+         !nr.r.to_dm_D[k].ok() || nr.r.to_dm_D[k].nld != 0 || !nr.r.to_dm_input[k].ok() ||
+         nr.r.to_dm_input[k].nld != 0)
         return 2;
   }
   return 0;

@@ -38,11 +38,12 @@ if(BUILD_TESTING)
 endif()
 
 # The numerical payoff of a Delaunay mesh: the heat method's geodesic distances and harmonic maps
-# (CGAL's Heat_method_3 and Surface_mesh_parameterization solve sparse systems with Eigen).
+# (CGAL's Heat_method_3 and Surface_mesh_parameterization solve sparse systems with Eigen); and
+# simplify_to_delaunay_mesh(), whose Garland-Heckbert collapse needs Eigen too.
 find_package(Eigen3 3.3 QUIET)
 include(CGAL_Eigen3_support)
 if(TARGET CGAL::Eigen3_support)
-  foreach(name IN ITEMS heat_geodesics harmonic_map)
+  foreach(name IN ITEMS heat_geodesics harmonic_map simplify_to_delaunay_mesh)
     add_executable(${name} ${name}.cpp)
     target_link_libraries(${name} PRIVATE CGAL::Delaunay_mesh CGAL::Eigen3_support)
     target_compile_definitions(${name} PRIVATE DELAUNAY_MESH_DATA_DIR="${DELAUNAY_MESH_DATA_DIR}")
@@ -51,5 +52,5 @@ if(TARGET CGAL::Eigen3_support)
     endif()
   endforeach()
 else()
-  message(STATUS "examples heat_geodesics and harmonic_map skipped: they need Eigen 3.3")
+  message(STATUS "examples heat_geodesics, harmonic_map and simplify_to_delaunay_mesh skipped: they need Eigen 3.3")
 endif()

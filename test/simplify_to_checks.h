@@ -9,7 +9,8 @@
 //  - the statistics add up (input - collapsed + splits - removals = output) and match the mesh;
 //  - every output vertex is near the input surface and every input vertex near the output one
 //    (distances through AABB trees on doubles, relative to the bounding-box diagonal);
-//  - a target at the input's vertex count takes the last resort (no collapse) and keeps the count;
+//  - at the input's vertex count, and on a tetrahedron, where only the last resort (no collapse)
+//    applies and keeps the mesh as it is;
 //  - a bad target or a bad input is refused before the mesh is touched.
 
 #ifndef DELAUNAY_MESH_TEST_SIMPLIFY_TO_CHECKS_H
@@ -21,6 +22,7 @@
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/Delaunay_mesh/simplify_to_delaunay_mesh.h>
+#include <CGAL/boost/graph/generators.h>
 
 #include <cmath>
 #include <limits>
@@ -100,26 +102,42 @@ DM::Simplification_statistics simplify_to_and_check(const Mesh& input, std::size
   return st;
 }
 
-/// The checks above on `name` (raw, then refined) at 10 % and at the vertex count of the input;
-/// the refusals of bad targets and of a non-finite coordinate, with the mesh unchanged.
+/// The checks above on `name` (raw, then refined) at 20 % and at the vertex count of the input; the
+/// last resort on a tetrahedron (no trial can collapse it: the result is the input, exactly); the
+/// refusals of bad targets and of a non-finite coordinate, with the mesh unchanged.
 template <class Mesh>
 void check_simplify_to_delaunay_mesh(const std::string& name, const std::string& tag)
 {
   const Mesh raw = load_mesh<Mesh>(name);
   const std::size_t n = live_vertices(raw);
   REQUIRE(n > 200);
-  const auto st = simplify_to_and_check(raw, n / 10, 0.05, tag + " " + name + " at 10 %");
+  const auto st = simplify_to_and_check(raw, n / 5, 0.05, tag + " " + name + " at 20 %");
   CHECK(st.collapsed_vertices > 0); // a collapse trial was kept (the last resort makes none)
 
   Mesh refined = raw;
   DM::refine_to_delaunay_mesh(refined);
   collect_garbage_if_any(refined);
-  simplify_to_and_check(refined, n / 10, 0.05, tag + " refined " + name + " at 10 % of the input");
+  simplify_to_and_check(refined, n / 5, 0.05, tag + " refined " + name + " at 20 % of the input");
 
-  // the target at the input's count: no collapse (the last resort), the input refined and then
-  // simplified back to it
-  const auto all = simplify_to_and_check(raw, n, 0.05, tag + " " + name + " at 100 %");
-  CHECK(all.collapsed_vertices == 0);
+  // the target at the input's count: the trials at 0.7 N and 0.5 N (or the last resort where their
+  // refinements stay below N)
+  simplify_to_and_check(raw, n, 0.05, tag + " " + name + " at 100 %");
+
+  // a tetrahedron to its 4 vertices: every trial would collapse to 4 or fewer, none is made; the
+  // last resort simplifies the tetrahedron itself (a Delaunay mesh), which keeps it as it is
+  {
+    Mesh tetra;
+    typedef typename boost::property_traits<typename boost::property_map<Mesh, CGAL::vertex_point_t>::type>::value_type
+        P;
+    CGAL::make_tetrahedron(P(0, 0, 0), P(1, 0, 0), P(0, 1, 0), P(0, 0, 1), tetra);
+    REQUIRE(DM::is_delaunay_mesh(tetra));
+    Mesh tm = tetra;
+    const auto last = simplify_to_and_check(tetra, 4, 1e-12, tag + " tetrahedron");
+    DM::simplify_to_delaunay_mesh(tm, DMP::target_number_of_vertices(4));
+    CHECK(last.collapsed_vertices == 0);
+    CHECK(last.refinement_splits == 0);
+    CHECK(same_geometry(tm, tetra));
+  }
 
   // refused before any change
   for(const std::size_t bad : {std::size_t(3), live_vertices(refined) + 1}) {
@@ -136,7 +154,7 @@ void check_simplify_to_delaunay_mesh(const std::string& name, const std::string&
     const auto p = get(vpm, v);
     put(vpm, v, Point(std::numeric_limits<double>::quiet_NaN(), p.y(), p.z()));
     Mesh copy = tm;
-    CHECK_THROWS_AS(DM::simplify_to_delaunay_mesh(tm, DMP::target_number_of_vertices(n / 10)), DM::Invalid_input);
+    CHECK_THROWS_AS(DM::simplify_to_delaunay_mesh(tm, DMP::target_number_of_vertices(n / 5)), DM::Invalid_input);
     CHECK(num_vertices(tm) == num_vertices(copy));
     CHECK(num_faces(tm) == num_faces(copy));
   }

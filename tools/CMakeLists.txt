@@ -8,8 +8,14 @@ include(GNUInstallDirs)
 find_package(Boost REQUIRED COMPONENTS program_options)
 find_package(nlohmann_json 3.2 REQUIRED)
 
+# simplify --route collapse-refine runs CGAL's Garland-Heckbert edge collapse, which needs Eigen
+# (Debian: libeigen3-dev).
+find_package(Eigen3 3.3 REQUIRED)
+include(CGAL_Eigen3_support)
+
 add_executable(delaunay_mesh delaunay_mesh.cpp)
-target_link_libraries(delaunay_mesh PRIVATE CGAL::Delaunay_mesh Boost::program_options nlohmann_json::nlohmann_json)
+target_link_libraries(delaunay_mesh PRIVATE CGAL::Delaunay_mesh CGAL::Eigen3_support Boost::program_options
+                                            nlohmann_json::nlohmann_json)
 install(TARGETS delaunay_mesh RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 if(BUILD_TESTING)

@@ -10,6 +10,7 @@
 #include <CGAL/Delaunay_mesh/refine_by_geodesic_voronoi.h>
 #include <CGAL/Delaunay_mesh/refine_to_delaunay_mesh.h>
 #include <CGAL/Delaunay_mesh/simplify_delaunay_mesh.h>
+#include <CGAL/Delaunay_mesh/simplify_to_delaunay_mesh.h>
 #include <CGAL/Delaunay_mesh/validate_input_mesh.h>
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -124,6 +125,13 @@ const char* const help_text =
     "                         where a collapse leaves the vertex it keeps: half-edge (default) keeps\n"
     "                         its input point; optimal moves it to the quadric optimum or the best\n"
     "                         point of the edge when the mesh stays Delaunay (lower error)\n"
+    "  --route removals|collapse-refine\n"
+    "                         removals (default): the above; collapse-refine: a Delaunay mesh of N\n"
+    "                         vertices near IN by simplify_to_delaunay_mesh(): Garland-Heckbert\n"
+    "                         edge collapse of IN to N, 0.7 N and 0.5 N, each refined into a\n"
+    "                         Delaunay mesh and simplified to N as above, the nearest to IN kept;\n"
+    "                         closer to IN on most meshes, but every vertex is a new point (written\n"
+    "                         as doubles), no --levels or --max-error, --placement optimal by default\n"
     "  --kernel epick|epeck   the kernel of the predicates (and of the refinement, if any)\n"
     "  --stats FILE.json      write the simplification statistics to FILE.json\n"
     "\n"
@@ -607,6 +615,7 @@ struct Simplify_options
   std::vector<std::size_t> levels; // decreasing, distinct
   double max_error = std::numeric_limits<double>::infinity();
   DM::Placement placement = DM::Placement::HALF_EDGE;
+  bool collapse_route = false; // --route collapse-refine: simplify_to_delaunay_mesh()
 };
 
 // `<OUT stem>_<n>.<ext>`: the file of level n, next to OUT.
@@ -740,6 +749,62 @@ struct Simplify_visitor : DM::Default_simplification_visitor
   }
 };
 
+// --route collapse-refine: simplify_to_delaunay_mesh() on IN as it is (Delaunay or not); the
+// output's vertices are new points, written as doubles in the order of the result.
+template <class K>
+int simplify_by_collapse(const Simplify_options& o)
+{
+  typedef CGAL::Surface_mesh<typename K::Point_3> Mesh;
+  Mesh mesh;
+  const dm_tool::Read_report report = read_valid_mesh(o.input, mesh);
+  const std::size_t V = mesh.number_of_vertices();
+  if(o.target > V)
+    throw usage_error("--vertices " + std::to_string(o.target) + " is more than the " + std::to_string(V) +
+                      " vertices of " + o.input);
+  DM::Simplification_statistics s;
+  try {
+    s = DM::simplify_to_delaunay_mesh(mesh, DMP::target_number_of_vertices(o.target).placement(o.placement));
+  } catch(const DM::Invalid_input& e) {
+    throw input_error(o.input, e, report);
+  } catch(const std::exception& e) {
+    throw Tool_error(dm_tool::EXIT_PROCESSING, o.input + ": " + e.what());
+  }
+  std::vector<dm_tool::Double_point> points;
+  dm_tool::Triangles triangles;
+  std::map<typename Mesh::Vertex_index, std::size_t> index;
+  for(const auto v : vertices(mesh)) {
+    index.emplace(v, points.size());
+    points.push_back(Named_vertices::to_double(mesh.point(v)));
+  }
+  for(const auto f : faces(mesh)) {
+    std::array<std::size_t, 3> t;
+    int i = 0;
+    for(const auto v : vertices_around_face(halfedge(f, mesh), mesh))
+      t[std::size_t(i++)] = index.at(v);
+    triangles.push_back(t);
+  }
+  dm_tool::Output_files outputs; // OUT and FILE.json: all or nothing
+  dm_tool::write_triangle_soup(outputs, o.output, points, triangles);
+  if(!o.stats.empty())
+    outputs.write(o.stats, [&](std::ofstream& os) {
+      dm_tool::write_simplification_json(os, o.input, o.output, o.kernel, report.file_vertices, false, 0, o.target,
+                                         o.max_error, {}, s,
+                                         o.placement == DM::Placement::OPTIMAL ? "optimal" : "half-edge",
+                                         "collapse-refine");
+      return bool(os);
+    });
+  outputs.commit();
+  std::cout << "simplified " << o.input << " (collapse, refine, Delaunay removals): " << s.input_vertices << " V -> "
+            << s.output_vertices << " V, " << s.collapsed_vertices << " collapsed, "
+            << plural(s.refinement_splits, "split") << " by the refinement, "
+            << plural(s.type_I_removals, "type-I removal") << ", " << plural(s.type_II_removals, "type-II removal")
+            << ", " << dm_tool::describe(s.stop) << ", " << seconds_string(s.seconds) << " -> " << o.output << "\n";
+  if(s.stop != DM::Simplification_stop::TARGET_REACHED)
+    std::cerr << "delaunay_mesh: stopped at " << s.output_vertices << " vertices: " << dm_tool::describe(s.stop)
+              << "; target was " << o.target << "\n";
+  return dm_tool::EXIT_OK;
+}
+
 template <class K>
 int simplify(const Simplify_options& o)
 {
@@ -832,7 +897,7 @@ int simplify(const Simplify_options& o)
 
 int run_simplify(int argc, char** argv)
 {
-  const Arguments a(argc, argv, {"--vertices", "--levels", "--max-error", "--kernel", "--stats", "--placement"});
+  const Arguments a(argc, argv, {"--vertices", "--levels", "--max-error", "--kernel", "--stats", "--placement", "--route"});
   if(a.positional.size() != 2)
     throw usage_error("simplify needs an input and an output file");
   Simplify_options o;
@@ -842,7 +907,14 @@ int run_simplify(int argc, char** argv)
   o.stats = a.get("--stats", "");
   if(o.kernel != "epick" && o.kernel != "epeck")
     throw usage_error("--kernel must be epick or epeck, not '" + o.kernel + "'");
-  const std::string placement = a.get("--placement", "half-edge");
+  const std::string route = a.get("--route", "removals");
+  if(route == "collapse-refine")
+    o.collapse_route = true;
+  else if(route != "removals")
+    throw usage_error("--route must be removals or collapse-refine, not '" + route + "'");
+  const std::string placement = a.get("--placement", o.collapse_route ? "optimal" : "half-edge");
+  if(o.collapse_route && (a.options.count("--levels") || a.options.count("--max-error")))
+    throw usage_error("--route collapse-refine takes no --levels and no --max-error (the removals route has both)");
   if(placement == "optimal")
     o.placement = DM::Placement::OPTIMAL;
   else if(placement != "half-edge")
@@ -882,6 +954,9 @@ int run_simplify(int argc, char** argv)
   for(const std::size_t n : o.levels)
     outputs.emplace_back("the file of level " + std::to_string(n), level_path(o.output, n));
   check_outputs(outputs);
+  if(o.collapse_route)
+    return o.kernel == "epeck" ? simplify_by_collapse<CGAL::Exact_predicates_exact_constructions_kernel>(o)
+                               : simplify_by_collapse<CGAL::Exact_predicates_inexact_constructions_kernel>(o);
   if(o.kernel == "epeck")
     return simplify<CGAL::Exact_predicates_exact_constructions_kernel>(o);
   return simplify<CGAL::Exact_predicates_inexact_constructions_kernel>(o);

@@ -289,12 +289,14 @@ inline void write_simplification_json(std::ostream& os, const std::string& input
                                       std::size_t refinement_splits, std::size_t target, double maximum_error,
                                       const std::vector<std::pair<std::size_t, std::string> >& levels,
                                       const CGAL::Delaunay_mesh::Simplification_statistics& s,
-                                      const std::string& placement = "half-edge")
+                                      const std::string& placement = "half-edge",
+                                      const std::string& route = "removals")
 {
   nlohmann::ordered_json j;
   j["input"] = input;
   j["output"] = output;
   j["kernel"] = kernel;
+  j["route"] = route;
   j["placement"] = placement;
   j["file_vertices"] = file_vertices;
   j["refined_first"] = refined_first;
@@ -309,6 +311,8 @@ inline void write_simplification_json(std::ostream& os, const std::string& input
   j["type_I_removals"] = s.type_I_removals;
   j["type_II_removals"] = s.type_II_removals;
   j["relocations"] = s.relocations;
+  j["collapsed_vertices"] = s.collapsed_vertices;
+  j["collapse_refinement_splits"] = s.refinement_splits;
   j["final_error"] = s.final_error;
   j["stop"] = describe(s.stop);
   j["seconds"] = s.seconds;

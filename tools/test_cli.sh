@@ -521,6 +521,27 @@ for f in el_o.off el_o_1000.off; do
 done
 expect 1 "  its vertices are not all input vertices (some moved)" -- "$same" --subset elephant.off el_o.off
 
+# --route collapse-refine (simplify_to_delaunay_mesh()): straight from the raw input, which is not a
+# Delaunay mesh; OUT is one with exactly N vertices, written with new points.
+expect 0 "simplify the raw elephant with --route collapse-refine" -- \
+  "$tool" simplify "$data/elephant.off" el_c.off --vertices 300 --route collapse-refine --stats el_c.json
+contains out.txt "2775 V -> 300 V, [1-9][0-9]* collapsed, [0-9]* splits by the refinement, .* target reached"
+[[ $(off_vertices el_c.off) == "300" ]] || fail "el_c.off has $(off_vertices el_c.off) vertices, not 300"
+expect 0 "  el_c.off is a Delaunay mesh" -- "$tool" check el_c.off
+contains el_c.json '"route": "collapse-refine"'
+contains el_c.json '"output_vertices": 300'
+expect 0 "  the same with --kernel epeck" -- \
+  "$tool" simplify "$data/elephant.off" el_ce.off --vertices 300 --route collapse-refine --kernel epeck
+expect 0 "  el_ce.off is a Delaunay mesh" -- "$tool" check el_ce.off
+expect 1 "  --route collapse-refine with --levels" -- \
+  "$tool" simplify "$data/elephant.off" x.off --vertices 300 --levels 500 --route collapse-refine
+expect 1 "  --route collapse-refine with --max-error" -- \
+  "$tool" simplify "$data/elephant.off" x.off --vertices 300 --max-error 1 --route collapse-refine
+expect 1 "  a bad --route" -- "$tool" simplify "$data/elephant.off" x.off --vertices 300 --route gh
+expect 1 "  --route collapse-refine above the input's vertex count" -- \
+  "$tool" simplify "$data/elephant.off" x.off --vertices 3000 --route collapse-refine
+[[ ! -e x.off ]] || fail "x.off was written by a refused --route collapse-refine"
+
 # The target cannot be reached: the mesh where it stopped is written, the reason is on stderr, exit 0.
 expect 0 "simplify to 4 vertices (not reachable)" -- "$tool" simplify el_500.off el_min.off --vertices 4 --levels 20
 contains err.txt "stopped at [0-9]* vertices: no removable vertex left; target was 4; levels not written: 20"

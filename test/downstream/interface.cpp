@@ -10,6 +10,7 @@
 #include <CGAL/Delaunay_mesh/is_delaunay_mesh.h>
 #include <CGAL/Delaunay_mesh/refine_to_delaunay_mesh.h>
 #include <CGAL/Delaunay_mesh/simplify_delaunay_mesh.h>
+#include <CGAL/Delaunay_mesh/simplify_to_delaunay_mesh.h>
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -146,6 +147,23 @@ int main(int argc, char** argv)
     const std::size_t n = sc.number_of_vertices();
     DM::simplify_delaunay_mesh(sc, DMP::target_number_of_vertices(n / 4));
     check(sc.number_of_vertices() == n / 4 && DM::is_delaunay_mesh(sc), "Simple_cartesian<double> simplified");
+  }
+
+  // 5. simplify_to_delaunay_mesh() (needs Eigen, found by the downstream project): a raw mesh,
+  // chained with geom_traits(kernel), and Simple_cartesian<double> points.
+  {
+    Mesh m = input;
+    const std::size_t n = m.number_of_vertices() / 10;
+    const DM::Simplification_statistics s = DM::simplify_to_delaunay_mesh(
+        m, DMP::target_number_of_vertices(n).placement(DM::Placement::HALF_EDGE).geom_traits(K()));
+    check(s.output_vertices == n && m.number_of_vertices() == n && DM::is_delaunay_mesh(m),
+          "simplify_to_delaunay_mesh(raw mesh, target_number_of_vertices(n).placement(p).geom_traits(k))");
+    typedef CGAL::Surface_mesh<CGAL::Simple_cartesian<double>::Point_3> SC_mesh;
+    SC_mesh sc;
+    if(!read_mesh(argv[1], sc))
+      return 2;
+    DM::simplify_to_delaunay_mesh(sc, DMP::target_number_of_vertices(n));
+    check(sc.number_of_vertices() == n && DM::is_delaunay_mesh(sc), "simplify_to_delaunay_mesh(Simple_cartesian<double>)");
   }
 
   std::cout << failures << " failed\n";

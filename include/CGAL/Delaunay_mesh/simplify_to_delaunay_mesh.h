@@ -37,10 +37,13 @@ namespace Delaunay_mesh {
 namespace internal {
 
 /// The trials of `simplify_to_delaunay_mesh()`: the edge collapse goes down to these multiples of
-/// the target, in this order (each continues the previous one). Measured on the 20 (mesh, target)
-/// pairs of `simplify_benchmark` (the user manual, section "A Delaunay mesh of N vertices"): below
-/// the target, the refinement's new vertices leave room for the Delaunay removals to choose.
-constexpr double collapse_ratios[] = {1.0, 0.7};
+/// the target, in this order (each continues the previous one). Below the target, the vertices the
+/// refinement adds leave the Delaunay removals a choice. Measured on the 20 (mesh, target) pairs of
+/// `simplify_benchmark` (the user manual, section "A Delaunay mesh of N vertices"): with {1, 0.7}
+/// the median Hausdorff error is 1.46 times GH's from D and 1.32 times from the input, with
+/// {1, 0.7, 0.5} 1.35 and 1.28 times; adding 1.4 made it worse (the estimate that picks the trial
+/// then chose worse ones more often).
+constexpr double collapse_ratios[] = {1.0, 0.7, 0.5};
 
 /// The removed elements of a `Surface_mesh` are collected (every vertex may move); other mesh types
 /// delete what they remove.
@@ -69,12 +72,12 @@ Collapse_mesh copy_in_doubles(const TriangleMesh& tm, VPM vpm)
 /// Each trial takes a copy of `tm` with double coordinates down to \f$\rho N\f$ vertices by
 /// \cgal's Garland-Heckbert edge collapse (`Surface_mesh_simplification::edge_collapse()` with
 /// `GarlandHeckbert_plane_policies`, whose placement is refused where a normal would turn by more
-/// than 90 degrees), for \f$\rho\f$ = 1 and then 0.7 (the second trial continues the first);
+/// than 90 degrees), for \f$\rho\f$ = 1, 0.7 and 0.5 (each trial continues the previous one);
 /// `refine_to_delaunay_mesh()` makes the result a Delaunay mesh of the same surface, with more
 /// vertices; `simplify_delaunay_mesh()` (Algorithm 3 of Liu, Xu, Fan and He 2015) removes the
 /// vertices of least error until N are left, keeping it a Delaunay mesh. The trial kept is the one
-/// nearest to `tm`, measured by the larger distance of a vertex of either surface to the other
-/// (vertices of the trials that reached N first); where no trial gives a Delaunay mesh with at
+/// nearest to `tm`, measured by the largest distance of a vertex or a face centroid of either
+/// surface to the other (trials that reached N first); where no trial gives a Delaunay mesh with at
 /// least N vertices (the refinement failed on a collapsed mesh, or added too few vertices), `tm`
 /// itself is refined (if it is not a Delaunay mesh) and simplified.
 ///
@@ -203,7 +206,12 @@ Simplification_statistics simplify_to_delaunay_mesh(TriangleMesh& tm,
     internal::collect_all_removed_elements(*trial);
     if(internal::number_of_vertices_with_faces(*trial) < target)
       continue; // too few to choose from: a larger rho was tried first
-    Simplification_statistics s = simplify_to_target(*trial);
+    Simplification_statistics s;
+    try {
+      s = simplify_to_target(*trial);
+    } catch(const std::invalid_argument&) { // not expected on a refined mesh: the trial is dropped
+      continue;
+    }
     const bool reached = (s.stop == Simplification_stop::TARGET_REACHED);
     const internal::Collapse_mesh result = internal::copy_in_doubles(*trial, get(CGAL::vertex_point, *trial));
     const double distance = to_reference.estimate_to(internal::Surface_distance(result));

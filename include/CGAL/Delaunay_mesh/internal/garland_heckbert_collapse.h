@@ -92,20 +92,26 @@ public:
     tree_.accelerate_distance_queries();
   }
 
-  /// The largest distance of a vertex of `other` to this surface.
-  double farthest_vertex_of(const Collapse_mesh& other) const
+  /// The largest distance to this surface of a vertex or a face centroid of `other`.
+  double farthest_point_of(const Collapse_mesh& other) const
   {
     double d2 = 0.;
     for(const auto v : vertices(other))
       d2 = (std::max)(d2, tree_.squared_distance(other.point(v)));
+    for(const auto f : faces(other)) {
+      const auto h = halfedge(f, other);
+      d2 = (std::max)(d2, tree_.squared_distance(CGAL::centroid(other.point(source(h, other)),
+                                                                other.point(target(h, other)),
+                                                                other.point(target(next(h, other), other)))));
+    }
     return std::sqrt(d2);
   }
 
-  /// A vertex-based estimate of the symmetric Hausdorff distance between this surface and
-  /// `other`'s: the larger of the farthest vertex of either from the other surface.
+  /// An estimate of the symmetric Hausdorff distance between this surface and `other`'s: the
+  /// largest distance of a vertex or a face centroid of either to the other surface.
   double estimate_to(const Surface_distance& other) const
   {
-    return (std::max)(farthest_vertex_of(*other.mesh_), other.farthest_vertex_of(*mesh_));
+    return (std::max)(farthest_point_of(*other.mesh_), other.farthest_point_of(*mesh_));
   }
 
 private:
