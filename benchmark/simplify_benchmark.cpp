@@ -344,18 +344,19 @@ void finish(Method_result& r, Mesh& out, const Reference& ref)
   ref.evaluate(out, r.hausdorff, r.mean_distance);
 }
 
-Method_result run_ours(const Mesh& D, std::size_t target, int repeat, const Reference& ref,
-                       DM::Placement placement = DM::Placement::HALF_EDGE)
+// `repeat` runs of `simplify(m)` (returning its Simplification_statistics), each on a fresh copy of
+// `start_mesh`; the statistics of the first run, the last output measured.
+template <class Simplify>
+Method_result run_simplification(const Mesh& start_mesh, int repeat, const Reference& ref, const Simplify& simplify)
 {
   Method_result r;
   std::vector<double> times;
   try {
     Mesh last;
     for(int i = 0; i < repeat; ++i) {
-      Mesh m = copy_of(D);
+      Mesh m = copy_of(start_mesh);
       const double start = now_seconds();
-      const DM::Simplification_statistics s =
-          DM::simplify_delaunay_mesh(m, DMP::target_number_of_vertices(target).placement(placement));
+      const DM::Simplification_statistics s = simplify(m);
       times.push_back(now_seconds() - start);
       if(i == 0) {
         r.stop = static_cast<int>(s.stop);
@@ -364,8 +365,10 @@ Method_result run_ours(const Mesh& D, std::size_t target, int repeat, const Refe
         r.final_error = s.final_error;
         r.vertices = s.output_vertices;
         r.relocations = s.relocations;
+        r.collapsed = s.collapsed_vertices;
+        r.splits = s.refinement_splits;
       } else if(s.output_vertices != r.vertices || s.type_I_removals != r.type_I ||
-                s.type_II_removals != r.type_II) {
+                s.type_II_removals != r.type_II || s.collapsed_vertices != r.collapsed) {
         r.deterministic = false;
       }
       if(i + 1 == repeat)
@@ -379,6 +382,14 @@ Method_result run_ours(const Mesh& D, std::size_t target, int repeat, const Refe
   }
   set_times(r, times);
   return r;
+}
+
+Method_result run_ours(const Mesh& D, std::size_t target, int repeat, const Reference& ref,
+                       DM::Placement placement = DM::Placement::HALF_EDGE)
+{
+  return run_simplification(D, repeat, ref, [&](Mesh& m) {
+    return DM::simplify_delaunay_mesh(m, DMP::target_number_of_vertices(target).placement(placement));
+  });
 }
 
 Method_result run_gh(const Mesh& start_mesh, std::size_t target, int repeat, const Reference& ref,
@@ -459,38 +470,9 @@ Method_result run_naive(const Mesh& input, std::size_t target, int repeat, const
 // simplify_to_delaunay_mesh(copy of start_mesh, target): collapse, refinement, Delaunay removals.
 Method_result run_to_dm(const Mesh& start_mesh, std::size_t target, int repeat, const Reference& ref)
 {
-  Method_result r;
-  std::vector<double> times;
-  try {
-    Mesh last;
-    for(int i = 0; i < repeat; ++i) {
-      Mesh m = copy_of(start_mesh);
-      const double start = now_seconds();
-      const DM::Simplification_statistics s = DM::simplify_to_delaunay_mesh(m, DMP::target_number_of_vertices(target));
-      times.push_back(now_seconds() - start);
-      if(i == 0) {
-        r.stop = static_cast<int>(s.stop);
-        r.type_I = s.type_I_removals;
-        r.type_II = s.type_II_removals;
-        r.relocations = s.relocations;
-        r.vertices = s.output_vertices;
-        r.collapsed = s.collapsed_vertices;
-        r.splits = s.refinement_splits;
-      } else if(s.output_vertices != r.vertices || s.collapsed_vertices != r.collapsed ||
-                s.type_I_removals != r.type_I) {
-        r.deterministic = false;
-      }
-      if(i + 1 == repeat)
-        last = std::move(m);
-    }
-    finish(r, last, ref);
-    r.status = OK;
-  } catch(const std::exception& e) {
-    r.status = EXCEPTION;
-    set_message(r.message, e.what());
-  }
-  set_times(r, times);
-  return r;
+  return run_simplification(start_mesh, repeat, ref, [&](Mesh& m) {
+    return DM::simplify_to_delaunay_mesh(m, DMP::target_number_of_vertices(target));
+  });
 }
 
 Method_result run_tuned_naive(const Mesh& input, std::size_t target, int repeat, const Reference& ref)

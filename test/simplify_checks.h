@@ -198,11 +198,11 @@ Simplification_input take_simplification_input(const Mesh& tm)
 
 /// Checks a mesh that must be a Delaunay mesh on the input's surface topology, made of input points
 /// (or, with `moved`, of input points and points of `moved`).
+/// Checks that `tm` is a valid triangle mesh, a Delaunay mesh by the independent exact checker and by
+/// the library, with the Euler characteristic, boundary cycles and components of `topo`.
 template <class Mesh>
-void check_simplified_mesh(const Mesh& tm, const Simplification_input& in, const std::string& what,
-                           const Exact_point_set* moved = nullptr)
+void check_delaunay_mesh_of_topology(const Mesh& tm, const Topology& topo)
 {
-  INFO(what);
   const Topology after = topology(tm);
   CHECK(is_valid_ignoring_isolated(tm));
   CHECK(CGAL::is_triangle_mesh(tm));
@@ -212,9 +212,17 @@ void check_simplified_mesh(const Mesh& tm, const Simplification_input& in, const
   CHECK(rep.boundary_nld == 0);
   CHECK(rep.degenerate_faces == 0);
   CHECK(DM::is_delaunay_mesh(tm));
-  CHECK(after.euler() == in.topo.euler());
-  CHECK(after.boundary_cycles == in.topo.boundary_cycles);
-  CHECK(after.components == in.topo.components);
+  CHECK(after.euler() == topo.euler());
+  CHECK(after.boundary_cycles == topo.boundary_cycles);
+  CHECK(after.components == topo.components);
+}
+
+template <class Mesh>
+void check_simplified_mesh(const Mesh& tm, const Simplification_input& in, const std::string& what,
+                           const Exact_point_set* moved = nullptr)
+{
+  INFO(what);
+  check_delaunay_mesh_of_topology(tm, in.topo);
   std::size_t foreign = 0;
   for(const EPoint& p : exact_point_set(tm))
     if(!in.points.count(p) && !(moved && moved->count(p)))

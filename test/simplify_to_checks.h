@@ -75,19 +75,8 @@ DM::Simplification_statistics simplify_to_and_check(const Mesh& input, std::size
             << ", type I " << st.type_I_removals << ", type II " << st.type_II_removals << ", stop " << int(st.stop)
             << ", vertex distance " << distance << " of the diagonal, " << st.seconds << " s" << std::endl;
 
-  const Topology after = topology(tm);
-  const std::size_t live_after = after.vertices - after.isolated;
-  CHECK(is_valid_ignoring_isolated(tm));
-  CHECK(CGAL::is_triangle_mesh(tm));
-  const Exact_report rep = exact_delaunay_report(tm);
-  INFO("first problem: " << rep.first_problem);
-  CHECK(rep.interior_nld == 0);
-  CHECK(rep.boundary_nld == 0);
-  CHECK(rep.degenerate_faces == 0);
-  CHECK(DM::is_delaunay_mesh(tm));
-  CHECK(after.euler() == before.euler());
-  CHECK(after.boundary_cycles == before.boundary_cycles);
-  CHECK(after.components == before.components);
+  const std::size_t live_after = live_vertices(tm);
+  check_delaunay_mesh_of_topology(tm, before);
 
   CHECK(st.input_vertices == live_before);
   CHECK(st.output_vertices == live_after);

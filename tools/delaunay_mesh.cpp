@@ -698,6 +698,13 @@ struct Named_vertices
       index.emplace(v, slot[it->second.back()]);
       it->second.pop_back();
     }
+    face_triangles(mesh, index, triangles);
+  }
+
+  // The faces of `mesh` as triples of the indices `index` gives their vertices.
+  template <class Mesh, class Index>
+  static void face_triangles(const Mesh& mesh, const Index& index, dm_tool::Triangles& triangles)
+  {
     triangles.clear();
     for(const auto f : faces(mesh)) {
       std::array<std::size_t, 3> t;
@@ -776,13 +783,7 @@ int simplify_by_collapse(const Simplify_options& o)
     index.emplace(v, points.size());
     points.push_back(Named_vertices::to_double(mesh.point(v)));
   }
-  for(const auto f : faces(mesh)) {
-    std::array<std::size_t, 3> t;
-    int i = 0;
-    for(const auto v : vertices_around_face(halfedge(f, mesh), mesh))
-      t[std::size_t(i++)] = index.at(v);
-    triangles.push_back(t);
-  }
+  Named_vertices::face_triangles(mesh, index, triangles);
   dm_tool::Output_files outputs; // OUT and FILE.json: all or nothing
   dm_tool::write_triangle_soup(outputs, o.output, points, triangles);
   if(!o.stats.empty())
