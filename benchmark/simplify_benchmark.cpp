@@ -335,6 +335,38 @@ std::size_t count_folded_edges(const Mesh& m)
   return n;
 }
 
+// A method's results against the targets, over the pairs: its Hausdorff error against GH on
+// D and against the tuned naive route, its time against GH's.
+struct Target_tally
+{
+  std::vector<double> h_gh, h_tuned, t_gh;
+  std::vector<std::string> tuned_missed, time_missed;
+  int n = 0, tuned_met = 0, time_met = 0;
+
+  void add(const std::string& where, const Method_result& a, const Method_result& gh, const Method_result& tuned,
+           double time_target)
+  {
+    ++n;
+    h_gh.push_back(safe_ratio(a.hausdorff, gh.hausdorff));
+    const double ht = safe_ratio(a.hausdorff, tuned.hausdorff);
+    h_tuned.push_back(ht);
+    if(ht <= 1.)
+      ++tuned_met;
+    else
+      tuned_missed.push_back(where + " " + ratio(ht) + "×");
+    const double tr = safe_ratio(a.median_seconds, gh.median_seconds);
+    t_gh.push_back(tr);
+    if(tr <= time_target)
+      ++time_met;
+    else
+      time_missed.push_back(where + " " + ratio(tr) + "×");
+  }
+  static double median_of(const std::vector<double>& v)
+  {
+    return v.empty() ? std::numeric_limits<double>::quiet_NaN() : median(v);
+  }
+};
+
 void finish(Method_result& r, Mesh& out, const Reference& ref)
 {
   out.collect_garbage();
@@ -1234,9 +1266,8 @@ void write_report(std::ostream& out, const std::vector<Named_result>& results, i
     }
     {
       // The optimal placement against the targets, and the exact-N / Delaunay check of both.
-      std::vector<double> h_gh, h_tuned, t_gh;
-      std::vector<std::string> tuned_missed, time_missed2;
-      int n = 0, tuned_met = 0, time_met = 0, exact_he = 0, exact_opt = 0, dm_he = 0, dm_opt = 0;
+      Target_tally tally;
+      int exact_he = 0, exact_opt = 0, dm_he = 0, dm_opt = 0;
       std::vector<std::string> short_he, short_opt;
       for(const Named_result& nr : results) {
         if(!nr.r.ok())
@@ -1255,38 +1286,24 @@ void write_report(std::ostream& out, const std::vector<Named_result>& results, i
           }
           if(!a.ok() || !b.ok() || !c.ok())
             continue;
-          ++n;
+          tally.add(where, a, b, c, target_time_ratio);
           exact_opt += a.vertices == nr.r.targets[k] ? 1 : 0;
           dm_opt += a.nld == 0 ? 1 : 0;
           if(a.vertices != nr.r.targets[k])
             short_opt.push_back(where + " (" + count(a.vertices) + ")");
-          h_gh.push_back(safe_ratio(a.hausdorff, b.hausdorff));
-          const double ht = safe_ratio(a.hausdorff, c.hausdorff);
-          h_tuned.push_back(ht);
-          if(ht <= 1.)
-            ++tuned_met;
-          else
-            tuned_missed.push_back(where + " " + ratio(ht) + "×");
-          const double tr = safe_ratio(a.median_seconds, b.median_seconds);
-          t_gh.push_back(tr);
-          if(tr <= target_time_ratio)
-            ++time_met;
-          else
-            time_missed2.push_back(where + " " + ratio(tr) + "×");
         }
       }
-      const double med = h_gh.empty() ? std::numeric_limits<double>::quiet_NaN() : median(h_gh);
+      const int n = tally.n;
+      const double med = Target_tally::median_of(tally.h_gh);
       out << "5. With `Placement::OPTIMAL`: Hausdorff ≤ " << ratio(target_hausdorff_ratio)
           << "× GH on D (median over the pairs): " << verdict(med <= target_hausdorff_ratio) << " — median "
           << ratio(med) << "× over " << n << " pairs.\n";
       out << "6. With `Placement::OPTIMAL`: Hausdorff ≤ 1.0× the tuned naive route on every pair: "
-          << verdict(n > 0 && tuned_met == n) << " — met on " << tuned_met << " of " << n << "; median "
-          << ratio(h_tuned.empty() ? std::numeric_limits<double>::quiet_NaN() : median(h_tuned))
-          << "× (missed: " << list(tuned_missed) << ").\n";
+          << verdict(n > 0 && tally.tuned_met == n) << " — met on " << tally.tuned_met << " of " << n << "; median "
+          << ratio(Target_tally::median_of(tally.h_tuned)) << "× (missed: " << list(tally.tuned_missed) << ").\n";
       out << "7. With `Placement::OPTIMAL`: time ≤ " << ratio(target_time_ratio) << "× GH's on every pair: "
-          << verdict(n > 0 && time_met == n) << " — met on " << time_met << " of " << n << "; median "
-          << ratio(t_gh.empty() ? std::numeric_limits<double>::quiet_NaN() : median(t_gh))
-          << "× (missed: " << list(time_missed2) << ").\n";
+          << verdict(n > 0 && tally.time_met == n) << " — met on " << tally.time_met << " of " << n << "; median "
+          << ratio(Target_tally::median_of(tally.t_gh)) << "× (missed: " << list(tally.time_missed) << ").\n";
       out << "8. Every output exactly Delaunay (0 NLD edges) at exactly N vertices: half-edge "
           << verdict(dm_he == exact_he && short_he.empty()) << " (" << dm_he << " Delaunay, " << exact_he
           << " at N; short: " << list(short_he) << "); optimal " << verdict(dm_opt == n && short_opt.empty()) << " ("
@@ -1294,9 +1311,8 @@ void write_report(std::ostream& out, const std::vector<Named_result>& results, i
     }
     for(int from = 0; from < 2; ++from) {
       // simplify_to_delaunay_mesh() against the same targets
-      std::vector<double> h_gh, h_tuned, t_gh;
-      std::vector<std::string> tuned_missed, time_missed3, short_n, not_dm;
-      int n = 0, tuned_met = 0, time_met = 0;
+      Target_tally tally;
+      std::vector<std::string> short_n, not_dm;
       for(const Named_result& nr : results) {
         if(!nr.r.ok())
           continue;
@@ -1307,37 +1323,24 @@ void write_report(std::ostream& out, const std::vector<Named_result>& results, i
           const std::string where = nr.name + " " + count(nr.r.targets[k]);
           if(!a.ok() || !b.ok() || !c.ok())
             continue;
-          ++n;
+          tally.add(where, a, b, c, target_time_ratio);
           if(a.vertices != nr.r.targets[k])
             short_n.push_back(where + " (" + count(a.vertices) + ")");
           if(a.nld != 0)
             not_dm.push_back(where);
-          h_gh.push_back(safe_ratio(a.hausdorff, b.hausdorff));
-          const double ht = safe_ratio(a.hausdorff, c.hausdorff);
-          h_tuned.push_back(ht);
-          if(ht <= 1.)
-            ++tuned_met;
-          else
-            tuned_missed.push_back(where + " " + ratio(ht) + "×");
-          const double tr = safe_ratio(a.median_seconds, b.median_seconds);
-          t_gh.push_back(tr);
-          if(tr <= target_time_ratio)
-            ++time_met;
-          else
-            time_missed3.push_back(where + " " + ratio(tr) + "×");
         }
       }
+      const int n = tally.n;
       const char* label = from == 0 ? "`simplify_to_delaunay_mesh()` from D" : "`simplify_to_delaunay_mesh()` from the input";
-      const double med = h_gh.empty() ? std::numeric_limits<double>::quiet_NaN() : median(h_gh);
+      const double med = Target_tally::median_of(tally.h_gh);
       out << (from == 0 ? "9" : "10") << ". " << label << ": Hausdorff ≤ " << ratio(target_hausdorff_ratio)
           << "× GH on D (median): " << verdict(med <= target_hausdorff_ratio) << " — median " << ratio(med) << "× over "
-          << n << " pairs; ≤ 1.0× the tuned naive route on every pair: " << verdict(n > 0 && tuned_met == n)
-          << " — met on " << tuned_met << " of " << n << ", median "
-          << ratio(h_tuned.empty() ? std::numeric_limits<double>::quiet_NaN() : median(h_tuned))
-          << "× (missed: " << list(tuned_missed) << "); time ≤ " << ratio(target_time_ratio)
-          << "× GH's on every pair: " << verdict(n > 0 && time_met == n) << " — met on " << time_met << " of " << n
-          << ", median " << ratio(t_gh.empty() ? std::numeric_limits<double>::quiet_NaN() : median(t_gh))
-          << "× (missed: " << list(time_missed3) << "); exactly Delaunay at exactly N: "
+          << n << " pairs; ≤ 1.0× the tuned naive route on every pair: " << verdict(n > 0 && tally.tuned_met == n)
+          << " — met on " << tally.tuned_met << " of " << n << ", median " << ratio(Target_tally::median_of(tally.h_tuned))
+          << "× (missed: " << list(tally.tuned_missed) << "); time ≤ " << ratio(target_time_ratio)
+          << "× GH's on every pair: " << verdict(n > 0 && tally.time_met == n) << " — met on " << tally.time_met << " of "
+          << n << ", median " << ratio(Target_tally::median_of(tally.t_gh)) << "× (missed: " << list(tally.time_missed)
+          << "); exactly Delaunay at exactly N: "
           << verdict(short_n.empty() && not_dm.empty()) << " (short: " << list(short_n) << "; not Delaunay: "
           << list(not_dm) << ").\n";
     }
