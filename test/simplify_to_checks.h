@@ -29,6 +29,7 @@
 #include <stdexcept>
 #include <string>
 #include <type_traits>
+#include <vector>
 
 namespace dmt {
 
@@ -63,8 +64,17 @@ DM::Simplification_statistics simplify_to_and_check(const Mesh& input, std::size
                                                     const std::string& what)
 {
   INFO(what << ", target " << target);
-  const Topology before = topology(input);
-  const std::size_t live_before = before.vertices - before.isolated;
+  // the surface of the input: its isolated vertices are not part of it, nor of the result
+  Mesh surface = input;
+  std::vector<typename boost::graph_traits<Mesh>::vertex_descriptor> isolated;
+  for(const auto v : vertices(surface))
+    if(halfedge(v, surface) == boost::graph_traits<Mesh>::null_halfedge())
+      isolated.push_back(v);
+  for(const auto v : isolated)
+    remove_vertex(v, surface);
+  collect_garbage_if_any(surface);
+  const Topology before = topology(surface);
+  const std::size_t live_before = before.vertices;
   Mesh tm = input;
   DM::Simplification_statistics st;
   REQUIRE_NOTHROW(st = DM::simplify_to_delaunay_mesh(tm, DMP::target_number_of_vertices(target)));
@@ -76,6 +86,7 @@ DM::Simplification_statistics simplify_to_and_check(const Mesh& input, std::size
             << ", vertex distance " << distance << " of the diagonal, " << st.seconds << " s" << std::endl;
 
   const std::size_t live_after = live_vertices(tm);
+  CHECK(topology(tm).isolated == 0);
   check_delaunay_mesh_of_topology(tm, before);
 
   CHECK(st.input_vertices == live_before);
@@ -108,6 +119,16 @@ void check_simplify_to_delaunay_mesh(const std::string& name, const std::string&
   collect_garbage_if_any(refined);
   simplify_to_and_check(refined, n / 5, 0.05, tag + " refined " + name + " at 20 % of the input");
 
+  // an isolated vertex (allowed by validate_input_mesh()) does not count among the N, and is dropped
+  {
+    Mesh with_isolated = raw;
+    const auto v = add_vertex(with_isolated);
+    typedef typename boost::property_traits<typename boost::property_map<Mesh, CGAL::vertex_point_t>::type>::value_type
+        P;
+    put(get(CGAL::vertex_point, with_isolated), v, P(0, 0, 0));
+    simplify_to_and_check(with_isolated, n / 5, 0.05, tag + " " + name + " with an isolated vertex at 20 %");
+  }
+
   // the target at the input's count: the trials at 0.7 N and 0.5 N (or the last resort where their
   // refinements stay below N)
   simplify_to_and_check(raw, n, 0.05, tag + " " + name + " at 100 %");
@@ -126,6 +147,9 @@ void check_simplify_to_delaunay_mesh(const std::string& name, const std::string&
     CHECK(last.collapsed_vertices == 0);
     CHECK(last.refinement_splits == 0);
     CHECK(same_geometry(tm, tetra));
+    Mesh tetra_and_point = tetra; // the last resort drops an isolated vertex too
+    put(get(CGAL::vertex_point, tetra_and_point), add_vertex(tetra_and_point), P(5, 5, 5));
+    simplify_to_and_check(tetra_and_point, 4, 1e-12, tag + " tetrahedron and an isolated vertex");
   }
 
   // refused before any change

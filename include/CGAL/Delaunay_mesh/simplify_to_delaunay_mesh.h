@@ -30,6 +30,7 @@
 #include <stdexcept>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace CGAL {
 namespace Delaunay_mesh {
@@ -53,6 +54,20 @@ void collect_all_removed_elements(TriangleMesh& tm)
   collect_removed_elements(tm, [](const auto&) { return true; });
 }
 
+/// Removes the vertices of `tm` that have no face.
+template <class TriangleMesh>
+void remove_isolated_vertices(TriangleMesh& tm)
+{
+  typedef boost::graph_traits<TriangleMesh> GT;
+  std::vector<typename GT::vertex_descriptor> isolated;
+  for(const auto v : vertices(tm))
+    if(halfedge(v, tm) == GT::null_halfedge())
+      isolated.push_back(v);
+  for(const auto v : isolated)
+    remove_vertex(v, tm);
+  collect_all_removed_elements(tm);
+}
+
 /// A copy of `tm` with double coordinates (read through `vpm`).
 template <class TriangleMesh, class VPM>
 Collapse_mesh copy_in_doubles(const TriangleMesh& tm, VPM vpm)
@@ -67,7 +82,8 @@ Collapse_mesh copy_in_doubles(const TriangleMesh& tm, VPM vpm)
 /// \ingroup PkgDelaunayMeshRef
 /// Makes `tm` a Delaunay mesh of `target_number_of_vertices` vertices that approximates it: the
 /// route of \ref Delaunay_mesh_simplify_to "A Delaunay mesh of N vertices" in the user manual.
-/// `tm` need not be a Delaunay mesh: any triangle mesh that passes `validate_input_mesh()` will do.
+/// `tm` need not be a Delaunay mesh: any triangle mesh that passes `validate_input_mesh()` will do
+/// (its isolated vertices are not counted, and the result has none).
 ///
 /// Each trial takes a copy of `tm` with double coordinates down to \f$\rho N\f$ vertices by
 /// \cgal's Garland-Heckbert edge collapse (`Surface_mesh_simplification::edge_collapse()` with
@@ -190,8 +206,8 @@ Simplification_statistics simplify_to_delaunay_mesh(TriangleMesh& tm,
   bool best_reached = false;
   for(const double rho : internal::collapse_ratios) {
     const std::size_t n1 = (std::max)(std::size_t(4), std::size_t(std::ceil(rho * double(target))));
-    if(n1 >= collapsed.number_of_vertices())
-      continue; // no collapse: the last resort below does it without rounding the points
+    if(n1 >= internal::number_of_vertices_with_faces(collapsed))
+      continue; // nothing to collapse at this ratio (if at none, the last resort below)
     collapses += internal::garland_heckbert_collapse(collapsed, n1);
     std::unique_ptr<TriangleMesh> trial(new TriangleMesh());
     CGAL::copy_face_graph(collapsed, *trial);
@@ -238,6 +254,7 @@ Simplification_statistics simplify_to_delaunay_mesh(TriangleMesh& tm,
     best_stats.collapsed_vertices = 0;
     best_stats.refinement_splits = splits;
   }
+  internal::remove_isolated_vertices(*best);
   CGAL::clear(tm);
   CGAL::copy_face_graph(*best, tm, CGAL::parameters::default_values(), CGAL::parameters::vertex_point_map(vpm));
   best_stats.output_vertices = internal::number_of_vertices_with_faces(tm);

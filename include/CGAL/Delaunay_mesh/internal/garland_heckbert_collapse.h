@@ -9,6 +9,8 @@
 #ifndef CGAL_DELAUNAY_MESH_INTERNAL_GARLAND_HECKBERT_COLLAPSE_H
 #define CGAL_DELAUNAY_MESH_INTERNAL_GARLAND_HECKBERT_COLLAPSE_H
 
+#include <CGAL/Delaunay_mesh/internal/mesh_operations.h>
+
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
@@ -64,7 +66,7 @@ inline std::size_t garland_heckbert_collapse(Collapse_mesh& m, std::size_t targe
 {
   namespace SMS = CGAL::Surface_mesh_simplification;
   typedef SMS::GarlandHeckbert_plane_policies<Collapse_mesh, CGAL::Epick> Policies;
-  const std::size_t n = m.number_of_vertices();
+  const std::size_t n = number_of_vertices_with_faces(m); // isolated vertices do not count
   if(n <= target)
     return 0;
   std::size_t collapses = 0;
