@@ -235,3 +235,13 @@ TEST_CASE("simplify_to_delaunay_mesh() Surface_mesh/Epick: collapse, refinement 
 {
   dmt::check_simplify_to_delaunay_mesh<Mesh>("elephant.off", "Surface_mesh/Epick");
 }
+
+TEST_CASE("simplify_to_delaunay_mesh() Surface_mesh/Epick: a CAD mesh whose collapsed trials cascade (blade)",
+          "[simplify_to][surface_mesh][epick]")
+{
+  // Each collapse of blade (8,231 vertices) to 823 or fewer is made of needles whose refinement
+  // needs more than 100,000 splits: the trials are dropped at their cap of splits, and the result
+  // comes from the last resort (blade refined, then simplified), in seconds instead of never.
+  const Mesh raw = dmt::load_mesh<Mesh>("blade.off");
+  dmt::simplify_to_and_check(raw, 823, 0.05, "Surface_mesh/Epick blade.off at 10 %");
+}

@@ -46,6 +46,14 @@ namespace internal {
 /// then chose worse ones more often).
 constexpr double collapse_ratios[] = {1.0, 0.7, 0.5};
 
+/// The refinement of a trial may make at most this many splits per vertex of the target (plus
+/// `trial_extra_splits`); beyond, the trial is dropped. A collapsed CAD mesh can be made of long
+/// needles whose refinement cascades: on blade at 823 vertices, more than 100,000 splits for each
+/// trial. The largest refinement of a trial kept on the 20 pairs of `simplify_benchmark` made 5.6
+/// splits per target vertex (fandisk at 50 %, from its Delaunay mesh).
+constexpr double trial_splits_per_target_vertex = 8.;
+constexpr std::size_t trial_extra_splits = 1000;
+
 /// The removed elements of a `Surface_mesh` are collected (every vertex may move); other mesh types
 /// delete what they remove.
 template <class TriangleMesh>
@@ -91,7 +99,9 @@ Collapse_mesh copy_in_doubles(const TriangleMesh& tm, VPM vpm)
 /// than 90 degrees), for \f$\rho\f$ = 1, 0.7 and 0.5 (each trial continues the previous one);
 /// `refine_to_delaunay_mesh()` makes the result a Delaunay mesh of the same surface, with more
 /// vertices; `simplify_delaunay_mesh()` (Algorithm 3 of Liu, Xu, Fan and He 2015) removes the
-/// vertices of least error until N are left, keeping it a Delaunay mesh. The trial kept is the one
+/// vertices of least error until N are left, keeping it a Delaunay mesh (a trial whose refinement
+/// needs more than 8 N + 1000 splits, a cascade on the needles of a collapsed CAD mesh, is dropped).
+/// The trial kept is the one
 /// nearest to `tm`, measured by the largest distance of a vertex or a face centroid of either
 /// surface to the other (trials that reached N first); where no trial gives a Delaunay mesh with at
 /// least N vertices (the refinement failed on a collapsed mesh, or added too few vertices), `tm`
@@ -213,10 +223,12 @@ Simplification_statistics simplify_to_delaunay_mesh(TriangleMesh& tm,
     CGAL::copy_face_graph(collapsed, *trial);
     Refinement_statistics refinement;
     try {
-      refinement = refine_to_delaunay_mesh(*trial, parameters::geom_traits(traits));
+      const std::size_t cap =
+          std::size_t(internal::trial_splits_per_target_vertex * double(target)) + internal::trial_extra_splits;
+      refinement = refine_to_delaunay_mesh(*trial, parameters::maximum_number_of_splits(cap, parameters::geom_traits(traits)));
     } catch(const Invalid_input&) { // e.g. a zero-area triangle after the collapse
       continue;
-    } catch(const std::runtime_error&) { // the refinement's limits (Delaunay_mesh/exceptions.h)
+    } catch(const std::runtime_error&) { // the cap above, or the refinement's other limits
       continue;
     }
     internal::collect_all_removed_elements(*trial);
