@@ -977,7 +977,8 @@ void write_report(std::ostream& out, const std::vector<Named_result>& results, i
     }
     out << "## `simplify_to_delaunay_mesh()`: collapse below N, refine, Delaunay removals to N\n\n"
         << "`simplify_to_delaunay_mesh(copy, target_number_of_vertices(N))` from D and from the input: CGAL GH "
-           "(with a bounded normal change) to N, 0.7 N and 0.5 N, each refined by `refine_to_delaunay_mesh()` and "
+           "(with a bounded normal change) to N, 0.7 N and 0.5 N in one collapse, to 0.7 N and 0.5 N again in a collapse "
+           "started from the one at N, and to the count whose refinement lands just above N, each refined by `refine_to_delaunay_mesh()` and "
            "taken to N by `simplify_delaunay_mesh()` with `Placement::OPTIMAL`, the trial nearest to the mesh "
            "given kept (by the largest distance of a vertex or face centroid of either surface to the other); *collapsed / refinement splits* are those of the trial kept. "
            "The ratios compare with GH on D, the tuned naive route and ours with `Placement::OPTIMAL` on D.\n\n";

@@ -24,6 +24,7 @@
 #include <CGAL/Delaunay_mesh/simplify_to_delaunay_mesh.h>
 #include <CGAL/boost/graph/generators.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -129,6 +130,10 @@ void check_simplify_to_delaunay_mesh(const std::string& name, const std::string&
     simplify_to_and_check(with_isolated, n / 5, 0.05, tag + " " + name + " with an isolated vertex at 20 %");
   }
 
+  // a small target, where the refined trials have several times N vertices and the trial at the
+  // naive point (a collapse below 0.5 N whose refinement lands just above N) is made
+  simplify_to_and_check(raw, (std::max)(std::size_t(20), n / 30), 0.1, tag + " " + name + " at 3 %");
+
   // the target at the input's count: the trials at 0.7 N and 0.5 N (or the last resort where their
   // refinements stay below N)
   simplify_to_and_check(raw, n, 0.05, tag + " " + name + " at 100 %");
@@ -171,6 +176,36 @@ void check_simplify_to_delaunay_mesh(const std::string& name, const std::string&
     CHECK(num_vertices(tm) == num_vertices(copy));
     CHECK(num_faces(tm) == num_faces(copy));
   }
+}
+
+/// The collapse copied at several counts: each copy has its count of vertices, and is the collapse of
+/// the input to that count alone (the same points), so the trials share one collapse.
+inline void check_collapse_snapshots(const std::string& name)
+{
+  typedef DM::internal::Collapse_mesh Cmesh;
+  const Cmesh input = load_mesh<Cmesh>(name);
+  const std::size_t n = live_vertices(input);
+  const std::vector<std::size_t> counts = {n / 2, n / 3, n / 5, n / 9};
+  const DM::internal::Collapse_snapshots s = DM::internal::garland_heckbert_collapse(input, counts);
+  REQUIRE(s.meshes.size() == counts.size());
+  const auto sorted_points = [](const Cmesh& m) {
+    std::vector<Epick::Point_3> p;
+    for(const auto v : vertices(m))
+      p.push_back(m.point(v));
+    std::sort(p.begin(), p.end());
+    return p;
+  };
+  for(std::size_t i = 0; i < counts.size(); ++i) {
+    INFO("count " << counts[i]);
+    CHECK(CGAL::is_valid_polygon_mesh(s.meshes[i]));
+    CHECK(DM::internal::number_of_vertices_with_faces(s.meshes[i]) == counts[i]);
+    const DM::internal::Collapse_snapshots alone = DM::internal::garland_heckbert_collapse(input, {counts[i]});
+    REQUIRE(alone.meshes.size() == 1);
+    CHECK(sorted_points(alone.meshes[0]) == sorted_points(s.meshes[i]));
+    CHECK(num_faces(alone.meshes[0]) == num_faces(s.meshes[i]));
+  }
+  // a count at or above the input's: no collapse, no copy
+  CHECK(DM::internal::garland_heckbert_collapse(input, {n}).meshes.empty());
 }
 
 } // namespace dmt

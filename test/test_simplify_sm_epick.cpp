@@ -236,6 +236,12 @@ TEST_CASE("simplify_to_delaunay_mesh() Surface_mesh/Epick: collapse, refinement 
   dmt::check_simplify_to_delaunay_mesh<Mesh>("elephant.off", "Surface_mesh/Epick");
 }
 
+TEST_CASE("simplify_to_delaunay_mesh(): one Garland-Heckbert collapse copied at the counts of the trials",
+          "[simplify_to][surface_mesh][epick]")
+{
+  dmt::check_collapse_snapshots("elephant.off");
+}
+
 TEST_CASE("simplify_to_delaunay_mesh() Surface_mesh/Epick: a CAD mesh whose collapsed trials cascade (blade)",
           "[simplify_to][surface_mesh][epick]")
 {

@@ -25,6 +25,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstddef>
+#include <iterator>
 #include <limits>
 #include <memory>
 #include <stdexcept>
@@ -37,13 +38,14 @@ namespace Delaunay_mesh {
 
 namespace internal {
 
-/// The trials of `simplify_to_delaunay_mesh()`: the edge collapse goes down to these multiples of
-/// the target, in this order (each continues the previous one). Below the target, the vertices the
-/// refinement adds leave the Delaunay removals a choice. Measured on the 20 (mesh, target) pairs of
-/// `simplify_benchmark` (the user manual, section "A Delaunay mesh of N vertices"): with {1, 0.7}
-/// the median Hausdorff error is 1.46 times GH's from D and 1.32 times from the input, with
-/// {1, 0.7, 0.5} 1.35 and 1.28 times; adding 1.4 made it worse (the estimate that picks the trial
-/// then chose worse ones more often).
+/// The fixed trials of `simplify_to_delaunay_mesh()`: one edge collapse of the input passes these
+/// multiples of the target and is copied at each; the copies at the second and later ones are also
+/// made by a collapse started again from the copy at the first (see the function). Below the
+/// target, the vertices the refinement adds leave the Delaunay removals a choice. Measured on the
+/// 20 (mesh, target) pairs of `simplify_benchmark` (the user manual, section "A Delaunay mesh of N
+/// vertices"), with chained collapses only: with {1, 0.7} the median Hausdorff error was 1.46 times
+/// GH's from D and 1.32 times from the input, with {1, 0.7, 0.5} 1.35 and 1.28 times; adding 1.4
+/// made it worse (the estimate that picks the trial then chose worse ones more often).
 constexpr double collapse_ratios[] = {1.0, 0.7, 0.5};
 
 /// The refinement of a trial may make at most this many splits per vertex of the target (plus
@@ -53,6 +55,20 @@ constexpr double collapse_ratios[] = {1.0, 0.7, 0.5};
 /// splits per target vertex (fandisk at 50 %, from its Delaunay mesh).
 constexpr double trial_splits_per_target_vertex = 8.;
 constexpr std::size_t trial_extra_splits = 1000;
+
+/// After the fixed trials, one more at the naive point: the collapse to the N' whose refinement has
+/// just above N vertices (the route "collapse to N', then refine", tuned, lands just below N; at
+/// small targets it is the nearest: camel at 195 vertices, 26 per mille of the diagonal against 43
+/// for the fixed trials). The collapse of the fixed trials goes on through a ladder of counts, each
+/// `naive_point_ladder` times the one before, down to `naive_point_smallest_ratio` N, copied at
+/// each; N' is guessed as `naive_point_margin` N n / R from the last fixed trial (n collapsed
+/// vertices refined to R), the nearest count of the ladder is tried, and the guess is made again
+/// from it, larger, while its refinement has fewer than N vertices (at most `naive_point_guesses`
+/// trials).
+constexpr double naive_point_margin = 1.08;
+constexpr double naive_point_ladder = 0.9;
+constexpr double naive_point_smallest_ratio = 0.1;
+constexpr int naive_point_guesses = 3;
 
 /// The removed elements of a `Surface_mesh` are collected (every vertex may move); other mesh types
 /// delete what they remove.
@@ -93,11 +109,15 @@ Collapse_mesh copy_in_doubles(const TriangleMesh& tm, VPM vpm)
 /// `tm` need not be a Delaunay mesh: any triangle mesh that passes `validate_input_mesh()` will do
 /// (its isolated vertices are not counted, and the result has none).
 ///
-/// Each trial takes a copy of `tm` with double coordinates down to \f$\rho N\f$ vertices by
-/// \cgal's Garland-Heckbert edge collapse (`Surface_mesh_simplification::edge_collapse()` with
-/// `GarlandHeckbert_plane_policies`, whose placement is refused where a normal would turn by more
-/// than 90 degrees), for \f$\rho\f$ = 1, 0.7 and 0.5 (each trial continues the previous one);
-/// `refine_to_delaunay_mesh()` makes the result a Delaunay mesh of the same surface, with more
+/// The trials: one run of \cgal's Garland-Heckbert edge collapse
+/// (`Surface_mesh_simplification::edge_collapse()` with `GarlandHeckbert_plane_policies`, whose
+/// placement is refused where a normal would turn by more than 90 degrees) takes a copy of `tm`
+/// with double coordinates down to \f$\rho N\f$ vertices and is copied there, for \f$\rho\f$ = 1,
+/// 0.7 and 0.5; a second collapse, started again from the copy at N (with the quadrics of its own
+/// faces), gives two more at 0.7 N and 0.5 N; and one more is taken at the naive point, the count
+/// whose refinement has just above N vertices, guessed from the splits of the trial at 0.5 N (the
+/// first collapse goes on through a ladder of counts down to 0.1 N for it).
+/// `refine_to_delaunay_mesh()` makes each trial a Delaunay mesh of the same surface, with more
 /// vertices; `simplify_delaunay_mesh()` (Algorithm 3 of Liu, Xu, Fan and He 2015) removes the
 /// vertices of least error until N are left, keeping it a Delaunay mesh (a trial whose refinement
 /// needs more than 8 N + 1000 splits, a cascade on the needles of a collapsed CAD mesh, is dropped).
@@ -110,8 +130,9 @@ Collapse_mesh copy_in_doubles(const TriangleMesh& tm, VPM vpm)
 /// The collapse is not restricted by the Delaunay condition and moves vertices to the quadric
 /// optimum; the refinement then costs vertices only where the collapsed mesh needs them. At equal
 /// size this is closer to the input than `simplify_delaunay_mesh()` alone on most meshes, and
-/// than the route "collapse to the best N', then refine", and it costs about the time of one
-/// Garland-Heckbert collapse of `tm` plus two short simplifications (measured in
+/// than the route "collapse to the best N', then refine" (whose result is one of the trials), and
+/// it costs about the time of one Garland-Heckbert collapse of `tm` plus six refinements and
+/// simplifications of meshes of about N vertices (measured in
 /// \ref Delaunay_mesh_perf_simplify "Performance of the simplification").
 ///
 /// What it does not keep, unlike `simplify_delaunay_mesh()` with `Placement::HALF_EDGE`: the
@@ -208,17 +229,14 @@ Simplification_statistics simplify_to_delaunay_mesh(TriangleMesh& tm,
 
   const internal::Collapse_mesh reference = internal::copy_in_doubles(tm, vpm);
   const internal::Surface_distance to_reference(reference);
-  internal::Collapse_mesh collapsed = reference;
-  std::size_t collapses = 0;
   std::unique_ptr<TriangleMesh> best;
   Simplification_statistics best_stats;
   double best_distance = std::numeric_limits<double>::infinity();
   bool best_reached = false;
-  for(const double rho : internal::collapse_ratios) {
-    const std::size_t n1 = (std::max)(std::size_t(4), std::size_t(std::ceil(rho * double(target))));
-    if(n1 >= internal::number_of_vertices_with_faces(collapsed))
-      continue; // nothing to collapse at this ratio (if at none, the last resort below)
-    collapses += internal::garland_heckbert_collapse(collapsed, n1);
+  // One trial on `collapsed`, `reference` collapsed to fewer vertices: refined, then simplified to
+  // the target, kept if nearer than the best so far. Returns the number of vertices of the refined
+  // trial (0 if the refinement failed).
+  const auto try_trial = [&](const internal::Collapse_mesh& collapsed) -> std::size_t {
     std::unique_ptr<TriangleMesh> trial(new TriangleMesh());
     CGAL::copy_face_graph(collapsed, *trial);
     Refinement_statistics refinement;
@@ -227,18 +245,19 @@ Simplification_statistics simplify_to_delaunay_mesh(TriangleMesh& tm,
           std::size_t(internal::trial_splits_per_target_vertex * double(target)) + internal::trial_extra_splits;
       refinement = refine_to_delaunay_mesh(*trial, parameters::maximum_number_of_splits(cap, parameters::geom_traits(traits)));
     } catch(const Invalid_input&) { // e.g. a zero-area triangle after the collapse
-      continue;
+      return 0;
     } catch(const std::runtime_error&) { // the cap above, or the refinement's other limits
-      continue;
+      return 0;
     }
     internal::collect_all_removed_elements(*trial);
-    if(internal::number_of_vertices_with_faces(*trial) < target)
-      continue; // too few to choose from: a larger rho was tried first
+    const std::size_t refined = internal::number_of_vertices_with_faces(*trial);
+    if(refined < target)
+      return refined; // too few to choose from
     Simplification_statistics s;
     try {
       s = simplify_to_target(*trial);
     } catch(const std::invalid_argument&) { // not expected on a refined mesh: the trial is dropped
-      continue;
+      return refined;
     }
     const bool reached = (s.stop == Simplification_stop::TARGET_REACHED);
     const internal::Collapse_mesh result = internal::copy_in_doubles(*trial, get(CGAL::vertex_point, *trial));
@@ -249,9 +268,65 @@ Simplification_statistics simplify_to_delaunay_mesh(TriangleMesh& tm,
       best_reached = reached;
       best_stats = s;
       best_stats.input_vertices = n_vertices;
-      best_stats.collapsed_vertices = collapses;
+      best_stats.collapsed_vertices = n_vertices - internal::number_of_vertices_with_faces(collapsed);
       best_stats.refinement_splits = refinement.splits;
     }
+    return refined;
+  };
+  // One collapse of the input, copied at the counts of the fixed trials and of the ladder below
+  // them, where the trial at the naive point is looked for.
+  std::vector<std::size_t> counts;
+  std::size_t fixed = 0; // the counts of the fixed trials come first
+  const auto add_count = [&](double rho) {
+    const std::size_t c = (std::max)(std::size_t(4), std::size_t(std::ceil(rho * double(target))));
+    if(c < n_vertices && (counts.empty() || c < counts.back()))
+      counts.push_back(c);
+  };
+  for(const double rho : internal::collapse_ratios) {
+    add_count(rho);
+    fixed = counts.size();
+  }
+  for(double rho = internal::collapse_ratios[std::size(internal::collapse_ratios) - 1] * internal::naive_point_ladder;
+      rho >= internal::naive_point_smallest_ratio; rho *= internal::naive_point_ladder)
+    add_count(rho);
+  const internal::Collapse_snapshots snapshots = internal::garland_heckbert_collapse(reference, counts);
+  // The trials at the fixed ratios.
+  std::size_t last_count = 0, last_refined = 0; // the last trial that was refined
+  for(std::size_t i = 0; i < (std::min)(fixed, snapshots.meshes.size()); ++i) {
+    const std::size_t refined = try_trial(snapshots.meshes[i]);
+    if(refined > 0) {
+      last_count = snapshots.counts[i];
+      last_refined = refined;
+    }
+  }
+  // The trials of the collapse started again from the mesh at N: with the quadrics of that mesh's
+  // faces (those of the input are forgotten), it goes elsewhere; its trials often win.
+  if(fixed > 1 && !snapshots.meshes.empty()) {
+    internal::Collapse_mesh again = snapshots.meshes[0];
+    for(std::size_t i = 1; i < fixed; ++i) {
+      internal::Collapse_snapshots next = internal::garland_heckbert_collapse(again, {snapshots.counts[i]});
+      if(next.meshes.empty())
+        break; // no edge may collapse
+      again = std::move(next.meshes[0]);
+      try_trial(again);
+    }
+  }
+  // The trial at the naive point: the collapse whose refinement lands just above the target (the
+  // size "collapse to N', then refine", tuned, needs), its count guessed from the last trial's
+  // splits per vertex and guessed again, larger, while a guess leaves fewer than N vertices.
+  std::size_t tried_below = snapshots.meshes.size(); // the ladder's trials are at indices >= this
+  for(int k = 0; k < internal::naive_point_guesses && last_refined > target && fixed < tried_below; ++k) {
+    const double guess = internal::naive_point_margin * double(target) * double(last_count) / double(last_refined);
+    std::size_t i = fixed; // the ladder's count nearest the guess, above the last one tried
+    for(std::size_t j = fixed + 1; j < tried_below; ++j)
+      if(std::abs(double(snapshots.counts[j]) - guess) < std::abs(double(snapshots.counts[i]) - guess))
+        i = j;
+    const std::size_t refined = try_trial(snapshots.meshes[i]);
+    if(refined >= target || refined == 0)
+      break; // a trial at the naive point was made, or its refinement failed
+    tried_below = i; // too few: a larger count, from this one
+    last_count = snapshots.counts[i];
+    last_refined = refined;
   }
   if(!best) { // the last resort: tm itself (exact points), refined if need be, then simplified
     best.reset(new TriangleMesh());

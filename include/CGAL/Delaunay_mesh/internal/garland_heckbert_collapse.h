@@ -1,9 +1,10 @@
 // Copyright (c) 2026 The Delaunay_mesh developers.
 // SPDX-License-Identifier: LGPL-3.0-or-later
 //
-// The collapse phase of simplify_to_delaunay_mesh(): CGAL's Garland-Heckbert edge collapse down to
-// a number of vertices, on a copy of the mesh with double coordinates; and a vertex-based estimate
-// of the symmetric distance between two surfaces, by which that function picks among its trials.
+// The collapse phase of simplify_to_delaunay_mesh(): CGAL's Garland-Heckbert edge collapse of a
+// copy of the mesh with double coordinates, copied as it passes given numbers of vertices; and a
+// vertex-based estimate of the symmetric distance between two surfaces, by which that function
+// picks among its trials.
 // Needs Eigen (CGAL_Eigen3_support), like the policies it uses.
 
 #ifndef CGAL_DELAUNAY_MESH_INTERNAL_GARLAND_HECKBERT_COLLAPSE_H
@@ -16,6 +17,7 @@
 #include <CGAL/AABB_tree.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/copy_face_graph.h>
 #include <CGAL/Surface_mesh_simplification/Edge_collapse_visitor_base.h>
 #include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/Bounded_normal_change_placement.h>
 #include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/GarlandHeckbert_plane_policies.h>
@@ -25,6 +27,8 @@
 #include <cmath>
 #include <cstddef>
 #include <memory>
+#include <utility>
+#include <vector>
 
 namespace CGAL {
 namespace Delaunay_mesh {
@@ -34,15 +38,33 @@ namespace internal {
 /// caller's kernel.
 typedef CGAL::Surface_mesh<CGAL::Epick::Point_3> Collapse_mesh;
 
-/// Counts the collapses made (`edge_collapse()` calls `OnCollapsed()` after each one).
+/// The states of one collapse at given vertex counts, copied as the collapse passes them.
+struct Collapse_snapshots
+{
+  std::vector<std::size_t> counts; // strictly decreasing
+  std::vector<Collapse_mesh> meshes; // meshes[i] has counts[i] vertices with faces
+};
+
+/// Counts the collapses made (`edge_collapse()` calls `OnCollapsed()` after each one, once the
+/// mesh and the kept vertex's point are updated) and copies the mesh at the counts of `snapshots`.
 struct Collapse_counter : public CGAL::Surface_mesh_simplification::Edge_collapse_visitor_base<Collapse_mesh>
 {
   std::size_t* collapses;
-  explicit Collapse_counter(std::size_t* c) : collapses(c) {}
+  std::size_t start;                 // vertices with faces before the first collapse
+  Collapse_snapshots* snapshots;
+  const Collapse_mesh* mesh;
+  Collapse_counter(std::size_t* c, std::size_t n, Collapse_snapshots* s, const Collapse_mesh* m)
+      : collapses(c), start(n), snapshots(s), mesh(m)
+  {}
   template <class Profile, class Vertex>
   void OnCollapsed(const Profile&, const Vertex&)
   {
     ++*collapses;
+    const std::size_t next = snapshots->meshes.size();
+    if(next < snapshots->counts.size() && start - *collapses == snapshots->counts[next]) {
+      snapshots->meshes.emplace_back();
+      CGAL::copy_face_graph(*mesh, snapshots->meshes.back()); // skips the removed elements
+    }
   }
 };
 
@@ -58,26 +80,32 @@ struct Vertex_count_stop
   }
 };
 
-/// Garland-Heckbert edge collapse of `m` (plane quadrics with CGAL's boundary planes, optimal
-/// placement, refused where a triangle's normal would turn by more than 90 degrees) until it has
-/// `target` vertices or no edge may collapse; the removed elements are collected. Returns the
-/// number of collapses.
-inline std::size_t garland_heckbert_collapse(Collapse_mesh& m, std::size_t target)
+/// One Garland-Heckbert edge collapse of a copy of `m` (plane quadrics with CGAL's boundary planes,
+/// optimal placement, refused where a triangle's normal would turn by more than 90 degrees) down to
+/// the last of `counts` (vertex counts, strictly decreasing, each below the vertices with faces of
+/// `m`) or until no edge may collapse. Returns the copies of the mesh as the collapse passed each
+/// count (fewer if it stopped early): each is what a collapse of `m` to that count alone gives,
+/// the quadrics of the input accumulated all the way (a collapse started again from a collapsed
+/// mesh starts from the quadrics of its faces, and is farther from `m`).
+inline Collapse_snapshots garland_heckbert_collapse(const Collapse_mesh& m, std::vector<std::size_t> counts)
 {
   namespace SMS = CGAL::Surface_mesh_simplification;
   typedef SMS::GarlandHeckbert_plane_policies<Collapse_mesh, CGAL::Epick> Policies;
+  Collapse_snapshots snapshots;
   const std::size_t n = number_of_vertices_with_faces(m); // isolated vertices do not count
-  if(n <= target)
-    return 0;
+  CGAL_precondition(std::is_sorted(counts.rbegin(), counts.rend()));
+  snapshots.counts = std::move(counts);
+  if(snapshots.counts.empty() || snapshots.counts.front() >= n)
+    return snapshots;
+  Collapse_mesh c = m;
   std::size_t collapses = 0;
-  Policies policies(m);
+  Policies policies(c);
   const SMS::Bounded_normal_change_placement<typename Policies::Get_placement> placement(policies.get_placement());
-  SMS::edge_collapse(m, Vertex_count_stop{&collapses, n - target},
+  SMS::edge_collapse(c, Vertex_count_stop{&collapses, n - snapshots.counts.back()},
                      CGAL::parameters::get_cost(policies.get_cost())
                          .get_placement(placement)
-                         .visitor(Collapse_counter(&collapses)));
-  m.collect_garbage();
-  return collapses;
+                         .visitor(Collapse_counter(&collapses, n, &snapshots, &c)));
+  return snapshots;
 }
 
 /// A surface with its AABB tree, for the distances of points to it.
