@@ -57,9 +57,8 @@ constexpr double trial_splits_per_target_vertex = 8.;
 constexpr std::size_t trial_extra_splits = 1000;
 
 /// After the fixed trials, one more at the naive point: the collapse to the N' whose refinement has
-/// just above N vertices (the route "collapse to N', then refine", tuned, lands just below N; at
-/// small targets it is the nearest: camel at 195 vertices, 26 per mille of the diagonal against 43
-/// for the fixed trials). The collapse of the fixed trials goes on through a ladder of counts, each
+/// just above N vertices (the route "collapse to N', then refine", tuned, lands just below N). The
+/// collapse of the fixed trials goes on through a ladder of counts, each
 /// `naive_point_ladder` times the one before, down to `naive_point_smallest_ratio` N, copied at
 /// each; N' is guessed as `naive_point_margin` N n / R from the last fixed trial (n collapsed
 /// vertices refined to R), the nearest count of the ladder is tried, and the guess is made again

@@ -86,7 +86,7 @@ struct Vertex_count_stop
 /// `m`) or until no edge may collapse. Returns the copies of the mesh as the collapse passed each
 /// count (fewer if it stopped early): each is what a collapse of `m` to that count alone gives,
 /// the quadrics of the input accumulated all the way (a collapse started again from a collapsed
-/// mesh starts from the quadrics of its faces, and is farther from `m`).
+/// mesh starts from the quadrics of that mesh's faces instead, and goes elsewhere).
 inline Collapse_snapshots garland_heckbert_collapse(const Collapse_mesh& m, std::vector<std::size_t> counts)
 {
   namespace SMS = CGAL::Surface_mesh_simplification;
