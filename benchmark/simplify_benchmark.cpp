@@ -4,7 +4,7 @@
 // Benchmark of simplify_delaunay_mesh() against CGAL's Garland-Heckbert edge collapse.
 //
 //   simplify_benchmark [--data DIR] [--out FILE.md] [--png FILE.png] [--plot-data FILE.dat]
-//                      [--repeat N] [--timeout SEC] [--no-fork] [mesh names...]
+//                      [--repeat N] [--orders K] [--timeout SEC] [--no-fork] [mesh names...]
 //
 // For every mesh (read once into a Surface_mesh<Epick>):
 //   - D = refine_to_delaunay_mesh(input), the Delaunay mesh every method below starts from;
@@ -18,7 +18,9 @@
 //     (d) the tuned naive route: (c) with the GH target N' searched until the refined mesh has at
 //         most `target` vertices and at least 99 % of it (run_tuned_naive());
 //   - for the error curve: one levels() pass of ours over 8 vertex counts and 8 separate GH runs
-//     on copies of D to the same counts.
+//     on copies of D to the same counts;
+//   - with --orders K: simplify_to_delaunay_mesh() also from K - 1 copies of the input with their
+//     faces in other orders (reordered_copy()), to show how much a result owes to the order.
 // Every time is the median of --repeat runs, each on a fresh copy, timing only the simplification
 // call (GH: building the policies and the collapse; naive: GH on the input plus the refinement).
 // Every output is measured against the ORIGINAL input: symmetric Hausdorff distance and mean
@@ -44,6 +46,7 @@
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Polygon_mesh_processing/distance.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/Count_stop_predicate.h>
 #include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/GarlandHeckbert_plane_policies.h>
@@ -67,6 +70,7 @@
 #include <iostream>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -100,7 +104,7 @@ const double target_hausdorff_ratio = 1.3; // ours' Hausdorff ≤ 1.3× GH's, wh
 // compared with that input.
 const double samples_per_input_area = 20000.;
 
-enum { NUM_TARGETS = 4, NUM_LEVELS = 8 };
+enum { NUM_TARGETS = 4, NUM_LEVELS = 8, MAX_ORDERS = 5 };
 const char* const target_names[NUM_TARGETS] = {"50 %", "10 %", "2 %", "500"};
 
 // The forked child per mesh, its Status, set_message() and status_word(): benchmark_support.h.
@@ -160,6 +164,9 @@ struct Mesh_result
   Method_result ours_opt[NUM_TARGETS]; // ours with Placement::OPTIMAL
   Method_result gh_endpoint[NUM_TARGETS]; // GH onto the better end point (once: distances only)
   Method_result to_dm_D[NUM_TARGETS], to_dm_input[NUM_TARGETS]; // simplify_to_delaunay_mesh() from D, from the input
+  // --orders K: simplify_to_delaunay_mesh() from the input on K - 1 other element orders of it
+  int orders = 1;
+  Method_result to_dm_orders[NUM_TARGETS][MAX_ORDERS - 1];
   // error curves
   std::size_t level_counts[NUM_LEVELS] = {0};
   Curve_point ours_curve[NUM_LEVELS], gh_curve[NUM_LEVELS];
@@ -507,6 +514,36 @@ Method_result run_to_dm(const Mesh& start_mesh, std::size_t target, int repeat, 
   });
 }
 
+// The same surface with its faces in another order, each face starting at another of its vertices
+// (the vertices keep their order): the refinement and the removals depend on the order of the
+// elements, so this measures how much a result owes to it. `seed` 0 gives the order of `m`.
+Mesh reordered_copy(const Mesh& m, unsigned seed)
+{
+  if(seed == 0)
+    return copy_of(m);
+  std::vector<Point> points;
+  std::vector<std::array<std::size_t, 3> > triangles;
+  for(const auto v : vertices(m))
+    points.push_back(m.point(v));
+  for(const auto f : faces(m)) {
+    std::array<std::size_t, 3> t;
+    int i = 0;
+    for(const auto v : CGAL::vertices_around_face(halfedge(f, m), m))
+      t[i++] = std::size_t(v);
+    triangles.push_back(t);
+  }
+  CGAL::Random random(seed);
+  for(std::size_t i = triangles.size(); i > 1; --i) // Fisher-Yates, with CGAL's seeded generator
+    std::swap(triangles[i - 1], triangles[std::size_t(random.get_int(0, int(i)))]);
+  for(auto& t : triangles)
+    std::rotate(t.begin(), t.begin() + random.get_int(0, 3), t.end());
+  Mesh out;
+  PMP::polygon_soup_to_polygon_mesh(points, triangles, out); // the faces in this order
+  if(out.number_of_faces() != m.number_of_faces() || !CGAL::is_valid_polygon_mesh(out))
+    throw std::runtime_error("the faces of the input in another order do not make the same mesh");
+  return out;
+}
+
 Method_result run_tuned_naive(const Mesh& input, std::size_t target, int repeat, const Reference& ref)
 {
   Method_result r;
@@ -624,9 +661,10 @@ struct Level_collector : public DM::Default_simplification_visitor
   }
 };
 
-Mesh_result run_mesh(const Mesh& input, int repeat)
+Mesh_result run_mesh(const Mesh& input, int repeat, int orders)
 {
   Mesh_result r;
+  r.orders = orders;
   try {
     Reference ref;
     ref.evaluation_seconds = &r.evaluation_seconds;
@@ -674,7 +712,17 @@ Mesh_result run_mesh(const Mesh& input, int repeat)
       r.to_dm_D[t] = run_to_dm(D, r.targets[t], repeat, ref);
       r.to_dm_input[t] = run_to_dm(input, r.targets[t], repeat, ref);
       std::cerr << ", simplify_to_delaunay_mesh " << r.to_dm_D[t].vertices << " / " << r.to_dm_input[t].vertices
-                << " V]" << std::flush;
+                << " V" << std::flush;
+      for(int k = 1; k < orders; ++k) {
+        Method_result& a = r.to_dm_orders[t][k - 1];
+        try {
+          a = run_to_dm(reordered_copy(input, unsigned(k)), r.targets[t], 1, ref);
+        } catch(const std::exception& e) {
+          a.status = EXCEPTION;
+          set_message(a.message, e.what());
+        }
+      }
+      std::cerr << "]" << std::flush;
     }
 
     // The curves: 8 vertex counts, geometric from 50 % of the input down to 250 vertices.
@@ -983,6 +1031,79 @@ void write_report(std::ostream& out, const std::vector<Named_result>& results, i
            "given kept (by the largest distance of a vertex or face centroid of either surface to the other); *collapsed / refinement splits* are those of the trial kept. "
            "The ratios compare with GH on D, the tuned naive route and ours with `Placement::OPTIMAL` on D.\n\n";
     t.print(out);
+  }
+
+  // --- simplify_to_delaunay_mesh() on other element orders of the input (--orders)
+  {
+    int orders = 1;
+    for(const Named_result& nr : results)
+      if(nr.r.ok())
+        orders = (std::max)(orders, nr.r.orders);
+    if(orders > 1) {
+      Table t;
+      t.header = {"mesh", "target"};
+      for(int k = 0; k < orders; ++k)
+        t.header.push_back("H / GH, order " + std::to_string(k));
+      for(const char* h : {"min", "median", "max", "max / min", "≤ tuned (orders)"})
+        t.header.push_back(h);
+      std::vector<double> medians, spreads;
+      std::size_t all_at_or_below = 0, pairs = 0;
+      for(const Named_result& nr : results) {
+        const Mesh_result& r = nr.r;
+        if(!r.ok())
+          continue;
+        for(int k = 0; k < NUM_TARGETS; ++k) {
+          const Method_result& gh = r.gh[k];
+          const Method_result& tuned = r.tuned[k];
+          std::vector<std::string> row = {nr.name, count(r.targets[k]) + " (" + target_names[k] + ")"};
+          std::vector<double> h;
+          int at_or_below = 0, made = 0;
+          for(int o = 0; o < orders; ++o) {
+            const Method_result& a = o == 0 ? r.to_dm_input[k] : r.to_dm_orders[k][o - 1];
+            const double x = a.ok() && gh.ok() ? safe_ratio(a.hausdorff, gh.hausdorff) : std::nan("");
+            row.push_back(a.ok() ? ratio(x) : status_word(a.status));
+            if(std::isfinite(x))
+              h.push_back(x);
+            if(a.ok() && tuned.ok()) {
+              ++made;
+              if(a.hausdorff <= tuned.hausdorff)
+                ++at_or_below;
+            }
+          }
+          if(h.empty()) {
+            for(int i = 0; i < 5; ++i)
+              row.push_back("–");
+          } else {
+            const double lo = *std::min_element(h.begin(), h.end()), hi = *std::max_element(h.begin(), h.end());
+            const double med = median(h);
+            medians.push_back(med);
+            spreads.push_back(safe_ratio(hi, lo));
+            row.push_back(ratio(lo));
+            row.push_back(ratio(med));
+            row.push_back(ratio(hi));
+            row.push_back(ratio(safe_ratio(hi, lo)));
+            row.push_back(std::to_string(at_or_below) + " of " + std::to_string(made));
+          }
+          ++pairs;
+          if(made == orders && at_or_below == orders)
+            ++all_at_or_below;
+          t.rows.push_back(row);
+        }
+      }
+      out << "## `simplify_to_delaunay_mesh()` from the input on " << orders << " element orders\n\n"
+          << "The refinement and the Delaunay removals depend on the order of the mesh's elements. Order 0 is "
+             "the input as read (the table above); order k > 0 is the same surface with its faces shuffled and "
+             "each face started at another of its vertices (`CGAL::Random(k)`), one run each. *H / GH*: the "
+             "Hausdorff error over that of GH on D (D made once, from order 0); *≤ tuned*: on how many orders "
+             "the error is at most the tuned naive route's (from order 0).\n\n";
+      t.print(out);
+      out << "\nOver the " << pairs << " pairs: median of the per-pair medians "
+          << (medians.empty() ? std::string("–") : ratio(median(medians))) << "×; median spread (max / min) "
+          << (spreads.empty() ? std::string("–") : ratio(median(spreads))) << "×, largest "
+          << (spreads.empty() ? std::string("–") : ratio(*std::max_element(spreads.begin(), spreads.end())))
+          << "×; at or below the tuned naive route on every order: " << all_at_or_below << " of " << pairs
+          << " pairs.\n\n";
+    }
   }
 
   // --- where the Hausdorff gap comes from
@@ -1420,11 +1541,14 @@ int main(int argc, char** argv)
   std::string png_path;
   std::string plot_data_path = std::string(DELAUNAY_MESH_BENCHMARK_BINARY_DIR) + "/simplify_error.dat";
   int repeat = 3;
+  int orders = 1;
   command.own()("png", po::value<std::string>(&png_path)->value_name("FILE.png"),
                 "draw the error curves with gnuplot into FILE.png")(
       "plot-data", po::value<std::string>(&plot_data_path)->value_name("FILE"),
       "the curve data and gnuplot script (default " DELAUNAY_MESH_BENCHMARK_BINARY_DIR "/simplify_error.dat)")(
-      "repeat", po::value<int>(&repeat)->value_name("N"), "runs per timing, the median is reported (default 3)");
+      "repeat", po::value<int>(&repeat)->value_name("N"), "runs per timing, the median is reported (default 3)")(
+      "orders", po::value<int>(&orders)->value_name("K"),
+      "also run simplify_to_delaunay_mesh() from the input on K - 1 other orders of its faces (default 1, at most 5)");
   command.accept_positional("[mesh names...]",
                             "names of DIR/NAME.off (default: armadillo camel man fandisk bunny00)");
   command.parse(argc, argv);
@@ -1434,6 +1558,10 @@ int main(int argc, char** argv)
   std::vector<std::string> names = command.positional;
   if(repeat < 1) {
     std::cerr << "--repeat must be at least 1\n";
+    return 1;
+  }
+  if(orders < 1 || orders > MAX_ORDERS) {
+    std::cerr << "--orders must be between 1 and " << MAX_ORDERS << "\n";
     return 1;
   }
   if(names.empty())
@@ -1460,7 +1588,7 @@ int main(int argc, char** argv)
     }
     std::cerr << name << " (" << mesh.number_of_vertices() << " V):" << std::flush;
     const double start = now_seconds();
-    nr.r = run<Mesh_result>([&]() { return run_mesh(mesh, repeat); }, use_fork, timeout);
+    nr.r = run<Mesh_result>([&]() { return run_mesh(mesh, repeat, orders); }, use_fork, timeout);
     std::cerr << (nr.r.ok() ? "" : std::string(" ") + status_word(nr.r.status) + " " + nr.r.message) << " "
               << fmt("%.1f", now_seconds() - start) << " s\n";
     results.push_back(nr);
