@@ -69,6 +69,7 @@
 #include <fstream>
 #include <iostream>
 #include <limits>
+#include <random>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -532,11 +533,10 @@ Mesh reordered_copy(const Mesh& m, unsigned seed)
       t[i++] = std::size_t(v);
     triangles.push_back(t);
   }
-  CGAL::Random random(seed);
-  for(std::size_t i = triangles.size(); i > 1; --i) // Fisher-Yates, with CGAL's seeded generator
-    std::swap(triangles[i - 1], triangles[std::size_t(random.get_int(0, int(i)))]);
+  std::mt19937 random(seed);
+  std::shuffle(triangles.begin(), triangles.end(), random);
   for(auto& t : triangles)
-    std::rotate(t.begin(), t.begin() + random.get_int(0, 3), t.end());
+    std::rotate(t.begin(), t.begin() + random() % 3, t.end());
   Mesh out;
   PMP::polygon_soup_to_polygon_mesh(points, triangles, out); // the faces in this order
   if(out.number_of_faces() != m.number_of_faces() || !CGAL::is_valid_polygon_mesh(out))
@@ -836,6 +836,12 @@ struct Named_result
   Mesh_result r;
 };
 
+// The target k of a mesh as the tables name it, e.g. "977 (10 %)".
+std::string target_label(const Mesh_result& r, int k)
+{
+  return count(r.targets[k]) + " (" + target_names[k] + ")";
+}
+
 void write_report(std::ostream& out, const std::vector<Named_result>& results, int repeat,
                   const std::string& command_line, const std::string& date, const std::string& load_before,
                   const std::string& load_after, double wall_seconds, const std::string& data_dir,
@@ -926,7 +932,7 @@ void write_report(std::ostream& out, const std::vector<Named_result>& results, i
       for(int k = 0; k < NUM_TARGETS; ++k) {
         const Method_result& a = r.ours[k];
         const Method_result& b = r.gh[k];
-        const std::string target = count(r.targets[k]) + " (" + target_names[k] + ")";
+        const std::string target = target_label(r, k);
         std::vector<std::string> row = {nr.name, target};
         row.push_back(a.ok() ? count(a.vertices) : std::string(status_word(a.status)) + ": " + a.message);
         row.push_back(b.ok() ? count(b.vertices) : std::string(status_word(b.status)) + ": " + b.message);
@@ -968,7 +974,7 @@ void write_report(std::ostream& out, const std::vector<Named_result>& results, i
         const Method_result& h = r.ours[k];
         const Method_result& b = r.gh[k];
         const Method_result& c = r.tuned[k];
-        const std::string target = count(r.targets[k]) + " (" + target_names[k] + ")";
+        const std::string target = target_label(r, k);
         if(!a.ok()) {
           t.rows.push_back({nr.name, target, std::string(status_word(a.status)) + ": " + a.message, "", "", "", "",
                             "", "", "", "", "", "", "", "", "", ""});
@@ -1005,7 +1011,7 @@ void write_report(std::ostream& out, const std::vector<Named_result>& results, i
         const Method_result& b = r.gh[k];
         const Method_result& c = r.tuned[k];
         const Method_result& o = r.ours_opt[k];
-        const std::string target = count(r.targets[k]) + " (" + target_names[k] + ")";
+        const std::string target = target_label(r, k);
         for(int from = 0; from < 2; ++from) {
           const Method_result& a = from == 0 ? r.to_dm_D[k] : r.to_dm_input[k];
           const std::string where = from == 0 ? "D" : "input";
@@ -1055,7 +1061,7 @@ void write_report(std::ostream& out, const std::vector<Named_result>& results, i
         for(int k = 0; k < NUM_TARGETS; ++k) {
           const Method_result& gh = r.gh[k];
           const Method_result& tuned = r.tuned[k];
-          std::vector<std::string> row = {nr.name, count(r.targets[k]) + " (" + target_names[k] + ")"};
+          std::vector<std::string> row = {nr.name, target_label(r, k)};
           std::vector<double> h;
           int at_or_below = 0, made = 0;
           for(int o = 0; o < orders; ++o) {
@@ -1093,7 +1099,7 @@ void write_report(std::ostream& out, const std::vector<Named_result>& results, i
       out << "## `simplify_to_delaunay_mesh()` from the input on " << orders << " element orders\n\n"
           << "The refinement and the Delaunay removals depend on the order of the mesh's elements. Order 0 is "
              "the input as read (the table above); order k > 0 is the same surface with its faces shuffled and "
-             "each face started at another of its vertices (`CGAL::Random(k)`), one run each. *H / GH*: the "
+             "each face started at another of its vertices (`std::mt19937(k)`), one run each. *H / GH*: the "
              "Hausdorff error over that of GH on D (D made once, from order 0); *≤ tuned*: on how many orders "
              "the error is at most the tuned naive route's (from order 0).\n\n";
       t.print(out);
@@ -1125,7 +1131,7 @@ void write_report(std::ostream& out, const std::vector<Named_result>& results, i
           placement.push_back(safe_ratio(c.hausdorff, b.hausdorff));
           constraint.push_back(safe_ratio(a.hausdorff, c.hausdorff));
         }
-        t.rows.push_back({nr.name, count(r.targets[k]) + " (" + target_names[k] + ")",
+        t.rows.push_back({nr.name, target_label(r, k),
                           b.ok() ? rel(b.hausdorff) : "–", c.ok() ? rel(c.hausdorff) : "–",
                           a.ok() ? rel(a.hausdorff) : "–",
                           all ? ratio(safe_ratio(c.hausdorff, b.hausdorff)) : "–",
@@ -1155,7 +1161,7 @@ void write_report(std::ostream& out, const std::vector<Named_result>& results, i
         continue;
       for(int k = 0; k < NUM_TARGETS; ++k) {
         const Method_result& c = r.naive[k];
-        const std::string target = count(r.targets[k]) + " (" + target_names[k] + ")";
+        const std::string target = target_label(r, k);
         if(!c.ok()) {
           t.rows.push_back({nr.name, target, std::string(status_word(c.status)) + ": " + c.message, "", "", "", "",
                             "", "", "", "", ""});
@@ -1186,7 +1192,7 @@ void write_report(std::ostream& out, const std::vector<Named_result>& results, i
         const Method_result& c = r.tuned[k];
         const Method_result& a = r.ours[k];
         const Method_result& b = r.gh[k];
-        const std::string target = count(r.targets[k]) + " (" + target_names[k] + ")";
+        const std::string target = target_label(r, k);
         if(!c.ok()) {
           t.rows.push_back({nr.name, target, std::string(status_word(c.status)) + ": " + c.message, "", "", "", "",
                             "", "", "", "", "", "", "", "", "", "", "", ""});
