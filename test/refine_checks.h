@@ -18,6 +18,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <set>
 #include <stdexcept>
 #include <type_traits>
 #include <chrono>
@@ -1072,6 +1073,71 @@ void redundant_splits_removed(const std::string& file, const std::string& tag)
           first += (std::ostringstream() << std::setprecision(17) << x).str() + (&x == &key.back() ? "\n" : " ");
   INFO("first difference (default visitor, then a visitor with on_removal()):\n" << first);
   CHECK(differ == 0);
+}
+
+/// The filter of the removal of redundant split vertices, `merged_sub_edge_may_be_delaunay()`,
+/// is a necessary condition: on a real mesh refined with every split kept, no split vertex it
+/// rejects is removable by a type-I collapse or a type-II removal along its input edge, either
+/// way. It must also reject most of them (its purpose) and let the removable ones through.
+template <class Mesh>
+void redundant_split_filter_is_necessary(const std::string& file, const std::string& tag)
+{
+  typedef Mesh_types<Mesh> MT;
+  typedef typename MT::VD VD;
+  typedef typename boost::graph_traits<Mesh>::edge_descriptor ED;
+  INFO(tag << " " << file << " filter of the redundant splits");
+  Mesh tm = load_mesh<Mesh>(file);
+  std::set<std::pair<VD, VD> > input_edges;
+  for(const ED e : edges(tm)) {
+    const VD a = source(halfedge(e, tm), tm), b = target(halfedge(e, tm), tm);
+    input_edges.insert(std::minmax(a, b));
+  }
+  auto omap = get(CGAL::dynamic_vertex_property_t<typename MT::Origin>(), tm);
+  const DM::Refinement_statistics st =
+      DM::refine_to_delaunay_mesh(tm, DMP::remove_redundant_splits(false).vertex_origin_map(omap));
+  REQUIRE(st.splits > 100);
+  const auto null = boost::graph_traits<Mesh>::null_vertex();
+  const auto is_split = [&](VD v) { return get(omap, v).source != null; };
+  const auto is_input_vertex = [&](VD v) { return !is_split(v); };
+  const auto ends = [&](VD v) { return std::minmax(get(omap, v).source, get(omap, v).target); };
+  const auto on_input_edge = [&](ED e) { // both ends on one input edge, along it
+    const VD x = source(halfedge(e, tm), tm), y = target(halfedge(e, tm), tm);
+    if(!is_split(x) && !is_split(y))
+      return input_edges.count(std::minmax(x, y)) > 0;
+    if(is_split(x) && is_split(y))
+      return ends(x) == ends(y);
+    const VD s = is_split(x) ? x : y, o = is_split(x) ? y : x;
+    return o == get(omap, s).source || o == get(omap, s).target;
+  };
+  const typename MT::Traits traits;
+  const auto vpm = default_vpm(tm);
+  std::size_t rejected = 0, passed = 0, removable = 0;
+  std::vector<std::array<VD, 2> > flips;
+  for(const VD s : vertices(tm)) {
+    if(!is_split(s))
+      continue;
+    std::vector<typename MT::HD> lines;
+    for(const auto g : CGAL::halfedges_around_source(s, tm))
+      if(on_input_edge(edge(g, tm)))
+        lines.push_back(g);
+    REQUIRE(lines.size() == 2);
+    const bool may = DM::internal::merged_sub_edge_may_be_delaunay(s, target(lines[0], tm), target(lines[1], tm),
+                                                                   tm, vpm, traits);
+    bool can = false;
+    double d2 = 0.;
+    for(const auto g : lines)
+      can = can || DM::internal::is_type_I_collapse(g, tm, vpm, traits, is_input_vertex, on_input_edge) ||
+            DM::internal::is_type_II_collapse(g, tm, vpm, traits, is_input_vertex, on_input_edge, flips, d2, 0,
+                                              false, true);
+    ++(may ? passed : rejected);
+    removable += can ? 1 : 0;
+    if(can)
+      CHECK(may);
+  }
+  INFO("split vertices " << st.splits << ": rejected " << rejected << ", passed " << passed << ", removable "
+                         << removable);
+  CHECK(removable > 0);
+  CHECK(rejected > passed);
 }
 
 template <class Mesh>

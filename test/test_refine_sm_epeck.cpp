@@ -31,6 +31,7 @@ TEST_CASE("SM/Epeck DYER and QUEUE", "[refine][variants][sm][epeck]")
 }
 TEST_CASE("SM/Epeck hand-built cases", "[refine][hand-built][sm][epeck]") { dmt::hand_built_all<Mesh>(TAG); }
 TEST_CASE("SM/Epeck redundant split vertices removed (pig)", "[refine][real][redundant][sm][epeck]") { dmt::redundant_splits_removed<Mesh>("pig.off", TAG); }
+TEST_CASE("SM/Epeck the filter of the redundant splits is necessary (pig)", "[refine][real][redundant][sm][epeck]") { dmt::redundant_split_filter_is_necessary<Mesh>("pig.off", TAG); }
 TEST_CASE("SM/Epeck anisotropic torus, default rule", "[refine][anisotropic][sm][epeck]") { dmt::anisotropic_torus<Mesh>(TAG); }
 TEST_CASE("SM/Epeck squashed torus: no more splits than the midpoint rule", "[refine][anisotropic][sm][epeck]") { dmt::squashed_torus_against_the_midpoint_rule<Mesh>(TAG); }
 TEST_CASE("SM/Epeck CAD mesh blade, default rule", "[refine][real][cad][sm][epeck]") { dmt::cad_mesh<Mesh>("blade.off", TAG, 400); }

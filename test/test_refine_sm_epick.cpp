@@ -42,6 +42,7 @@ TEST_CASE("SM/Epick both split rules and both processing orders", "[refine][vari
 
 TEST_CASE("SM/Epick hand-built cases", "[refine][hand-built][sm][epick]") { dmt::hand_built_all<Mesh>(TAG); }
 TEST_CASE("SM/Epick redundant split vertices removed (pig)", "[refine][real][redundant][sm][epick]") { dmt::redundant_splits_removed<Mesh>("pig.off", TAG); }
+TEST_CASE("SM/Epick the filter of the redundant splits is necessary (pig)", "[refine][real][redundant][sm][epick]") { dmt::redundant_split_filter_is_necessary<Mesh>("pig.off", TAG); }
 TEST_CASE("SM/Epick anisotropic torus, default rule", "[refine][anisotropic][sm][epick]") { dmt::anisotropic_torus<Mesh>(TAG); }
 TEST_CASE("SM/Epick squashed rows on a cylinder: one split per NLD edge", "[refine][anisotropic][sm][epick]") { dmt::squashed_rows_cylinder<Mesh>(TAG); }
 TEST_CASE("SM/Epick CAD mesh pinion, default rule", "[refine][real][cad][sm][epick]") { dmt::cad_mesh<Mesh>("pinion.off", TAG, 1000); }

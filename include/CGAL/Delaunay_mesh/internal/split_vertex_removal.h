@@ -25,6 +25,9 @@
 //       /    \     |   \     =>     /  --     |    \
 //      p ----- s ----- q           p ------------- q
 //
+// Before both tests, merged_sub_edge_may_be_delaunay() rules out most split vertices at the cost of
+// a few angles and one exact predicate: either test ends with (p, q) facing, in each region, a
+// corner of largest angle at it (see there), so both fail where those two angles sum above pi.
 // The split vertices are taken from the last made to the first, and the split vertices around a
 // removed one are taken again (their stars changed), until none can go. Every decision is an exact
 // predicate on the stored points; the mesh is Delaunay after every removal.
@@ -42,12 +45,103 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstddef>
+#include <limits>
 #include <vector>
 
 namespace CGAL {
 namespace Delaunay_mesh {
 namespace internal {
+
+/// The cosine of the angle p x q, in doubles (each side scaled first, so no square overflows), or
+/// NaN where x coincides with p or q.
+inline double cosine_of_angle_at(const std::array<double, 3>& p, const std::array<double, 3>& x,
+                                 const std::array<double, 3>& q)
+{
+  std::array<double, 3> a, b;
+  double ma = 0., mb = 0.;
+  for(int i = 0; i < 3; ++i) {
+    a[i] = p[i] - x[i];
+    b[i] = q[i] - x[i];
+    ma = (std::max)(ma, std::abs(a[i]));
+    mb = (std::max)(mb, std::abs(b[i]));
+  }
+  if(!(ma > 0.) || !(mb > 0.) || !std::isfinite(ma) || !std::isfinite(mb))
+    return std::numeric_limits<double>::quiet_NaN();
+  double ab = 0., aa = 0., bb = 0.;
+  for(int i = 0; i < 3; ++i) {
+    a[i] /= ma;
+    b[i] /= mb;
+    ab += a[i] * b[i];
+    aa += a[i] * a[i];
+    bb += b[i] * b[i];
+  }
+  return ab / std::sqrt(aa * bb);
+}
+
+/// A filter before the type-II test of the split vertex `s` between `p` and `q` on its input edge:
+/// false where that test must fail because the merged sub-edge (p, q) cannot end locally Delaunay.
+/// On each side of the input edge, the ring of s from p to q bounds a polygon of one plane,
+/// star-shaped from s. A type-II removal ends with every diagonal there locally Delaunay, so with
+/// its constrained Delaunay triangulation, whose triangle on (p, q) has for apex a vertex x of
+/// largest angle p x q: any other apex would have x inside its circumcircle, and seen from s. So
+/// (p, q) ends with the largest angle of each side opposite it, and the removal fails if those two
+/// sum above pi. The largest angles are found in doubles, every vertex within 1e-9 of the
+/// smallest cosine kept; the decision is the exact `Cotangent_sum_sign_3` of every such pair.
+/// (Measured on camel: the type-II test is tried about 36,000 times and succeeds 131 times.)
+template <class TriangleMesh, class VertexPointMap, class Traits>
+bool merged_sub_edge_may_be_delaunay(typename boost::graph_traits<TriangleMesh>::vertex_descriptor s,
+                                     typename boost::graph_traits<TriangleMesh>::vertex_descriptor p,
+                                     typename boost::graph_traits<TriangleMesh>::vertex_descriptor q,
+                                     const TriangleMesh& tm, const VertexPointMap& vpm, const Traits& traits)
+{
+  typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
+  static thread_local std::vector<vertex_descriptor> ring; // reused: this runs for most split vertices
+  ring.clear();
+  int ip = -1, iq = -1;
+  for(const auto h : CGAL::halfedges_around_source(s, tm)) {
+    if(is_border(h, tm) || is_border(opposite(h, tm), tm))
+      return true; // a boundary vertex: no type II anyway
+    const vertex_descriptor x = target(h, tm);
+    if(x == p)
+      ip = int(ring.size());
+    else if(x == q)
+      iq = int(ring.size());
+    ring.push_back(x);
+  }
+  const int k = int(ring.size());
+  if(ip < 0 || iq < 0)
+    return true;
+  const std::array<double, 3> dp = double_coordinates(get(vpm, p)), dq = double_coordinates(get(vpm, q));
+  static thread_local std::vector<vertex_descriptor> apexes[2];
+  for(int side = 0; side < 2; ++side) {
+    const int from = side == 0 ? ip : iq, to = side == 0 ? iq : ip;
+    std::vector<vertex_descriptor>& best = apexes[side];
+    best.clear();
+    double smallest = std::numeric_limits<double>::infinity();
+    static thread_local std::vector<double> cosines;
+    cosines.clear();
+    for(int i = (from + 1) % k; i != to; i = (i + 1) % k) {
+      const double c = cosine_of_angle_at(dp, double_coordinates(get(vpm, ring[std::size_t(i)])), dq);
+      if(std::isnan(c))
+        return true;
+      cosines.push_back(c);
+      smallest = (std::min)(smallest, c);
+    }
+    if(cosines.empty())
+      return true;
+    for(int i = (from + 1) % k, j = 0; i != to; i = (i + 1) % k, ++j)
+      if(cosines[std::size_t(j)] <= smallest + 1e-9)
+        best.push_back(ring[std::size_t(i)]);
+  }
+  const auto cot_sum = traits.cotangent_sum_sign_3_object();
+  for(const vertex_descriptor a : apexes[0])
+    for(const vertex_descriptor b : apexes[1])
+      if(cot_sum(get(vpm, p), get(vpm, q), get(vpm, a), get(vpm, b)) != CGAL::NEGATIVE)
+        return true;
+  return false;
+}
 
 /// Removes the split vertices that the Delaunay mesh `tm` does not need (the steps at the top of
 /// this file). `is_split(v)` tells the split vertices, `on_input_edge(e)` the edges that lie on an
@@ -100,6 +194,8 @@ std::size_t remove_redundant_split_vertices(TriangleMesh& tm, const VertexPointM
     bool removable = false;
     flips.clear();
     Type_I_failure<vertex_descriptor> why[2];
+    if(!merged_sub_edge_may_be_delaunay(s, target(lines[0], tm), target(lines[1], tm), tm, vpm, traits))
+      continue; // neither type I (either way) nor type II
     for(int i = 0; i < 2 && !removable; ++i)
       if(is_type_I_collapse(lines[i], tm, vpm, traits, is_input_vertex, on_input_edge, nullptr, &why[i])) {
         chosen = lines[i];
