@@ -208,6 +208,54 @@ inline void check_collapse_snapshots(const std::string& name)
   CHECK(DM::internal::garland_heckbert_collapse(input, {n}).meshes.empty());
 }
 
+/// The distance that chooses among the trials, with a bound: without one (or with one at or above
+/// the distance) it is the largest distance of a vertex or a face centroid of either surface to the
+/// other, computed here by brute force over all triangles; with a smaller bound it stops at some
+/// distance above the bound.
+inline void check_bounded_surface_distance(const std::string& name)
+{
+  typedef DM::internal::Collapse_mesh Cmesh;
+  const Cmesh input = load_mesh<Cmesh>(name);
+  const std::size_t n = live_vertices(input);
+  const DM::internal::Collapse_snapshots s = DM::internal::garland_heckbert_collapse(input, {n / 10});
+  REQUIRE(s.meshes.size() == 1);
+  const Cmesh& coarse = s.meshes[0];
+  const auto points = [](const Cmesh& m) {
+    std::vector<Epick::Point_3> p;
+    for(const auto v : vertices(m))
+      p.push_back(m.point(v));
+    for(const auto f : faces(m)) {
+      const auto h = halfedge(f, m);
+      p.push_back(CGAL::centroid(m.point(source(h, m)), m.point(target(h, m)), m.point(target(next(h, m), m))));
+    }
+    return p;
+  };
+  const auto farthest = [&](const Cmesh& from, const Cmesh& to) {
+    std::vector<Epick::Triangle_3> tris;
+    for(const auto f : faces(to)) {
+      const auto h = halfedge(f, to);
+      tris.emplace_back(to.point(source(h, to)), to.point(target(h, to)), to.point(target(next(h, to), to)));
+    }
+    double d2 = 0.;
+    for(const Epick::Point_3& p : points(from)) {
+      double best = std::numeric_limits<double>::infinity();
+      for(const Epick::Triangle_3& t : tris)
+        best = (std::min)(best, CGAL::to_double(CGAL::squared_distance(p, t)));
+      d2 = (std::max)(d2, best);
+    }
+    return std::sqrt(d2);
+  };
+  const double expected = (std::max)(farthest(input, coarse), farthest(coarse, input));
+  REQUIRE(expected > 0.);
+  const DM::internal::Surface_distance to_input(input), to_coarse(coarse);
+  const double unbounded = to_input.estimate_to(to_coarse);
+  CHECK(unbounded == Approx(expected).epsilon(1e-9));
+  CHECK(to_input.estimate_to(to_coarse, expected * 1.5) == Approx(expected).epsilon(1e-9));
+  CHECK(to_input.estimate_to(to_coarse, unbounded) == unbounded);
+  for(const double f : {0.99, 0.5, 0.01})
+    CHECK(to_input.estimate_to(to_coarse, f * expected) > f * expected);
+}
+
 } // namespace dmt
 
 #endif // DELAUNAY_MESH_TEST_SIMPLIFY_TO_CHECKS_H

@@ -242,6 +242,12 @@ TEST_CASE("simplify_to_delaunay_mesh(): one Garland-Heckbert collapse copied at 
   dmt::check_collapse_snapshots("elephant.off");
 }
 
+TEST_CASE("simplify_to_delaunay_mesh(): the distance that chooses among the trials, with and without a bound",
+          "[simplify_to][surface_mesh][epick]")
+{
+  dmt::check_bounded_surface_distance("elephant.off");
+}
+
 TEST_CASE("simplify_to_delaunay_mesh() Surface_mesh/Epick: a CAD mesh whose collapsed trials cascade (blade)",
           "[simplify_to][surface_mesh][epick]")
 {

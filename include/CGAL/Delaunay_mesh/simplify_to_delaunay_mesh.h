@@ -259,8 +259,14 @@ Simplification_statistics simplify_to_delaunay_mesh(TriangleMesh& tm,
       return refined;
     }
     const bool reached = (s.stop == Simplification_stop::TARGET_REACHED);
+    if(best && best_reached && !reached)
+      return refined; // it cannot win
+    // Against a best that reached the target as this one, only "nearer or not" counts: the
+    // estimate stops at the first point farther than the best's distance.
+    const double bound =
+        (best && reached == best_reached) ? best_distance : std::numeric_limits<double>::infinity();
     const internal::Collapse_mesh result = internal::copy_in_doubles(*trial, get(CGAL::vertex_point, *trial));
-    const double distance = to_reference.estimate_to(internal::Surface_distance(result));
+    const double distance = to_reference.estimate_to(internal::Surface_distance(result), bound);
     if(!best || (reached && !best_reached) || (reached == best_reached && distance < best_distance)) {
       best = std::move(trial);
       best_distance = distance;

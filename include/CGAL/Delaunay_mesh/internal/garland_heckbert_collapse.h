@@ -26,6 +26,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <memory>
 #include <utility>
 #include <vector>
@@ -122,26 +123,40 @@ public:
     tree_.accelerate_distance_queries();
   }
 
-  /// The largest distance to this surface of a vertex or a face centroid of `other`.
-  double farthest_point_of(const Collapse_mesh& other) const
+  /// The largest distance to this surface of a vertex or a face centroid of `other`; or, as soon
+  /// as one of them is farther than `bound`, its distance (the caller only needs to know that the
+  /// largest is above `bound`).
+  double farthest_point_of(const Collapse_mesh& other,
+                           double bound = std::numeric_limits<double>::infinity()) const
   {
+    const double bound2 = bound * bound;
     double d2 = 0.;
-    for(const auto v : vertices(other))
+    for(const auto v : vertices(other)) {
       d2 = (std::max)(d2, tree_.squared_distance(other.point(v)));
+      if(d2 > bound2)
+        return std::sqrt(d2);
+    }
     for(const auto f : faces(other)) {
       const auto h = halfedge(f, other);
       d2 = (std::max)(d2, tree_.squared_distance(CGAL::centroid(other.point(source(h, other)),
                                                                 other.point(target(h, other)),
                                                                 other.point(target(next(h, other), other)))));
+      if(d2 > bound2)
+        return std::sqrt(d2);
     }
     return std::sqrt(d2);
   }
 
   /// An estimate of the symmetric Hausdorff distance between this surface and `other`'s: the
-  /// largest distance of a vertex or a face centroid of either to the other surface.
-  double estimate_to(const Surface_distance& other) const
+  /// largest distance of a vertex or a face centroid of either to the other surface; or some
+  /// distance above `bound` as soon as one is found (see farthest_point_of()). The points of
+  /// `other` go first: when it is the coarser surface, they are fewer.
+  double estimate_to(const Surface_distance& other, double bound = std::numeric_limits<double>::infinity()) const
   {
-    return (std::max)(farthest_point_of(*other.mesh_), other.farthest_point_of(*mesh_));
+    const double d = farthest_point_of(*other.mesh_, bound);
+    if(d > bound)
+      return d;
+    return (std::max)(d, other.farthest_point_of(*mesh_, bound));
   }
 
 private:
