@@ -845,7 +845,9 @@ private:
     };
     Split_profile profile{w, parameter_on(a, e_in), parameter_on(b, e_in), is_input_vertex(a),
                           is_input_vertex(b), ie.length, ie.pool, ie.off_pool_splits};
-    const std::function<int(double)> look_ahead = [this, h, e_in](double t) { return exact_look_ahead(h, e_in, t); };
+    const std::function<int(double, int)> look_ahead = [this, h, e_in](double t, int limit) {
+      return exact_look_ahead(h, e_in, t, limit);
+    };
     profile.exact_look_ahead = &look_ahead;
     if(stores_rounded_points())
       profile.makes_degenerate_triangle = &degenerate;
@@ -882,11 +884,11 @@ private:
 
   /// The exact look-ahead of a split of the edge of `h` at parameter `t` of input edge `e_in`: how
   /// many of the two halves and the four wings would be NLD, by the traits' exact predicates on the
-  /// point that `split_point()` would store; 100 if that point would make a degenerate triangle
-  /// (possible only with rounded points).
-  int exact_look_ahead(halfedge_descriptor h, std::int32_t e_in, double t) const
+  /// point that `split_point()` would store, the count stopped at `limit`; 100 if that point would
+  /// make a degenerate triangle (possible only with rounded points).
+  int exact_look_ahead(halfedge_descriptor h, std::int32_t e_in, double t, int limit) const
   {
-    return nld_after_split_at(h, split_point(input_edges_[e_in], t));
+    return nld_after_split_at(h, split_point(input_edges_[e_in], t), limit);
   }
 
   /// The termination guard of the bounded rules (all but GEOMETRY_AWARE, kept as the paper's rule

@@ -50,11 +50,12 @@ struct Split_profile
   /// would be collinear with a, c or with b, d (a zero-area triangle), by the traits' exact
   /// predicates on that point. Null when points are stored exactly (never degenerate then).
   const std::function<bool(double)>* makes_degenerate_triangle = nullptr;
-  /// The exact look-ahead, if the driver offers one: for a parameter t on e, how many of the six
-  /// edges a split at the point stored for t would make or change are NLD, by the traits' exact
-  /// predicates on the points that would be stored (a large number if that point would make a
-  /// degenerate triangle).
-  const std::function<int(double)>* exact_look_ahead = nullptr;
+  /// The exact look-ahead, if the driver offers one: for a parameter t on e and a limit k in
+  /// [1, 6], how many of the six edges a split at the point stored for t would make or change are
+  /// NLD, by the traits' exact predicates on the points that would be stored, the count stopped
+  /// once it reaches k (a number >= k then; a large number if that point would make a degenerate
+  /// triangle).
+  const std::function<int(double, int)>* exact_look_ahead = nullptr;
 
   double L() const { return butterfly.L; }
   /// The parameter on e of the point at distance x from a.
@@ -319,13 +320,18 @@ struct Adaptive_split_rule
     // in floating point: rounding is monotonic). The look-ahead, the expensive part, is made in the
     // order of the penalties, and stops once no candidate left can beat the best so far (ties go
     // to the earlier candidate, as in a stable sort of the scores): the same choice as scoring
-    // every candidate.
+    // every candidate. The exact look-ahead of a candidate also stops counting at the first count
+    // with which it could not beat the best so far (its score is then not known, only that it
+    // loses).
     std::array<double, 16> unbalance{}, penalty{};
-    const auto score_of = [&](int i) {
-      const double x = c[std::size_t(i)];
-      const int nld = p.exact_look_ahead ? (*p.exact_look_ahead)(parameter_between(p.t_a, p.t_b, x / L))
-                                         : nld_edges_after_split(w, x);
+    const auto score_with = [&](int i, int nld) {
       return double(nld) + unbalance[std::size_t(i)] - bonus[std::size_t(i)];
+    };
+    const auto score_of = [&](int i, int limit) {
+      const double x = c[std::size_t(i)];
+      const int nld = p.exact_look_ahead ? (*p.exact_look_ahead)(parameter_between(p.t_a, p.t_b, x / L), limit)
+                                         : nld_edges_after_split(w, x);
+      return score_with(i, nld);
     };
     std::array<int, 16> order{};
     for(int i = 0; i < n; ++i) {
@@ -340,15 +346,22 @@ struct Adaptive_split_rule
     std::array<double, 16> score{};
     std::array<bool, 16> scored{};
     int best = -1;
+    const auto beats_best = [&](int i, double s_i) {
+      return best < 0 || s_i < score[std::size_t(best)] || (s_i == score[std::size_t(best)] && i < best);
+    };
+    constexpr int full_count = 6; // the two halves and the four wings
     for(int k = 0; k < n; ++k) {
       const int i = order[std::size_t(k)];
       if(best >= 0 && (penalty[std::size_t(i)] > score[std::size_t(best)] ||
                        (penalty[std::size_t(i)] == score[std::size_t(best)] && i > best)))
         break; // i and every candidate after it score at least as much, and come later on ties
-      score[std::size_t(i)] = score_of(i);
-      scored[std::size_t(i)] = true;
-      if(best < 0 || score[std::size_t(i)] < score[std::size_t(best)] ||
-         (score[std::size_t(i)] == score[std::size_t(best)] && i < best))
+      int limit = 1; // the smallest count with which i would not beat the best (full_count: any)
+      while(limit < full_count && beats_best(i, score_with(i, limit)))
+        ++limit;
+      score[std::size_t(i)] = score_of(i, limit);
+      // a count that reached the limit (below the full count) is only a bound: i loses
+      scored[std::size_t(i)] = limit == full_count || score[std::size_t(i)] < score_with(i, limit);
+      if(beats_best(i, score[std::size_t(i)]))
         best = i;
     }
     double best_x = n > 0 ? c[std::size_t(best)] : 0.5 * L;
@@ -358,7 +371,7 @@ struct Adaptive_split_rule
       std::array<int, 16> rank{};
       for(int i = 0; i < n; ++i) {
         if(!scored[std::size_t(i)])
-          score[std::size_t(i)] = score_of(i);
+          score[std::size_t(i)] = score_of(i, full_count);
         rank[std::size_t(i)] = i;
       }
       std::stable_sort(rank.begin(), rank.begin() + n,
