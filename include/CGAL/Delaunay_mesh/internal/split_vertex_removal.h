@@ -80,14 +80,14 @@ inline double cosine_of_angle_at(const std::array<double, 3>& p, const std::arra
   return ab / std::sqrt(aa * bb);
 }
 
-/// A filter before the type-II test of the split vertex `s` between `p` and `q` on its input edge:
-/// false where that test must fail because the merged sub-edge (p, q) cannot end locally Delaunay.
-/// On each side of the input edge, the ring of s from p to q bounds a polygon of one plane,
-/// star-shaped from s. A type-II removal ends with every diagonal there locally Delaunay, so with
-/// its constrained Delaunay triangulation, whose triangle on (p, q) has for apex a vertex x of
-/// largest angle p x q: any other apex would have x inside its circumcircle, and seen from s. So
-/// (p, q) ends with the largest angle of each side opposite it, and the removal fails if those two
-/// sum above pi. The largest angles are found in doubles, every vertex within 1e-9 of the
+/// A filter before the type-I and type-II tests of the interior split vertex `s` between `p` and
+/// `q` on its input edge: false where both must fail, either way, because the merged sub-edge
+/// (p, q) cannot end locally Delaunay. On each side of the input edge, the ring of s from p to q
+/// bounds a polygon of one plane, star-shaped from s. Either removal ends with every edge inside
+/// it locally Delaunay, so with its constrained Delaunay triangulation, whose triangle on (p, q)
+/// has for apex a vertex x of largest angle p x q: any other apex would have x inside its
+/// circumcircle, and seen from s. So (p, q) ends with the largest angle of each side opposite it,
+/// and the removal fails if those two sum above pi. The largest angles are found in doubles, every vertex within 1e-9 of the
 /// smallest cosine kept; the decision is the exact `Cotangent_sum_sign_3` of every such pair.
 /// (Measured on camel: the type-II test is tried about 36,000 times and succeeds 131 times.)
 template <class TriangleMesh, class VertexPointMap, class Traits>
@@ -102,7 +102,7 @@ bool merged_sub_edge_may_be_delaunay(typename boost::graph_traits<TriangleMesh>:
   int ip = -1, iq = -1;
   for(const auto h : CGAL::halfedges_around_source(s, tm)) {
     if(is_border(h, tm) || is_border(opposite(h, tm), tm))
-      return true; // a boundary vertex: no type II anyway
+      return true; // a boundary vertex (one side only): not filtered
     const vertex_descriptor x = target(h, tm);
     if(x == p)
       ip = int(ring.size());
