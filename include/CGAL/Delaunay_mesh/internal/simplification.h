@@ -59,6 +59,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -138,12 +139,14 @@ class Delaunay_simplification
     std::size_t next = 0;          // candidates tested (Candidate::tested)
     std::size_t moved_tests = 0;   // moved candidates tested
     std::size_t half_edges_tried = 0; // half-edge candidates that failed type I (type II tried on them)
+    // of those, the ones whose type-II test is deferred (evaluate()), with their errors
+    std::array<std::pair<halfedge_descriptor, double>, 2> ii_sources;
+    std::uint8_t ii_sources_size = 0, ii_tested = 0; // in `ii_sources`, and of them tested
     // What the candidates of v derive from: Q_v, the point of v and whether v is fixed, Q_w and
     // the point of each neighbour w, and (where the mesh has lines) the lines around them; the
     // version changes with the first three (a collapse that keeps the vertex), and `candidates`
     // were made at `candidates_version`.
-    std::uint32_t version = 0;
-    std::uint32_t candidates_version = 0;
+    std::uint32_t candidates_version = 0; // (the version itself is in `versions_`, by id)
     double ii_eps = std::numeric_limits<double>::infinity(); // the type-II collapse found: error,
     halfedge_descriptor ii_e;                                 // edge (flips in `flips`),
     std::size_t ii_at = 0;                                    // and when it was tested (`removals_`)
@@ -193,6 +196,7 @@ private:
     records_.assign(n, Vertex_record());
     dead_.assign(n, false);
     changed_at_.assign(n, 0);
+    versions_.assign(n, 0);
     removals_ = 0;
     by_id_.assign(n, vertex_descriptor());
     for(const vertex_descriptor v : vertices(tm_)) {
@@ -378,7 +382,7 @@ private:
           return e != collapsed && bool(get(ecm_, e));
         }));
     put(vpm_, kept, pw);
-    ++record(kept).version; // new quadric, point and constraint: its candidates and its neighbours' change
+    ++versions_[get(id_, kept)]; // new quadric, point and constraint: its candidates and its neighbours' change
     record(kept).Q = Q;
     record(kept).fixed = w_fixed;
     record(kept).input_index = removal.kept;
@@ -505,8 +509,9 @@ private:
     std::vector<Candidate>& before = scratch_candidates_;
     before.swap(out);
     out.clear();
-    const bool reuse = !lines_ && r.candidates_version == r.version;
-    r.candidates_version = r.version;
+    const std::uint32_t v_version = versions_[get(id_, v)];
+    const bool reuse = !lines_ && r.candidates_version == v_version;
+    r.candidates_version = v_version;
     std::size_t cursor = 0; // in `before`
     const auto on_line = [this](halfedge_descriptor h) {
       return lines_ && (is_border_edge(h, tm_) || bool(get(ecm_, edge(h, tm_))));
@@ -524,7 +529,7 @@ private:
         continue; // never allowed: not a candidate
       const vertex_descriptor w = target(g, tm_);
       const std::uint32_t w_id = std::uint32_t(get(id_, w));
-      const std::uint32_t w_version = record(w).version;
+      const std::uint32_t w_version = versions_[w_id];
       if(reuse) {
         // the edge's candidates, if kept, are consecutive in `before`, mostly where the last
         // edge's ended (the ring is walked in the same cyclic order)
@@ -624,12 +629,31 @@ private:
       }
       return ok;
     };
-    double d2 = 0.;
+    // Type II on the half-edge collapses of least quadric error that fail type I (the paper
+    // takes the least one; the second one too removes more vertices at little cost): the first
+    // one that works is kept, and taken if no type-I collapse exists (or, with rank_type_II(),
+    // if no type-I collapse of lower error exists). Its test is deferred until its result
+    // matters (most vertices with such a collapse are removed by type I, or change, before):
+    // `ii_sources` holds those half-edge collapses not tested yet, in the order they failed type
+    // I, from `ii_tested` on; the error of the first one is a lower bound of the type-II error
+    // (the error of its collapse plus a non-negative term).
+    const auto type_II_bound = [&r]() {
+      if(r.ii_eps < std::numeric_limits<double>::infinity() || r.ii_tested == r.ii_sources_size)
+        return r.ii_eps;
+      return r.ii_sources[r.ii_tested].second;
+    };
     for(; r.next < candidates.size(); ++r.next) {
       Candidate& c = select_next();
-      if(rank_type_II() && r.ii_eps <= c.error)
-        break; // the type-II collapse found beats every type-I one left
-      const double key = (std::min)(c.error, r.ii_eps); // with HALF_EDGE, the type-II one is a fallback
+      if(rank_type_II()) {
+        if(type_II_bound() <= c.error)
+          test_type_II(r);
+        if(r.ii_eps <= c.error)
+          break; // the type-II collapse found beats every type-I one left
+      }
+      // With HALF_EDGE the type-II one is a fallback: while its bound keeps v at the top, the
+      // type-I candidates are tested on, beyond `limit` (the first that works gives eps_v exactly,
+      // and the type-II test is not needed); it is made once they all failed.
+      const double key = (std::min)(c.error, type_II_bound());
       if(key > limit) { // (never on the first pass of a vertex at the top: then key <= limit)
         r.eps = key;
         return;
@@ -647,21 +671,17 @@ private:
         r.flips.clear();
         return;
       }
-      // Type II on the half-edge collapses of least quadric error that fail type I (the paper
-      // takes the least one; the second one too removes more vertices at little cost): the first
-      // one that works is kept, and taken if no type-I collapse exists (or, with rank_type_II(),
-      // if no type-I collapse of lower error exists).
       if(c.kind == 0 && r.half_edges_tried < type_II_candidates()) {
         ++r.half_edges_tried;
-        if(r.ii_eps == std::numeric_limits<double>::infinity() &&
-           is_type_II_collapse(c.g, tm_, vpm_, traits_, is_fixed(), is_feature(), r.flips, d2,
-                               max_absorbed(), retriangulate())) {
-          r.ii_eps = c.error + (r.lambda + record(target(c.g, tm_)).lambda) * d2;
-          r.ii_e = c.g;
-          r.ii_at = removals_; // (evaluate() may finish later, after removals elsewhere)
+        if(r.ii_eps == std::numeric_limits<double>::infinity()) {
+          if(r.ii_sources_size == r.ii_sources.size())
+            test_type_II(r); // (once stuck: no cap on them)
+          if(r.ii_eps == std::numeric_limits<double>::infinity())
+            r.ii_sources[r.ii_sources_size++] = std::make_pair(c.g, c.error);
         }
       }
     }
+    test_type_II(r);
     r.exact = true;
     r.exact_at = r.ii_at; // when the type-II test was made (meaningless if none was found)
     r.eps = r.ii_eps;
@@ -669,6 +689,23 @@ private:
       r.e = r.ii_e;
       r.type = Removal_type::TYPE_II;
     }
+  }
+
+  /// The deferred type-II tests of `r` (evaluate()), in order, until one works.
+  void test_type_II(Vertex_record& r)
+  {
+    while(r.ii_eps == std::numeric_limits<double>::infinity() && r.ii_tested < r.ii_sources_size) {
+      const auto& source = r.ii_sources[r.ii_tested++];
+      double d2 = 0.;
+      if(is_type_II_collapse(source.first, tm_, vpm_, traits_, is_fixed(), is_feature(), r.flips, d2, max_absorbed(),
+                             retriangulate())) {
+        r.ii_eps = source.second + (r.lambda + record(target(source.first, tm_)).lambda) * d2;
+        r.ii_e = source.first;
+        r.ii_at = removals_; // (evaluate() may finish later, after removals elsewhere)
+      }
+    }
+    if(r.ii_tested == r.ii_sources_size)
+      r.ii_tested = r.ii_sources_size = 0; // all tested: room for more (once stuck, every one)
   }
 
   /// Whether the last failure recorded with `c` (by `is_valid` in evaluate()) shows that its
@@ -696,6 +733,8 @@ private:
     r.next = 0;
     r.moved_tests = 0;
     r.half_edges_tried = 0;
+    r.ii_sources_size = 0;
+    r.ii_tested = 0;
     r.ii_eps = std::numeric_limits<double>::infinity();
     r.flips.clear();
   }
@@ -713,6 +752,7 @@ private:
   Vertex_queue queue_{std::size_t(0)};   // the vertices by eps_v (or a lower bound of it)
   std::size_t live_ = 0;                 // |V|
   std::size_t removals_ = 0;             // made so far
+  std::vector<std::uint32_t> versions_;  // by id: Vertex_record::version, apart for locality
   std::vector<std::size_t> changed_at_;  // by id: the number of the last removal that changed a
                                          // triangle around the vertex, or moved it (0: none)
   std::vector<std::size_t> levels_;      // for visitor.on_level(), in decreasing order
