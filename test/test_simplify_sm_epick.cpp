@@ -81,6 +81,11 @@ TEST_CASE("simplify SM/Epick: refined real meshes at 50 % and 10 %", "[simplify]
       const auto st = simplify_and_check(tm, target, name);
       if(std::string(name) == "elephant.off" || std::string(name) == "fandisk.off" || std::string(name) == "camel.off")
         CHECK(st.stop == DM::Simplification_stop::TARGET_REACHED); // closed meshes: measured reachable
+      // type II, the fallback of the half-edge placement, is tested once every type-I candidate of a
+      // vertex failed (deferred, evaluate()): on these two it removes thousands (measured 1,900 to
+      // 7,600), so none would mean the deferred test is never made
+      if(std::string(name) == "camel.off" || std::string(name) == "fandisk.off")
+        CHECK(st.type_II_removals > st.type_I_removals / 10);
     }
   }
 }
