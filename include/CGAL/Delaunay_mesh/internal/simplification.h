@@ -603,14 +603,29 @@ private:
       return;
     }
     // `next` candidates were tested; the next one to test is the first of the others in the order
-    // of is_tested_after() (a selection: most evaluations test one or two candidates, so a full
-    // sort would mostly be wasted; the list keeps the order type_I_candidates() made it in).
+    // of is_tested_after() (a selection: most evaluations select two candidates, the first failing
+    // and the second above `limit`, so a full sort would mostly be wasted; the list keeps the order
+    // type_I_candidates() made it in). A scan finds the first two; the second is taken without one.
     std::vector<Candidate>& candidates = r.candidates;
-    const auto select_next = [&candidates]() -> Candidate& {
-      std::size_t best = candidates.size();
-      for(std::size_t i = 0; i < candidates.size(); ++i)
-        if(!candidates[i].tested && (best == candidates.size() || is_tested_after(candidates[best], candidates[i])))
+    const std::size_t none = candidates.size();
+    std::size_t second = none; // the next one, if the last scan found it
+    const auto select_next = [&candidates, none, &second]() -> Candidate& {
+      if(second != none) {
+        const std::size_t c = second;
+        second = none;
+        return candidates[c];
+      }
+      std::size_t best = none;
+      for(std::size_t i = 0; i < candidates.size(); ++i) {
+        if(candidates[i].tested)
+          continue;
+        if(best == none || is_tested_after(candidates[best], candidates[i])) {
+          second = best;
           best = i;
+        } else if(second == none || is_tested_after(candidates[second], candidates[i])) {
+          second = i;
+        }
+      }
       return candidates[best];
     };
     const auto is_valid = [this](Candidate& c) {
