@@ -767,7 +767,8 @@ private:
   Vertex_queue queue_{std::size_t(0)};   // the vertices by eps_v (or a lower bound of it)
   std::size_t live_ = 0;                 // |V|
   std::size_t removals_ = 0;             // made so far
-  std::vector<std::uint32_t> versions_;  // by id: Vertex_record::version, apart for locality
+  std::vector<std::uint32_t> versions_;  // by id: the version of the vertex's record (see
+                                         // Vertex_record::candidates_version), apart for locality
   std::vector<std::size_t> changed_at_;  // by id: the number of the last removal that changed a
                                          // triangle around the vertex, or moved it (0: none)
   std::vector<std::size_t> levels_;      // for visitor.on_level(), in decreasing order
