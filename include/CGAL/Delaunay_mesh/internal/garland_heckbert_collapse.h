@@ -131,17 +131,17 @@ public:
   {
     const double bound2 = bound * bound;
     double d2 = 0.;
-    for(const auto v : vertices(other)) {
-      d2 = (std::max)(d2, tree_.squared_distance(other.point(v)));
-      if(d2 > bound2)
+    const auto beyond_bound = [&](const auto& point) { // takes in the distance of `point`
+      d2 = (std::max)(d2, tree_.squared_distance(point));
+      return d2 > bound2;
+    };
+    for(const auto v : vertices(other))
+      if(beyond_bound(other.point(v)))
         return std::sqrt(d2);
-    }
     for(const auto f : faces(other)) {
       const auto h = halfedge(f, other);
-      d2 = (std::max)(d2, tree_.squared_distance(CGAL::centroid(other.point(source(h, other)),
-                                                                other.point(target(h, other)),
-                                                                other.point(target(next(h, other), other)))));
-      if(d2 > bound2)
+      if(beyond_bound(CGAL::centroid(other.point(source(h, other)), other.point(target(h, other)),
+                                     other.point(target(next(h, other), other)))))
         return std::sqrt(d2);
     }
     return std::sqrt(d2);

@@ -138,8 +138,8 @@ class Delaunay_simplification
     std::vector<Candidate> candidates; // of the last bound(), sorted by evaluate()
     std::size_t next = 0;          // candidates tested (Candidate::tested)
     std::size_t moved_tests = 0;   // moved candidates tested
-    std::size_t half_edges_tried = 0; // half-edge candidates that failed type I (type II tried on them)
-    // of those, the ones whose type-II test is deferred (evaluate()), with their errors
+    std::size_t half_edges_tried = 0; // half-edge candidates that failed type I (type II is for them)
+    // of those, the ones whose type-II test is still to make (deferred, evaluate()), with their errors
     std::array<std::pair<halfedge_descriptor, double>, 2> ii_sources;
     std::uint8_t ii_sources_size = 0, ii_tested = 0; // in `ii_sources`, and of them tested
     // What the candidates of v derive from: Q_v, the point of v and whether v is fixed, Q_w and

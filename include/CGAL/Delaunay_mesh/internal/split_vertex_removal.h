@@ -87,8 +87,9 @@ inline double cosine_of_angle_at(const std::array<double, 3>& p, const std::arra
 /// it locally Delaunay, so with its constrained Delaunay triangulation, whose triangle on (p, q)
 /// has for apex a vertex x of largest angle p x q: any other apex would have x inside its
 /// circumcircle, and seen from s. So (p, q) ends with the largest angle of each side opposite it,
-/// and the removal fails if those two sum above pi. The largest angles are found in doubles, every vertex within 1e-9 of the
-/// smallest cosine kept; the decision is the exact `Cotangent_sum_sign_3` of every such pair.
+/// and the removal fails if those two sum above pi. The largest angles are found in doubles, every
+/// vertex within 1e-9 of the smallest cosine kept; the decision is the exact `Cotangent_sum_sign_3`
+/// of every such pair.
 /// (Measured on camel: the type-II test is tried about 36,000 times and succeeds 131 times.)
 template <class TriangleMesh, class VertexPointMap, class Traits>
 bool merged_sub_edge_may_be_delaunay(typename boost::graph_traits<TriangleMesh>::vertex_descriptor s,
