@@ -75,7 +75,7 @@ Refinement_statistics best_of_two_orders(TriangleMesh& tm, VPM vpm, const Traits
     Refinement stack_run(tm, vpm, traits, visitor, origin_map, options); // the caller's cap ends the call
     s = stack_run.run();
     if(s.splits == 0)
-      return s;
+      return stack_run.keep(); // flips only: the output as it is
     stack_run.undo();
   }
   Refinement_options o = options;
@@ -203,7 +203,7 @@ Refinement_statistics adaptive_portfolio(TriangleMesh& tm, VPM vpm, const Traits
       Refinement stack_run(tm, vpm, traits, visitor, origin_map, o);
       best = stack_run.run();
       if(best.splits == 0)
-        return best;
+        return stack_run.keep(); // flips only: the output as it is
       best_trial = STACK_RUN;
       stack_run.undo();
     } catch(const Split_limit_exceeded&) { // the caller's cap

@@ -3,8 +3,8 @@
  * SPDX-License-Identifier: LGPL-3.0-or-later
  *
  * The local operations of the refinement, on CGAL's Euler operations (a split, a flip, and the
- * collapse that removes a redundant split vertex again), and the count of the vertices that have
- * faces.
+ * collapse that removes a redundant split vertex again), the room for the splits of a run, and the
+ * count of the vertices that have faces.
  *
  *   split (a, b) at s:                 flip (p, q) to (r, s):
  *
@@ -106,6 +106,21 @@ void collect_removed_elements(CGAL::Surface_mesh<P>& sm, const MayMove& may_move
       return;
   }
   sm.collect_garbage();
+}
+
+/// Room in a `Surface_mesh` for `splits` more split vertices (a split adds one vertex, at most
+/// three edges and two faces), so that a run grows its property arrays once, not by repeated
+/// doubling, each of which copies the arrays and touches new pages (a reserve that is never used
+/// touches none). Other mesh types allocate element by element, and a vector-based halfedge data
+/// structure would invalidate its handles: nothing is done for them.
+template <class TriangleMesh>
+void reserve_for_splits(TriangleMesh&, std::size_t)
+{}
+
+template <class P>
+void reserve_for_splits(CGAL::Surface_mesh<P>& sm, std::size_t splits)
+{
+  sm.reserve(sm.num_vertices() + splits, sm.num_edges() + 3 * splits, sm.num_faces() + 2 * splits);
 }
 
 /// The vertices of `tm` that have faces (isolated vertices are not part of the surface; a

@@ -164,12 +164,28 @@ public:
 
   /// After a successful run() whose result the call returns: with `remove_redundant_splits`, the
   /// split vertices that the Delaunay mesh does not need are removed again (split_vertex_removal.h;
-  /// no undo() after that), the visitor is told of each, a `Surface_mesh` under the default visitor
-  /// loses the removed elements, and the statistics count the output again. Returns them.
+  /// no undo() after that), the visitor is told of each, and a `Surface_mesh` under the default
+  /// visitor loses the removed elements. Then the output is measured: its NLD edges, counted
+  /// exactly, and the deviations of its split points. Returns the statistics of the output.
   Refinement_statistics keep()
   {
-    if(!options_.remove_redundant_splits || stats_.splits == 0)
-      return stats_;
+    if(options_.remove_redundant_splits && stats_.splits > 0)
+      remove_redundant_splits();
+    stats_.nld_after = number_of_nld_edges(tm_, vpm_, traits_);
+    measure_split_point_deviations(true);
+    return stats_;
+  }
+
+private:
+  struct Near_planar_region_stuck
+  {
+    std::int32_t region;
+  };
+  static constexpr int maximum_near_planar_attempts = 8;
+
+  /// The removal of the redundant splits, for keep().
+  void remove_redundant_splits()
+  {
     journal_.release();
     const auto is_split = [this](vertex_descriptor v) { return !is_input_vertex(v); };
     const auto on_input_edge = [this](edge_descriptor e) { return get(edge_data_, e).input_edge >= 0; };
@@ -189,36 +205,24 @@ public:
           visitor_.on_flip(h);
         });
     if(removed == 0)
-      return stats_;
+      return;
     stats_.splits -= removed;
     stats_.removed_splits = removed;
-    // of the vertices that stay (run() measured them all, inside its undo: a bound too far throws
-    // there, with the mesh given back)
-    stats_.largest_split_point_deviation = stats_.largest_relative_split_point_deviation = 0.;
-    measure_split_point_deviations();
-    stats_.nld_after = number_of_nld_edges(tm_, vpm_, traits_);
     if constexpr(std::is_same<Visitor, Default_refinement_visitor>::value)
       collect_removed_elements(tm_, is_split); // the input vertices keep their indices; nobody holds
                                                // a descriptor of a split vertex
-    return stats_;
   }
-
-private:
-  struct Near_planar_region_stuck
-  {
-    std::int32_t region;
-  };
-  static constexpr int maximum_near_planar_attempts = 8;
 
   /// One attempt of Algorithm 2 on the mesh as it came in.
   Refinement_statistics refine(const CGAL::Real_timer& timer)
   {
     initialize();        // line 1: C_e; and the planar regions, within which flips keep the surface
     collect_nld_edges(); // line 2: the flippable NLD edges to flip, the others in S
+    reserve_for_splits(tm_, expected_splits());
     try {
       flip_region();     // line 2: Lawson's flips
       loop();            // lines 3-6
-      measure_split_point_deviations();
+      measure_split_point_deviations(false); // the check, inside the undo: a bound too far throws
     } catch(...) {
       roll_back(); // the split cap, the rounding limits of inexact kernels, or the visitor's own
       throw;
@@ -261,6 +265,15 @@ private:
       cascade_limit_ = (std::max)(std::size_t(1), std::size_t(options_.cascade_splits_per_nld_edge *
                                                               double(stats_.nld_before.non_flippable +
                                                                      stats_.nld_before.boundary)));
+  }
+
+  /// The room a run reserves: `reserved_splits_per_nld_edge` splits per NLD edge of the input to
+  /// split (most meshes need 1.5 to 5), within the cap of the run.
+  static constexpr std::size_t reserved_splits_per_nld_edge = 6;
+  std::size_t expected_splits() const
+  {
+    const std::size_t nld = stats_.nld_before.non_flippable + stats_.nld_before.boundary;
+    return (std::min)(options_.maximum_number_of_splits, reserved_splits_per_nld_edge * nld + 16);
   }
 
   /// Lines 3-6: while S is not empty, pop an edge; skip it if it became locally Delaunay, flip it
@@ -311,8 +324,6 @@ private:
     if(!options_.keep_journal)
       journal_.release();
     visitor_.on_progress(stats_.splits, 0);
-
-    stats_.nld_after = number_of_nld_edges(tm_, vpm_, traits_);
     for(std::size_t r = 0; r < region_moved_.size(); ++r)
       if(region_moved_[r])
         stats_.largest_surface_deviation = (std::max)(stats_.largest_surface_deviation, region_thickness_[r]);
@@ -321,11 +332,15 @@ private:
   }
 
   /// The distance of every new vertex's stored point from the exact point of its input edge it
-  /// stands for (internal/rounding.h), checked against the bound of the way it was made.
-  void measure_split_point_deviations()
+  /// stands for (internal/rounding.h), checked against the bound of the way it was made; with
+  /// `output`, the largest one, absolute and relative to the shortest edge at the vertex, goes to
+  /// the statistics (of the output only: the check needs no neighbour, the relative measure does).
+  void measure_split_point_deviations(bool output)
   {
     if(exact_constructions && !options_.round_split_points)
       return; // stored exactly: deviation 0
+    if(output)
+      stats_.largest_split_point_deviation = stats_.largest_relative_split_point_deviation = 0.;
     for(const vertex_descriptor v : vertices(tm_)) {
       const Vertex_data& vd = get(vertex_data_, v);
       if(vd.input_edge < 0)
@@ -340,11 +355,15 @@ private:
         throw std::runtime_error("Delaunay_mesh: a stored split point is farther from its input edge than the "
                                  "rounding of its construction allows (a traits class whose point construction "
                                  "is not a + t (b - a)?)");
-      double shortest = (std::numeric_limits<double>::max)();
-      for(const halfedge_descriptor g : CGAL::halfedges_around_target(v, tm_)) {
-        const std::array<double, 3> q = unscaled_xyz(source(g, tm_));
-        shortest = (std::min)(shortest, std::hypot(q[0] - p[0], q[1] - p[1], q[2] - p[2]));
-      }
+      if(!output)
+        continue;
+      // the shortest edge at v, from squared lengths in the scaled coordinates of xyz() (no
+      // overflow), with one square root
+      const std::array<double, 3> ps = xyz(v);
+      double shortest2 = (std::numeric_limits<double>::max)();
+      for(const halfedge_descriptor g : CGAL::halfedges_around_target(v, tm_))
+        shortest2 = (std::min)(shortest2, squared_distance_3d(ps, xyz(source(g, tm_))));
+      const double shortest = std::sqrt(shortest2) / scale_;
       stats_.largest_split_point_deviation = (std::max)(stats_.largest_split_point_deviation, d.distance);
       stats_.largest_relative_split_point_deviation =
           (std::max)(stats_.largest_relative_split_point_deviation, d.distance / shortest);
