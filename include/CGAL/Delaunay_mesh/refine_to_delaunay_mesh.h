@@ -343,7 +343,8 @@ Refinement_statistics adaptive_portfolio(TriangleMesh& tm, VPM vpm, const Traits
 ///
 /// The split rule is `Split_rule::ADAPTIVE` unless `split_rule` says otherwise: candidate points of
 /// the edge weighed by a look-ahead (how many of the six edges the split makes or changes would be
-/// NLD), its work list ordered by `Processing_order::PRIORITY`, with a last resort on runs whose
+/// NLD), its work list ordered by `Processing_order::PRIORITY` and, by default, the same rule with
+/// `Processing_order::STACK` too, the smaller result kept (`BEST_OF_PRIORITY_AND_STACK`), with a last resort on runs whose
 /// splits cascade (the first run stopped at 8 splits per NLD edge to split, then up to five more
 /// runs, the smallest result kept; see \ref Delaunay_mesh_split_rules "Split rules").
 ///
@@ -391,7 +392,7 @@ Refinement_statistics adaptive_portfolio(TriangleMesh& tm, VPM vpm, const Traits
 ///   \cgalParamNBegin{processing_order}
 ///     \cgalParamDescription{the order of the work list (`Delaunay_mesh::parameters::processing_order()`)}
 ///     \cgalParamType{`Processing_order`}
-///     \cgalParamDefault{`Processing_order::PRIORITY` with `Split_rule::ADAPTIVE`, else `Processing_order::STACK`}
+///     \cgalParamDefault{`Processing_order::BEST_OF_PRIORITY_AND_STACK` with `Split_rule::ADAPTIVE`, else `Processing_order::STACK`}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{vertex_origin_map}
 ///     \cgalParamDescription{receives the input edge and parameter of every inserted vertex
