@@ -168,28 +168,24 @@ inline bool static_normal_agreement(const double* v, const double* w, const doub
 inline bool static_cotangent_sum_sign(const double* p, const double* q, const double* r, const double* s,
                                       CGAL::Sign& result)
 {
-  struct Terms { double d, d_abs, n2, n2_abs; };
-  const auto terms = [](const double* a, const double* b, const double* o) {
-    const double ux = a[0] - o[0], uy = a[1] - o[1], uz = a[2] - o[2];
-    const double vx = b[0] - o[0], vy = b[1] - o[1], vz = b[2] - o[2];
-    Terms t;
-    t.d = ux * vx + uy * vy + uz * vz;
-    t.d_abs = std::abs(ux * vx) + std::abs(uy * vy) + std::abs(uz * vz);
-    const double cx = uy * vz - uz * vy, cy = uz * vx - ux * vz, cz = ux * vy - uy * vx;
-    const double ax = std::abs(uy * vz) + std::abs(uz * vy), ay = std::abs(uz * vx) + std::abs(ux * vz),
-                 az = std::abs(ux * vy) + std::abs(uy * vx);
-    t.n2 = cx * cx + cy * cy + cz * cz;
-    t.n2_abs = ax * ax + ay * ay + az * az;
+  // The dot products first: where both signs are certain and equal, so is the sign of the sum,
+  // degenerate triangles included (see Cotangent_sum_sign_3_impl), and the cross products, the
+  // larger part of the work, are not needed. That is the most frequent case (two acute angles).
+  struct Dot { double ux, uy, uz, vx, vy, vz, d, d_abs; };
+  const auto dot = [](const double* a, const double* b, const double* o) {
+    Dot t;
+    t.ux = a[0] - o[0]; t.uy = a[1] - o[1]; t.uz = a[2] - o[2];
+    t.vx = b[0] - o[0]; t.vy = b[1] - o[1]; t.vz = b[2] - o[2];
+    t.d = t.ux * t.vx + t.uy * t.vy + t.uz * t.vz;
+    t.d_abs = std::abs(t.ux * t.vx) + std::abs(t.uy * t.vy) + std::abs(t.uz * t.vz);
     return t;
   };
-  const Terms tr = terms(p, q, r), ts = terms(p, q, s);
-  for(const double m : {tr.d_abs, ts.d_abs, tr.n2_abs, ts.n2_abs})
+  const Dot tr = dot(p, q, r), ts = dot(p, q, s);
+  for(const double m : {tr.d_abs, ts.d_abs})
     if(!(m > 1e-120 && m < 1e120))
       return false;
   const double eps_d = 1e-14, eps_n = 1e-13, eps_c = 1e-12;
-  if(!(tr.n2 > eps_n * tr.n2_abs) || !(ts.n2 > eps_n * ts.n2_abs))
-    return false; // a (nearly) degenerate triangle: let the exact path decide
-  const auto certain_sign = [eps_d](const Terms& t, CGAL::Sign& sg) {
+  const auto certain_sign = [eps_d](const Dot& t, CGAL::Sign& sg) {
     if(t.d > eps_d * t.d_abs) { sg = CGAL::POSITIVE; return true; }
     if(t.d < -eps_d * t.d_abs) { sg = CGAL::NEGATIVE; return true; }
     return false;
@@ -201,8 +197,22 @@ inline bool static_cotangent_sum_sign(const double* p, const double* q, const do
     result = sr;
     return true;
   }
-  const double A = tr.d * tr.d * ts.n2, B = ts.d * ts.d * tr.n2;
-  const double bound = eps_c * (tr.d_abs * tr.d_abs * ts.n2_abs + ts.d_abs * ts.d_abs * tr.n2_abs);
+  // Opposite signs: the squared cross products decide which term is larger.
+  struct Cross { double n2, n2_abs; };
+  const auto cross = [](const Dot& t) {
+    const double cx = t.uy * t.vz - t.uz * t.vy, cy = t.uz * t.vx - t.ux * t.vz, cz = t.ux * t.vy - t.uy * t.vx;
+    const double ax = std::abs(t.uy * t.vz) + std::abs(t.uz * t.vy), ay = std::abs(t.uz * t.vx) + std::abs(t.ux * t.vz),
+                 az = std::abs(t.ux * t.vy) + std::abs(t.uy * t.vx);
+    return Cross{cx * cx + cy * cy + cz * cz, ax * ax + ay * ay + az * az};
+  };
+  const Cross cr = cross(tr), cs = cross(ts);
+  for(const double m : {cr.n2_abs, cs.n2_abs})
+    if(!(m > 1e-120 && m < 1e120))
+      return false;
+  if(!(cr.n2 > eps_n * cr.n2_abs) || !(cs.n2 > eps_n * cs.n2_abs))
+    return false; // a (nearly) degenerate triangle: let the exact path decide
+  const double A = tr.d * tr.d * cs.n2, B = ts.d * ts.d * cr.n2;
+  const double bound = eps_c * (tr.d_abs * tr.d_abs * cs.n2_abs + ts.d_abs * ts.d_abs * cr.n2_abs);
   if(A - B > bound) { result = sr; return true; }
   if(B - A > bound) { result = ss; return true; }
   return false;
