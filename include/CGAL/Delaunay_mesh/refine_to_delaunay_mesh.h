@@ -62,8 +62,8 @@ void restart(TriangleMesh& tm, Visitor& visitor)
 
 /// `Processing_order::BEST_OF_PRIORITY_AND_STACK` with a rule other than `Split_rule::ADAPTIVE`:
 /// the stack run; if it made splits, it is undone and the priority run follows, capped at one split
-/// fewer; if that one does not finish below the cap, the stack run is made again (the undo journal
-/// cannot replay it).
+/// fewer; if that one does not finish below the cap, the stack run is made again: replayed from its
+/// recorded changes on a `Surface_mesh` (`Delaunay_refinement::replay()`), run again otherwise.
 template <class Refinement, class TriangleMesh, class VPM, class Traits, class Visitor, class OriginMap>
 Refinement_statistics best_of_two_orders(TriangleMesh& tm, VPM vpm, const Traits& traits, Visitor visitor,
                                          OriginMap origin_map, Refinement_options options)
@@ -71,8 +71,15 @@ Refinement_statistics best_of_two_orders(TriangleMesh& tm, VPM vpm, const Traits
   options.order = Processing_order::STACK;
   options.keep_journal = true;
   Refinement_statistics s;
+  typename Refinement::Input_edges input_edges; // lent from run to run (the same input mesh)
+  std::vector<typename Refinement::Operation> stack_log; // for a replay of the stack run
+  bool stack_recorded = false;
   {
     Refinement stack_run(tm, vpm, traits, visitor, origin_map, options); // the caller's cap ends the call
+    stack_run.share_input_edges(&input_edges); // computed once, by the first run
+    stack_recorded = stack_run.can_record();
+    if(stack_recorded)
+      stack_run.record_operations(&stack_log);
     s = stack_run.run();
     if(s.splits == 0)
       return stack_run.keep(); // flips only: the output as it is
@@ -86,6 +93,7 @@ Refinement_statistics best_of_two_orders(TriangleMesh& tm, VPM vpm, const Traits
   bool stack_again = false; // the priority run was not smaller, or did not finish (rolled back)
   try {
     Refinement priority_run(tm, vpm, traits, visitor, origin_map, o);
+    priority_run.share_input_edges(&input_edges); // computed once, by the first run
     priority_run.run();
     s = priority_run.keep();
   } catch(const Split_limit_exceeded&) {
@@ -95,11 +103,15 @@ Refinement_statistics best_of_two_orders(TriangleMesh& tm, VPM vpm, const Traits
   } catch(const Work_limit_reached&) {
     stack_again = true;
   }
-  if(stack_again) {
+  if(stack_again) { // the stack run again: replayed where it was recorded
     options.keep_journal = false;
     restart(tm, visitor);
     Refinement again(tm, vpm, traits, visitor, origin_map, options);
-    again.run();
+    again.share_input_edges(&input_edges); // computed once, by the first run
+    if(stack_recorded && again.can_record())
+      again.replay(stack_log, s);
+    else
+      again.run();
     s = again.keep();
   }
   return s;
@@ -109,7 +121,7 @@ Refinement_statistics best_of_two_orders(TriangleMesh& tm, VPM vpm, const Traits
 /// default visitor. With `compare_orders` (`Processing_order::BEST_OF_PRIORITY_AND_STACK`) the
 /// first trial below, the local rule with the stack order (stopped), is made first, and the local
 /// rule's run then capped at one split fewer; when that run stops at the cap, the stack run is kept
-/// (made again) if it took at most `stack_win_splits_per_nld_edge` splits per NLD edge, and Dyer's
+/// (made again, by a replay where possible) if it took at most `stack_win_splits_per_nld_edge` splits per NLD edge, and Dyer's
 /// rule and the protected adaptive rule below are tried first otherwise. The local rule runs first otherwise, and is stopped (the mesh given back by the undo
 /// journal) as soon as it makes more than `cascade_splits_per_nld_edge` splits per NLD edge of the
 /// input to split — its splits cascade, a thing of CAD meshes with long thin fans and of zigzag
@@ -194,6 +206,10 @@ Refinement_statistics adaptive_portfolio(TriangleMesh& tm, VPM vpm, const Traits
   // then the last one made, and the stack run costs one run.
   CGAL_precondition(!compare_orders || user.order == Processing_order::PRIORITY);
   const bool stack_first = compare_orders;
+  typename Refinement::Input_edges input_edges; // lent from run to run (the same input mesh)
+  // The changes of that stack run, so that it is replayed, not made again, when it wins
+  std::vector<typename Refinement::Operation> stack_log;
+  bool stack_recorded = false;
   if(stack_first) {
     Refinement_options o = user;
     o.order = Processing_order::STACK;
@@ -201,6 +217,10 @@ Refinement_statistics adaptive_portfolio(TriangleMesh& tm, VPM vpm, const Traits
     o.keep_journal = true;
     try {
       Refinement stack_run(tm, vpm, traits, visitor, origin_map, o);
+      stack_run.share_input_edges(&input_edges); // computed once, by the first run
+      stack_recorded = stack_run.can_record();
+      if(stack_recorded)
+        stack_run.record_operations(&stack_log);
       best = stack_run.run();
       if(best.splits == 0)
         return stack_run.keep(); // flips only: the output as it is
@@ -226,6 +246,7 @@ Refinement_statistics adaptive_portfolio(TriangleMesh& tm, VPM vpm, const Traits
     local.keep_journal = true; // the journal is written anyway; kept, it can undo a large result
     try {
       Refinement first(tm, vpm, traits, visitor, origin_map, local);
+      first.share_input_edges(&input_edges); // computed once, by the first run
       const Refinement_statistics s = first.run();
       if(!more_splits_per_nld_edge_than(s, rival_splits_per_nld_edge))
         return first.keep();
@@ -281,6 +302,7 @@ Refinement_statistics adaptive_portfolio(TriangleMesh& tm, VPM vpm, const Traits
       o.cascade_splits_per_nld_edge = trial_splits_per_nld_edge; // Dyer's run failed, and no cap bounds these
     restart(tm, visitor);
     Refinement trial(tm, vpm, traits, visitor, origin_map, o);
+    trial.share_input_edges(&input_edges); // computed once, by the first run
     try {
       best = trial.run();
       best_trial = k;
@@ -311,7 +333,11 @@ Refinement_statistics adaptive_portfolio(TriangleMesh& tm, VPM vpm, const Traits
     o.protect_angle = trials[best_trial].protect_angle;
     restart(tm, visitor);
     Refinement final_run(tm, vpm, traits, visitor, origin_map, o);
-    final_run.run();
+    final_run.share_input_edges(&input_edges); // computed once, by the first run
+    if(best_trial == STACK_RUN && stack_recorded && final_run.can_record())
+      final_run.replay(stack_log, best); // (best holds that run's statistics)
+    else
+      final_run.run();
     best = final_run.keep();
   }
   return best;

@@ -3,8 +3,8 @@
  * SPDX-License-Identifier: LGPL-3.0-or-later
  *
  * The local operations of the refinement, on CGAL's Euler operations (a split, a flip, and the
- * collapse that removes a redundant split vertex again), the room for the splits of a run, and the
- * count of the vertices that have faces.
+ * collapse that removes a redundant split vertex again), the room for the splits of a run, whether
+ * a run can be replayed by vertex descriptors, and the count of the vertices that have faces.
  *
  *   split (a, b) at s:                 flip (p, q) to (r, s):
  *
@@ -27,6 +27,7 @@
 #include <boost/graph/graph_traits.hpp>
 
 #include <cstddef>
+#include <type_traits>
 
 namespace CGAL {
 namespace Delaunay_mesh {
@@ -121,6 +122,30 @@ template <class P>
 void reserve_for_splits(CGAL::Surface_mesh<P>& sm, std::size_t splits)
 {
   sm.reserve(sm.num_vertices() + splits, sm.num_edges() + 3 * splits, sm.num_faces() + 2 * splits);
+}
+
+/// Whether the descriptors of a mesh type are indices that a run, its undo and the collection of
+/// the removed elements give back as they were (a `Surface_mesh` appends what it adds when it has
+/// no removed elements), so that a run can be replayed by vertex descriptors (refinement.h).
+template <class TriangleMesh>
+struct Has_stable_indices : std::false_type
+{};
+
+template <class P>
+struct Has_stable_indices<CGAL::Surface_mesh<P> > : std::true_type
+{};
+
+/// Whether `tm` holds removed elements (only a `Surface_mesh` keeps them).
+template <class TriangleMesh>
+bool has_garbage(const TriangleMesh&)
+{
+  return false;
+}
+
+template <class P>
+bool has_garbage(const CGAL::Surface_mesh<P>& sm)
+{
+  return sm.has_garbage();
 }
 
 /// The vertices of `tm` that have faces (isolated vertices are not part of the surface; a

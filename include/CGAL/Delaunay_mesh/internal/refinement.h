@@ -141,6 +141,86 @@ public:
       corner_angle_(get(CGAL::dynamic_vertex_property_t<double>(), tm))
   {}
 
+  /// One change of a run, for replay(): the split of the edge from `a` to `b` (the half-edge
+  /// with a face that was split) at parameter `t` of input edge `e_in`, at the stored point `p`,
+  /// or the flip of the edge from `a` to `b`. Vertices, not half-edges, name the edge: a vertex
+  /// keeps its index through an undo and a replay (a split appends one), while the undo may give
+  /// an edge's half-edges back in the other direction.
+  struct Operation
+  {
+    bool split = false;
+    vertex_descriptor a, b;
+    std::int32_t e_in = -1;
+    double t = 0.;
+    Point_3 p;
+    bool right_angle = false;
+  };
+
+  /// The input edges with their candidate pools, computed by the first run of a call and lent to
+  /// the next ones (share_input_edges()): every run starts on the same input mesh.
+  typedef std::vector<Input_edge> Input_edges;
+
+  /// The input edges are taken from `*cache` if a run before filled it (else computed), and put
+  /// back there when this object goes. For runs on the same input mesh only (the drivers in
+  /// refine_to_delaunay_mesh.h, after an undo).
+  void share_input_edges(Input_edges* cache) { input_cache_ = cache; }
+
+  ~Delaunay_refinement()
+  {
+    if(input_cache_ != nullptr && input_cache_->empty())
+      input_cache_->swap(input_edges_);
+  }
+  Delaunay_refinement(const Delaunay_refinement&) = delete;
+  Delaunay_refinement& operator=(const Delaunay_refinement&) = delete;
+
+  /// Whether a run of this class can be made again by replay(): the descriptors must be indices
+  /// that an undo and the collection of its removed elements give back (a `Surface_mesh` without
+  /// removed elements of the caller's), and the regions exactly planar (a near-planar run may
+  /// restart with other regions).
+  bool can_record() const { return Has_stable_indices<TriangleMesh>::value && !has_garbage(tm_) && !near_planar(); }
+
+  /// The next run writes its changes, in order, to `*log` (see can_record()).
+  void record_operations(std::vector<Operation>* log) { log_ = log; }
+
+  /// The run that wrote `log` and returned `recorded`, made again on the mesh as it came in to
+  /// that run, without its decisions: the same splits at the same points and the same flips in
+  /// the same order, told to the visitor in that order (`on_progress()` once, at the end); the
+  /// statistics are those of the run. For the stack run that won the comparison of the two
+  /// orders, which the undo journal had undone: about the cost of the mesh operations alone.
+  Refinement_statistics replay(const std::vector<Operation>& log, const Refinement_statistics& recorded)
+  {
+    CGAL_precondition(can_record());
+    CGAL::Real_timer timer;
+    timer.start();
+    initialize();
+    reserve_for_splits(tm_, recorded.splits);
+    try {
+      std::size_t flips_here = 0;
+      for(const Operation& op : log) {
+        const auto hb = halfedge(op.a, op.b, tm_);
+        CGAL_assertion(hb.second);
+        if(!op.split) {
+          flip(hb.first, edge(hb.first, tm_), flips_here);
+          continue;
+        }
+        flips_here = 0;
+        const vertex_descriptor s = split_edge(hb.first, op.e_in, op.t, op.p);
+        if(op.right_angle)
+          mark_right_angle(s);
+      }
+      measure_split_point_deviations(false);
+    } catch(...) {
+      roll_back();
+      throw;
+    }
+    CGAL_assertion(stats_.splits == recorded.splits && stats_.flips == recorded.flips);
+    const Refinement_statistics made = stats_;
+    stats_ = recorded;
+    stats_.boundary_splits = made.boundary_splits;
+    stats_.right_angle_splits = made.right_angle_splits;
+    return finish(timer);
+  }
+
   /// Algorithm 2 (the steps at the top of this file). With near-planar regions, a region whose
   /// flips get stuck (an NLD edge on no input edge that cannot be flipped, or flips that do not
   /// end: possible only on faces that are not exactly coplanar) is given back (undo journal) and
@@ -446,6 +526,21 @@ private:
   /// edge of the mesh lies on the input edge of the same index.
   void collect_input_edges()
   {
+    if(input_cache_ != nullptr && input_edges_.empty() && !input_cache_->empty()) {
+      input_edges_.swap(*input_cache_); // from the run before, on the same mesh
+      CGAL_assertion(input_edges_.size() == std::size_t(edges(tm_).size()));
+      std::int32_t i = 0;
+      for(const edge_descriptor e : edges(tm_)) {
+        Input_edge& ie = input_edges_[std::size_t(i)];
+        CGAL_assertion((ie.source == source(halfedge(e, tm_), tm_) && ie.target == target(halfedge(e, tm_), tm_)) ||
+                       (ie.source == target(halfedge(e, tm_), tm_) && ie.target == source(halfedge(e, tm_), tm_)));
+        ie.off_pool_splits = 0;
+        Edge_data d;
+        d.input_edge = i++;
+        put(edge_data_, e, d);
+      }
+      return;
+    }
     const Edge_candidates candidates = candidate_samples_of_edges(tm_, [this](vertex_descriptor v) { return xyz(v); });
     input_edges_.reserve(candidates.lengths.size());
     for(const edge_descriptor e : edges(tm_)) {
@@ -746,6 +841,12 @@ private:
         region_moved_[region] = true;
         stats_.largest_flip_deviation = (std::max)(stats_.largest_flip_deviation, flip_deviation(h, region));
       }
+    }
+    if(log_ != nullptr) {
+      Operation op;
+      op.a = source(h, tm_);
+      op.b = target(h, tm_);
+      log_->push_back(op);
     }
     CGAL::Euler::flip_edge(h, tm_);
     journal_.flipped(e);
@@ -1368,17 +1469,33 @@ private:
     const Input_edge& ie = input_edges_[e_in];
     const Point_3 p = exact_point ? *exact_point : split_point(ie, t);
     check_split_point(h, p);
-    const vertex_descriptor s = split_edge(h, e_in, t, p);
-    if(right_angle) {
-      Vertex_data vd = get(vertex_data_, s);
-      vd.right_angle = true;
-      put(vertex_data_, s, vd);
-      ++stats_.right_angle_splits;
+    if(log_ != nullptr) {
+      Operation op;
+      op.split = true;
+      op.a = source(h, tm_);
+      op.b = target(h, tm_);
+      op.e_in = e_in;
+      op.t = t;
+      op.p = p;
+      op.right_angle = right_angle;
+      log_->push_back(op);
     }
+    const vertex_descriptor s = split_edge(h, e_in, t, p);
+    if(right_angle)
+      mark_right_angle(s);
     push_new_nld_edges(s);
     flip_region();
     if(has_corners_)
       check_corners_after_split(s, ie, t);
+  }
+
+  /// The split vertex `s` was moved off its edge to keep right angles (right_angle_point()).
+  void mark_right_angle(vertex_descriptor s)
+  {
+    Vertex_data vd = get(vertex_data_, s);
+    vd.right_angle = true;
+    put(vertex_data_, s, vd);
+    ++stats_.right_angle_splits;
   }
 
   /// Throws when the split cap or the cascade bound is reached, or when `t` is not strictly inside
@@ -1552,6 +1669,8 @@ private:
   std::size_t examined_ = 0, work_limit_ = 0; // edges examined, and the safety net
   std::deque<edge_descriptor> work_; // S
   std::vector<std::pair<double, edge_descriptor> > priority_work_; // S as a heap, for Processing_order::PRIORITY
+  std::vector<Operation>* log_ = nullptr; // record_operations()
+  Input_edges* input_cache_ = nullptr;    // share_input_edges()
   std::vector<edge_descriptor> flips_;
   Refinement_statistics stats_;
 };
