@@ -465,6 +465,51 @@ void refine_all_variants(const Mesh& tm, const std::string& what)
   }
 }
 
+/// Where the stack run wins the comparison of the two orders (fandisk: 604 splits made against
+/// 620 with the priority order, `Epick`), the default's result on a `Surface_mesh` is that run
+/// replayed from its recorded changes, not made again: it must be the result of the stack order
+/// alone, vertex for vertex (the same points, bit for bit, in the same order) and face for face,
+/// with the same statistics, and the visitor (with on_restart()) is told of the replayed splits.
+template <class Mesh>
+void stack_win_is_replayed_exactly(const std::string& file, const std::string& tag)
+{
+  const Mesh input = load_mesh<Mesh>(file);
+  Mesh by_default = input, stack = input, priority = input;
+  const auto sd = refine_and_check(by_default, tag + " " + file + " (default order)");
+  const auto ss = DM::refine_to_delaunay_mesh(stack, DMP::processing_order(DM::Processing_order::STACK));
+  const auto sp = DM::refine_to_delaunay_mesh(priority, DMP::processing_order(DM::Processing_order::PRIORITY));
+  INFO(tag << " " << file << ": splits made, stack " << ss.splits + ss.removed_splits << ", priority "
+           << sp.splits + sp.removed_splits);
+  REQUIRE(ss.splits + ss.removed_splits < sp.splits + sp.removed_splits); // the stack wins here
+  CHECK(sd.splits == ss.splits);
+  CHECK(sd.removed_splits == ss.removed_splits);
+  CHECK(sd.flips == ss.flips);
+  CHECK(sd.boundary_splits == ss.boundary_splits);
+  CHECK(sd.candidate_misses == ss.candidate_misses);
+  CHECK(sd.nld_after == 0);
+  REQUIRE(vertices(by_default).size() == vertices(stack).size());
+  std::size_t same_points = 0;
+  auto vs = vertices(stack).begin();
+  for(const auto v : vertices(by_default)) {
+    if(get(CGAL::vertex_point, by_default, v) == get(CGAL::vertex_point, stack, *vs) && std::size_t(v) == std::size_t(*vs))
+      ++same_points;
+    ++vs;
+  }
+  CHECK(same_points == vertices(stack).size());
+  const auto face_set = [](const Mesh& tm) {
+    std::set<std::array<std::size_t, 3> > out;
+    for(const auto f : faces(tm)) {
+      const auto h = halfedge(f, tm);
+      std::array<std::size_t, 3> t{{std::size_t(source(h, tm)), std::size_t(target(h, tm)),
+                                    std::size_t(target(next(h, tm), tm))}};
+      std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end()); // the orientation kept
+      out.insert(t);
+    }
+    return out;
+  };
+  CHECK(face_set(by_default) == face_set(stack));
+}
+
 /// An anisotropic torus (400 x 8 vertices, radii 3 and 1: triangles of aspect ratio about 12 on the
 /// outer equator, 25 on the inner one): the default rule finishes on both kernels, without a rounding
 /// failure, Delaunay, input vertices kept. Measured with the tests' visitor, which accepts restarts

@@ -35,6 +35,7 @@ TEST_CASE("SM/Epeck the filter of the redundant splits is necessary (pig)", "[re
 TEST_CASE("SM/Epeck anisotropic torus, default rule", "[refine][anisotropic][sm][epeck]") { dmt::anisotropic_torus<Mesh>(TAG); }
 TEST_CASE("SM/Epeck squashed torus: no more splits than the midpoint rule", "[refine][anisotropic][sm][epeck]") { dmt::squashed_torus_against_the_midpoint_rule<Mesh>(TAG); }
 TEST_CASE("SM/Epeck CAD mesh blade, default rule", "[refine][real][cad][sm][epeck]") { dmt::cad_mesh<Mesh>("blade.off", TAG, 400); }
+TEST_CASE("SM/Epeck the stack run that wins is replayed, not made again (fandisk)", "[refine][real][order][sm][epeck]") { dmt::stack_win_is_replayed_exactly<Mesh>("fandisk.off", TAG); }
 TEST_CASE("SM/Epeck split cap", "[refine][split-limit][sm][epeck]")
 {
   dmt::check_split_limit(dmt::build_mesh<Mesh>(dmt::obtuse_strip(5, 0.25, 0.125)), TAG + " strip");

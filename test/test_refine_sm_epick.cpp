@@ -48,6 +48,7 @@ TEST_CASE("SM/Epick squashed rows on a cylinder: one split per NLD edge", "[refi
 TEST_CASE("SM/Epick CAD mesh pinion, default rule", "[refine][real][cad][sm][epick]") { dmt::cad_mesh<Mesh>("pinion.off", TAG, 1000); }
 TEST_CASE("SM/Epick the last resort under a visitor with on_restart", "[refine][real][cad][visitor][sm][epick]") { dmt::last_resort_restarts_the_visitor<Mesh>(TAG); }
 TEST_CASE("SM/Epick rivals of the local rule on a small CAD mesh (dragknob)", "[refine][real][cad][sm][epick]") { dmt::rivals_on_a_small_cad_mesh<Mesh>(TAG); }
+TEST_CASE("SM/Epick the stack run that wins is replayed, not made again (fandisk)", "[refine][real][order][sm][epick]") { dmt::stack_win_is_replayed_exactly<Mesh>("fandisk.off", TAG); }
 
 TEST_CASE("SM/Epick isolated vertices are left untouched", "[refine][hand-built][sm][epick]")
 {

@@ -70,7 +70,8 @@ enum class Processing_order
   /// `Split_rule::ADAPTIVE`'s order in its runs; see \ref Delaunay_mesh_split_rules)
   PRIORITY,
   /// `STACK`, then, if that run made splits, `PRIORITY` capped at one split fewer; the smaller
-  /// result is kept (the stack run made again when it was the smaller; with `Split_rule::ADAPTIVE`,
+  /// result is kept (the stack run made again when it was the smaller, replayed from its recorded
+  /// changes on a `Surface_mesh`; with `Split_rule::ADAPTIVE`,
   /// when the stack run won with more than 2 splits per NLD edge, the other runs of the last resort
   /// and the paper's and the midpoint rule are tried first). Neither order needs fewer
   /// splits on every mesh; this costs about two runs (\ref Delaunay_mesh_order "Processing order"
