@@ -60,6 +60,40 @@ void restart(TriangleMesh& tm, Visitor& visitor)
   notify_restart(visitor);
 }
 
+/// What the runs of one call share: the input edges with their candidate pools (computed by the
+/// first run, lent to the next ones: every run starts on the same input mesh) and the changes of
+/// the stack run of `BEST_OF_PRIORITY_AND_STACK`, so that, when it wins, it is replayed rather than
+/// made again (`Delaunay_refinement::replay()`; on a `Surface_mesh`).
+template <class Refinement>
+struct Shared_runs
+{
+  typename Refinement::Input_edges input_edges;
+  std::vector<typename Refinement::Operation> stack_log;
+  bool stack_recorded = false;
+
+  /// Lends the input edges to `run`; with `stack`, `run` is the stack run and records its changes.
+  void share(Refinement& run, bool stack = false)
+  {
+    run.share_input_edges(&input_edges);
+    if(!stack)
+      return;
+    stack_recorded = run.can_record();
+    if(stack_recorded)
+      run.record_operations(&stack_log);
+  }
+
+  /// The stack run, whose statistics were `stack`, made again by `run`: replayed where it was
+  /// recorded and the mesh allows it, run otherwise.
+  void make_stack_run_again(Refinement& run, const Refinement_statistics& stack)
+  {
+    share(run);
+    if(stack_recorded && run.can_record())
+      run.replay(stack_log, stack);
+    else
+      run.run();
+  }
+};
+
 /// `Processing_order::BEST_OF_PRIORITY_AND_STACK` with a rule other than `Split_rule::ADAPTIVE`:
 /// the stack run; if it made splits, it is undone and the priority run follows, capped at one split
 /// fewer; if that one does not finish below the cap, the stack run is made again: replayed from its
@@ -71,15 +105,10 @@ Refinement_statistics best_of_two_orders(TriangleMesh& tm, VPM vpm, const Traits
   options.order = Processing_order::STACK;
   options.keep_journal = true;
   Refinement_statistics s;
-  typename Refinement::Input_edges input_edges; // lent from run to run (the same input mesh)
-  std::vector<typename Refinement::Operation> stack_log; // for a replay of the stack run
-  bool stack_recorded = false;
+  Shared_runs<Refinement> shared;
   {
     Refinement stack_run(tm, vpm, traits, visitor, origin_map, options); // the caller's cap ends the call
-    stack_run.share_input_edges(&input_edges); // computed once, by the first run
-    stack_recorded = stack_run.can_record();
-    if(stack_recorded)
-      stack_run.record_operations(&stack_log);
+    shared.share(stack_run, true);
     s = stack_run.run();
     if(s.splits == 0)
       return stack_run.keep(); // flips only: the output as it is
@@ -93,7 +122,7 @@ Refinement_statistics best_of_two_orders(TriangleMesh& tm, VPM vpm, const Traits
   bool stack_again = false; // the priority run was not smaller, or did not finish (rolled back)
   try {
     Refinement priority_run(tm, vpm, traits, visitor, origin_map, o);
-    priority_run.share_input_edges(&input_edges); // computed once, by the first run
+    shared.share(priority_run);
     priority_run.run();
     s = priority_run.keep();
   } catch(const Split_limit_exceeded&) {
@@ -103,15 +132,11 @@ Refinement_statistics best_of_two_orders(TriangleMesh& tm, VPM vpm, const Traits
   } catch(const Work_limit_reached&) {
     stack_again = true;
   }
-  if(stack_again) { // the stack run again: replayed where it was recorded
+  if(stack_again) {
     options.keep_journal = false;
     restart(tm, visitor);
     Refinement again(tm, vpm, traits, visitor, origin_map, options);
-    again.share_input_edges(&input_edges); // computed once, by the first run
-    if(stack_recorded && again.can_record())
-      again.replay(stack_log, s);
-    else
-      again.run();
+    shared.make_stack_run_again(again, s);
     s = again.keep();
   }
   return s;
@@ -206,10 +231,7 @@ Refinement_statistics adaptive_portfolio(TriangleMesh& tm, VPM vpm, const Traits
   // then the last one made, and the stack run costs one run.
   CGAL_precondition(!compare_orders || user.order == Processing_order::PRIORITY);
   const bool stack_first = compare_orders;
-  typename Refinement::Input_edges input_edges; // lent from run to run (the same input mesh)
-  // The changes of that stack run, so that it is replayed, not made again, when it wins
-  std::vector<typename Refinement::Operation> stack_log;
-  bool stack_recorded = false;
+  Shared_runs<Refinement> shared;
   if(stack_first) {
     Refinement_options o = user;
     o.order = Processing_order::STACK;
@@ -217,10 +239,7 @@ Refinement_statistics adaptive_portfolio(TriangleMesh& tm, VPM vpm, const Traits
     o.keep_journal = true;
     try {
       Refinement stack_run(tm, vpm, traits, visitor, origin_map, o);
-      stack_run.share_input_edges(&input_edges); // computed once, by the first run
-      stack_recorded = stack_run.can_record();
-      if(stack_recorded)
-        stack_run.record_operations(&stack_log);
+      shared.share(stack_run, true);
       best = stack_run.run();
       if(best.splits == 0)
         return stack_run.keep(); // flips only: the output as it is
@@ -246,7 +265,7 @@ Refinement_statistics adaptive_portfolio(TriangleMesh& tm, VPM vpm, const Traits
     local.keep_journal = true; // the journal is written anyway; kept, it can undo a large result
     try {
       Refinement first(tm, vpm, traits, visitor, origin_map, local);
-      first.share_input_edges(&input_edges); // computed once, by the first run
+      shared.share(first);
       const Refinement_statistics s = first.run();
       if(!more_splits_per_nld_edge_than(s, rival_splits_per_nld_edge))
         return first.keep();
@@ -302,7 +321,7 @@ Refinement_statistics adaptive_portfolio(TriangleMesh& tm, VPM vpm, const Traits
       o.cascade_splits_per_nld_edge = trial_splits_per_nld_edge; // Dyer's run failed, and no cap bounds these
     restart(tm, visitor);
     Refinement trial(tm, vpm, traits, visitor, origin_map, o);
-    trial.share_input_edges(&input_edges); // computed once, by the first run
+    shared.share(trial);
     try {
       best = trial.run();
       best_trial = k;
@@ -333,11 +352,12 @@ Refinement_statistics adaptive_portfolio(TriangleMesh& tm, VPM vpm, const Traits
     o.protect_angle = trials[best_trial].protect_angle;
     restart(tm, visitor);
     Refinement final_run(tm, vpm, traits, visitor, origin_map, o);
-    final_run.share_input_edges(&input_edges); // computed once, by the first run
-    if(best_trial == STACK_RUN && stack_recorded && final_run.can_record())
-      final_run.replay(stack_log, best); // (best holds that run's statistics)
-    else
+    if(best_trial == STACK_RUN)
+      shared.make_stack_run_again(final_run, best); // (best holds that run's statistics)
+    else {
+      shared.share(final_run);
       final_run.run();
+    }
     best = final_run.keep();
   }
   return best;

@@ -213,11 +213,10 @@ public:
       roll_back();
       throw;
     }
-    CGAL_assertion(stats_.splits == recorded.splits && stats_.flips == recorded.flips);
-    const Refinement_statistics made = stats_;
-    stats_ = recorded;
-    stats_.boundary_splits = made.boundary_splits;
-    stats_.right_angle_splits = made.right_angle_splits;
+    CGAL_assertion(stats_.splits == recorded.splits && stats_.flips == recorded.flips &&
+                   stats_.boundary_splits == recorded.boundary_splits &&
+                   stats_.right_angle_splits == recorded.right_angle_splits);
+    stats_ = recorded; // with what only the run's decisions counted (NLD edges, candidate misses)
     return finish(timer);
   }
 
